@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(dyncomic VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Dynamic comics from 3D skeletal animation (Choi et al. 2013)")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DYNCOMIC_BUILD_TESTS "Build the test suite" ON)
+option(DYNCOMIC_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
+option(DYNCOMIC_WERROR "Treat warnings as errors" OFF)
+
+# Warnings on everywhere, none left (see docs/conventions.md).
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+if(DYNCOMIC_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Dependencies: Debian 12 packages (see README and docs/dependencies.md).
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(FastFloat REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(nanoflann REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg cairo-png cairo-ft)
+pkg_check_modules(HARFBUZZ REQUIRED IMPORTED_TARGET harfbuzz)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+pkg_check_modules(POPPLER_GLIB REQUIRED IMPORTED_TARGET poppler-glib)
+pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+
+# Where the shared real data lives (tests and benchmarks read it; it never enters the repo).
+set(DYNCOMIC_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder with real motion capture for tests (../shared/data)")
+
+add_subdirectory(src)
+if(DYNCOMIC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DYNCOMIC_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

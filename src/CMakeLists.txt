@@ -1,0 +1,33 @@
+# The pipeline: one static library per stage (one folder each), so the
+# dependency direction is enforced by the build:
+#   common ← motion ← snapshot ← tree ← compose ← layout ← render ← cli
+# `dyncomic::pipeline` is all of them together.
+
+# dyncomic_stage(NAME SOURCES... [DEPENDS stages...] [PRIVATE_LIBS libs...])
+function(dyncomic_stage name)
+  cmake_parse_arguments(STAGE "" "" "SOURCES;DEPENDS;PRIVATE_LIBS" ${ARGN})
+  add_library(dyncomic_${name} STATIC ${STAGE_SOURCES})
+  add_library(dyncomic::${name} ALIAS dyncomic_${name})
+  target_include_directories(dyncomic_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(dyncomic_${name} PUBLIC Eigen3::Eigen ${STAGE_DEPENDS}
+                        PRIVATE ${STAGE_PRIVATE_LIBS})
+  target_compile_definitions(dyncomic_${name} PUBLIC
+    DYNCOMIC_VERSION="${PROJECT_VERSION}"
+    DYNCOMIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+add_subdirectory(common)
+add_subdirectory(motion)
+add_subdirectory(snapshot)
+add_subdirectory(tree)
+add_subdirectory(compose)
+add_subdirectory(layout)
+add_subdirectory(render)
+
+add_library(dyncomic_pipeline INTERFACE)
+add_library(dyncomic::pipeline ALIAS dyncomic_pipeline)
+target_link_libraries(dyncomic_pipeline INTERFACE
+  dyncomic::common dyncomic::motion dyncomic::snapshot dyncomic::tree
+  dyncomic::compose dyncomic::layout dyncomic::render)
+
+add_subdirectory(cli)

@@ -1,0 +1,57 @@
+// dyncomic: dynamic comics from 3D skeletal animation.
+//
+// Exit codes: 0 success, 1 bad input (one line "file:line[:col]: message"),
+// 2 bad usage.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+#include "common/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "dyncomic turns 3D skeletal animation (BVH motion capture) into dynamic comics:\n"
+      "a tree of 2D snapshots (Choi et al. 2013) from which it lays out full-frame comics\n"
+      "of any length and publishes them as PDF, SVG or PNG pages.",
+      "dyncomic"};
+  app.set_version_flag("--version", std::string("dyncomic ") + DYNCOMIC_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough(false);
+  app.footer("Run 'dyncomic COMMAND --help' for the options of one command.");
+
+  dyncomic::cli::add_info_command(app);
+  dyncomic::cli::add_poses_command(app);
+  dyncomic::cli::add_tree_command(app);
+  dyncomic::cli::add_comic_command(app);
+  dyncomic::cli::add_timebar_command(app);
+  dyncomic::cli::add_demo_command(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  } catch (const dyncomic::cli::UsageError& e) {
+    std::cerr << "dyncomic: " << e.what() << "\n";
+    return 2;
+  } catch (const dyncomic::InputError& e) {
+    std::cerr << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "dyncomic: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "dyncomic: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

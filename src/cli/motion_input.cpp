@@ -1,0 +1,2 @@
+// Placeholder: written with the motion stage.
+#include "cli/motion_input.h"

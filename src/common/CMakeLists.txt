@@ -1,0 +1,1 @@
+dyncomic_stage(common SOURCES error.cpp text_location.cpp)

@@ -1,0 +1,22 @@
+// One snapshot: what the paper stores per tree node (§5.2, last paragraph).
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "snapshot/frame_range.h"
+
+namespace dyncomic {
+
+struct Snapshot {
+  FrameRange range;
+  // Unit vector from the scene centre towards the eye (the paper's n, §4.3),
+  // in y-up world space; the camera is orthographic with up = world up.
+  Eigen::Vector3d view_direction = Eigen::Vector3d::UnitZ();
+  std::array<int, 2> trajectory_joints{0, 0};  // joint indices into Poses (§4.1)
+  std::vector<int> key_frames;                 // ascending, inside range, from the pool (§4.2)
+};
+
+}  // namespace dyncomic

@@ -1,0 +1,2 @@
+// Placeholder: written with the tree stage.
+#include "tree/tree_builder.h"

@@ -1,0 +1,36 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Support code shared by the test suites:
+# - dyncomic_test_data: the real-data helper (support/shared_data.h);
+# - dyncomic_test_cli: runs the built `dyncomic` like a user (support/run_command.h).
+add_library(dyncomic_test_data STATIC support/shared_data.cpp)
+target_include_directories(dyncomic_test_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(dyncomic_test_data PUBLIC
+  DYNCOMIC_SHARED_DATA="${DYNCOMIC_SHARED_DATA}"
+  DYNCOMIC_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(dyncomic_test_data PUBLIC GTest::gtest)
+
+add_library(dyncomic_test_cli STATIC support/run_command.cpp)
+target_compile_definitions(dyncomic_test_cli PUBLIC DYNCOMIC_EXE="$<TARGET_FILE:dyncomic>")
+target_link_libraries(dyncomic_test_cli PUBLIC dyncomic_test_data)
+add_dependencies(dyncomic_test_cli dyncomic)
+
+# dyncomic_test_suite(NAME SOURCES... LIBS libs...): one test executable per
+# stage, linked to what it tests; its tests are registered one by one with CTest.
+function(dyncomic_test_suite name)
+  cmake_parse_arguments(SUITE "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${SUITE_SOURCES})
+  target_link_libraries(${name} PRIVATE ${SUITE_LIBS} dyncomic_test_data GTest::gtest_main
+                        nlohmann_json::nlohmann_json)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endfunction()
+
+add_subdirectory(common)
+add_subdirectory(motion)
+add_subdirectory(snapshot)
+add_subdirectory(tree)
+add_subdirectory(compose)
+add_subdirectory(layout)
+add_subdirectory(render)
+add_subdirectory(cli)

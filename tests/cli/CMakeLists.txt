@@ -1,0 +1,1 @@
+# cli stage tests are added here as they land.

@@ -1,0 +1,1 @@
+# compose stage tests are added here as they land.

@@ -1,0 +1,1 @@
+# layout stage tests are added here as they land.

@@ -1,0 +1,1 @@
+# motion stage tests are added here as they land.

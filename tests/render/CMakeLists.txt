@@ -1,0 +1,1 @@
+# render stage tests are added here as they land.

@@ -1,0 +1,1 @@
+# snapshot stage tests are added here as they land.

@@ -1,0 +1,20 @@
+// Running the built `dyncomic` command from tests, the way a user would.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace dyncomic::testing {
+
+struct CommandResult {
+  int exit_code = -1;  // the process's exit status; 128+N when killed by signal N
+  std::string out;     // standard output
+  std::string err;     // standard error
+};
+
+// Runs the dyncomic executable with `args` (no shell involved), feeding
+// `stdin_text` on standard input; waits at most `timeout_seconds`.
+CommandResult run_dyncomic(const std::vector<std::string>& args, const std::string& stdin_text = "",
+                           int timeout_seconds = 300);
+
+}  // namespace dyncomic::testing

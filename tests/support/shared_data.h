@@ -1,0 +1,32 @@
+// The real motion capture in ../shared/data, for tests that run on it.
+//
+// The data never enters the repository. Where the folder is absent the test
+// skips and says why.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace dyncomic::testing {
+
+// ../shared/data (configured as DYNCOMIC_SHARED_DATA); empty when absent.
+std::filesystem::path shared_data_dir();
+
+// Every *.bvh file below shared_data_dir()/relative, sorted; empty when absent.
+std::vector<std::filesystem::path> shared_bvh_files(const std::string& relative = "");
+
+// The folder of this test suite's hand-written fixtures (tests/).
+std::filesystem::path test_source_dir();
+
+}  // namespace dyncomic::testing
+
+// Skips the current test, with the reason, unless ../shared/data is present.
+#define DYNCOMIC_REQUIRE_SHARED_DATA()                                                  \
+  do {                                                                                  \
+    if (::dyncomic::testing::shared_data_dir().empty())                                 \
+      GTEST_SKIP() << "real-data test skipped: " DYNCOMIC_SHARED_DATA " is absent "    \
+                      "(clone the project beside ../shared to run it)";                 \
+  } while (0)

@@ -1,0 +1,1 @@
+# tree stage tests are added here as they land.
