@@ -1,1 +1,518 @@
-// Placeholder: written with the motion stage.
+// BVH reader.
+//
+// The format as found in the wild (DESIGN §3.1): any channel order, 0–6
+// channels on any joint, several ROOTs, `End Site` in any letter case, braces
+// on the joint's own line or not, joint names with spaces, tabs, CRLF or lone
+// CR line ends, blank lines, a UTF-8 BOM, `Frames:` followed by tabs, numbers
+// such as `.0083333` or `1.2E-16`.
+//
+// The hierarchy is small and read token by token; the motion section is most
+// of the file and is read line by line with fast_float. Nothing recurses
+// (nesting depth is bounded only by the file), nothing is allocated from a
+// declared count before the data backs it.
+#include "motion/bvh_reader.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <limits>
+#include <optional>
+
+#include <fast_float/fast_float.h>
+
+#include "common/error.h"
+
+namespace dyncomic {
+namespace {
+
+// No real capture has an angle (degrees) or coordinate beyond this; larger
+// values are corruption, and accepting them would only move the failure into
+// the trigonometry or the drawing.
+constexpr double kMaxAbsValue = 1e9;
+// Frame times are at most this long (1 fps is already a slide show).
+constexpr double kMaxFrameTime = 60.0;
+// Quoted text in messages is cut to this many characters.
+constexpr std::size_t kMaxQuote = 40;
+
+std::string quote(std::string_view text) {
+  std::string shown(text.substr(0, kMaxQuote));
+  if (text.size() > kMaxQuote) shown += "...";
+  for (char& c : shown)
+    if (static_cast<unsigned char>(c) < 0x20) c = '?';
+  return "'" + shown + "'";
+}
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\f' || c == '\v'; }
+bool is_line_end(char c) { return c == '\n' || c == '\r'; }
+
+bool iequals(std::string_view a, std::string_view b) {
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+std::optional<Channel> parse_channel(std::string_view name) {
+  static constexpr std::array<std::pair<std::string_view, Channel>, 6> kNames{{
+      {"Xposition", Channel::kXposition},
+      {"Yposition", Channel::kYposition},
+      {"Zposition", Channel::kZposition},
+      {"Xrotation", Channel::kXrotation},
+      {"Yrotation", Channel::kYrotation},
+      {"Zrotation", Channel::kZrotation},
+  }};
+  for (const auto& [text, channel] : kNames)
+    if (iequals(name, text)) return channel;
+  return std::nullopt;
+}
+
+// A cursor over the text that knows its line and column. Lines end at LF,
+// CRLF or a lone CR.
+class Cursor {
+ public:
+  Cursor(std::string_view text, const std::string& file) : text_(text), file_(file) {
+    // A UTF-8 byte order mark is not part of the first keyword.
+    if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;
+    line_start_ = pos_;
+  }
+
+  bool at_end() const { return pos_ >= text_.size(); }
+  std::size_t pos() const { return pos_; }
+  int line() const { return line_; }
+  std::string_view text() const { return text_; }
+  const std::string& file() const { return file_; }
+
+  SourceLocation here() const { return where(pos_); }
+  // Location of `offset`, which must lie on the current line.
+  SourceLocation where(std::size_t offset) const {
+    return {file_, line_, static_cast<int>(offset - line_start_) + 1};
+  }
+  SourceLocation line_only() const { return {file_, line_, 0}; }
+
+  [[noreturn]] void fail(std::size_t offset, const std::string& message) const {
+    throw InputError(where(offset), message);
+  }
+
+  // Skips spaces and tabs on the current line.
+  void skip_spaces() {
+    while (pos_ < text_.size() && is_space(text_[pos_])) ++pos_;
+  }
+  // Skips white space including line ends.
+  void skip_white() {
+    for (;;) {
+      skip_spaces();
+      if (pos_ < text_.size() && is_line_end(text_[pos_]))
+        next_line();
+      else
+        return;
+    }
+  }
+  // Moves past the line end at pos_ (if any).
+  void next_line() {
+    if (pos_ < text_.size() && text_[pos_] == '\r') {
+      ++pos_;
+      if (pos_ < text_.size() && text_[pos_] == '\n') ++pos_;
+    } else if (pos_ < text_.size() && text_[pos_] == '\n') {
+      ++pos_;
+    }
+    ++line_;
+    line_start_ = pos_;
+  }
+  // The next white-space-delimited word on any line (empty at the end).
+  std::string_view word() {
+    skip_white();
+    const std::size_t start = pos_;
+    while (pos_ < text_.size() && !is_space(text_[pos_]) && !is_line_end(text_[pos_])) ++pos_;
+    return text_.substr(start, pos_ - start);
+  }
+  // Looks at the next word without consuming it.
+  std::string_view peek_word() {
+    Cursor copy = *this;
+    return copy.word();
+  }
+  // The rest of the current line, trimmed.
+  std::string_view rest_of_line() {
+    skip_spaces();
+    const std::size_t start = pos_;
+    while (pos_ < text_.size() && !is_line_end(text_[pos_])) ++pos_;
+    std::size_t end = pos_;
+    while (end > start && is_space(text_[end - 1])) --end;
+    return text_.substr(start, end - start);
+  }
+  // Puts the cursor back to `offset` on the current line.
+  void rewind_to(std::size_t offset) { pos_ = offset; }
+  std::size_t line_start() const { return line_start_; }
+
+ private:
+  std::string_view text_;
+  const std::string& file_;
+  std::size_t pos_ = 0;
+  std::size_t line_start_ = 0;
+  int line_ = 1;
+};
+
+// Parses one number token in [first, last); nullopt unless the whole token is
+// a finite number. A leading '+' is accepted, as strtod does.
+std::optional<double> parse_number(const char* first, const char* last) {
+  if (first < last && *first == '+') ++first;
+  double value = 0;
+  const auto result = fast_float::from_chars(first, last, value);
+  if (result.ec != std::errc() || result.ptr != last) return std::nullopt;
+  return value;
+}
+
+class HierarchyReader {
+ public:
+  explicit HierarchyReader(Cursor& cursor) : in_(cursor) {}
+
+  Skeleton read() {
+    const std::size_t start = (in_.skip_white(), in_.pos());
+    const std::string_view first = in_.word();
+    if (first.empty()) in_.fail(start, "empty file: expected 'HIERARCHY'");
+    if (!iequals(first, "HIERARCHY"))
+      in_.fail(start, "expected 'HIERARCHY' at the start of a BVH file, found " + quote(first));
+
+    for (;;) {
+      in_.skip_white();
+      const std::size_t at = in_.pos();
+      const std::string_view keyword = in_.word();
+      if (iequals(keyword, "ROOT")) {
+        read_joint_tree();
+      } else if (iequals(keyword, "MOTION")) {
+        if (skeleton_.joints.empty()) in_.fail(at, "expected 'ROOT' before 'MOTION'");
+        return std::move(skeleton_);
+      } else if (keyword.empty()) {
+        if (skeleton_.joints.empty())
+          throw InputError(in_.line_only(), "unexpected end of file: expected 'ROOT'");
+        throw InputError(in_.line_only(),
+                         "unexpected end of file: expected 'MOTION' after the hierarchy");
+      } else {
+        in_.fail(at, "expected 'ROOT' or 'MOTION', found " + quote(keyword));
+      }
+    }
+  }
+
+ private:
+  // Reads the joint block that starts at the ROOT keyword just consumed, and
+  // every block nested in it, without recursion.
+  void read_joint_tree() {
+    std::vector<int> open;  // indices of joints whose '}' is still to come
+    open_joint("ROOT", /*is_end_site=*/false, open);
+    while (!open.empty()) {
+      in_.skip_white();
+      const std::size_t at = in_.pos();
+      const std::string_view keyword = in_.word();
+      Joint& joint = skeleton_.joints[static_cast<std::size_t>(open.back())];
+      if (keyword == "}") {
+        if (!seen_offset(open.back()))
+          in_.fail(at, "joint " + quote(joint.name) + " has no OFFSET");
+        open.pop_back();
+      } else if (iequals(keyword, "OFFSET")) {
+        if (seen_offset(open.back())) in_.fail(at, "second OFFSET in joint " + quote(joint.name));
+        offsets_seen_[static_cast<std::size_t>(open.back())] = 1;
+        for (int axis = 0; axis < 3; ++axis) joint.offset[axis] = read_value("OFFSET");
+      } else if (iequals(keyword, "CHANNELS")) {
+        if (joint.is_end_site) in_.fail(at, "an End Site has no CHANNELS");
+        if (channels_seen_[static_cast<std::size_t>(open.back())])
+          in_.fail(at, "second CHANNELS in joint " + quote(joint.name));
+        channels_seen_[static_cast<std::size_t>(open.back())] = 1;
+        read_channels(joint);
+      } else if (iequals(keyword, "JOINT")) {
+        if (joint.is_end_site) in_.fail(at, "an End Site cannot hold a JOINT");
+        open_joint("JOINT", false, open);
+      } else if (iequals(keyword, "End")) {
+        const std::size_t site_at = (in_.skip_spaces(), in_.pos());
+        const std::string_view site = in_.word();
+        if (!iequals(site, "Site")) in_.fail(site_at, "expected 'Site' after 'End'");
+        if (joint.is_end_site) in_.fail(at, "an End Site cannot hold another End Site");
+        open_joint("End Site", true, open);
+      } else if (iequals(keyword, "EndSite")) {
+        if (joint.is_end_site) in_.fail(at, "an End Site cannot hold another End Site");
+        open_joint("End Site", true, open);
+      } else if (keyword.empty()) {
+        throw InputError(in_.line_only(), "unexpected end of file: joint " + quote(joint.name) +
+                                              " is not closed with '}'");
+      } else if (iequals(keyword, "ROOT")) {
+        in_.fail(at, "ROOT inside joint " + quote(joint.name) + " (missing '}'?)");
+      } else if (iequals(keyword, "MOTION")) {
+        in_.fail(at, "'MOTION' before joint " + quote(joint.name) + " is closed with '}'");
+      } else {
+        in_.fail(at, "expected OFFSET, CHANNELS, JOINT, End Site or '}' in joint " +
+                         quote(joint.name) + ", found " + quote(keyword));
+      }
+    }
+  }
+
+  // Adds a joint for the keyword just read (ROOT/JOINT: the rest of the line
+  // is its name, which may hold spaces; End Site: named "End Site") and
+  // consumes its '{', which may stand on the same line or a later one.
+  void open_joint(std::string_view keyword, bool is_end_site, std::vector<int>& open) {
+    Joint joint;
+    joint.is_end_site = is_end_site;
+    joint.line = in_.line();
+    joint.parent = open.empty() ? -1 : open.back();
+    const std::size_t name_at = (in_.skip_spaces(), in_.pos());
+    std::string_view rest = in_.rest_of_line();
+    // A '{' may close the line ("JOINT Left Hip {"), and more may follow it
+    // ("{ OFFSET 0 0 0"); the name is what comes before the brace.
+    bool brace = false;
+    if (const auto brace_at = rest.find('{'); brace_at != std::string_view::npos) {
+      brace = true;
+      in_.rewind_to(name_at + brace_at + 1);
+      rest = rest.substr(0, brace_at);
+      while (!rest.empty() && is_space(rest.back())) rest.remove_suffix(1);
+    }
+    if (is_end_site) {
+      joint.name = "End Site";
+    } else {
+      if (rest.empty()) in_.fail(name_at, "expected a joint name after " + quote(keyword));
+      joint.name = std::string(rest);
+    }
+    if (!brace) {
+      in_.skip_white();
+      const std::size_t at = in_.pos();
+      const std::string_view token = in_.word();
+      if (token.empty())
+        throw InputError(in_.line_only(), "unexpected end of file: expected '{' after joint " +
+                                              quote(joint.name));
+      if (token.front() != '{')
+        in_.fail(at, "expected '{' after joint " + quote(joint.name) + ", found " + quote(token));
+      in_.rewind_to(at + 1);
+    }
+    joint.first_channel = skeleton_.channel_count;
+    skeleton_.joints.push_back(std::move(joint));
+    offsets_seen_.push_back(0);
+    channels_seen_.push_back(0);
+    open.push_back(skeleton_.joint_count() - 1);
+  }
+
+  bool seen_offset(int joint) const { return offsets_seen_[static_cast<std::size_t>(joint)] != 0; }
+
+  double read_value(std::string_view what) {
+    in_.skip_white();
+    const std::size_t at = in_.pos();
+    const std::string_view token = in_.word();
+    if (token.empty())
+      throw InputError(in_.line_only(), "unexpected end of file: expected a number in " +
+                                            std::string(what));
+    const auto value = parse_number(token.data(), token.data() + token.size());
+    if (!value) in_.fail(at, "expected a number in " + std::string(what) + ", found " + quote(token));
+    if (!std::isfinite(*value) || std::abs(*value) > kMaxAbsValue)
+      in_.fail(at, "value out of range in " + std::string(what) + ": " + quote(token));
+    return *value;
+  }
+
+  void read_channels(Joint& joint) {
+    in_.skip_white();
+    const std::size_t at = in_.pos();
+    const std::string_view count_text = in_.word();
+    int count = -1;
+    if (const auto value = parse_number(count_text.data(), count_text.data() + count_text.size());
+        value && *value == std::floor(*value) && *value >= 0 && *value <= 6)
+      count = static_cast<int>(*value);
+    if (count < 0)
+      in_.fail(at, "expected a channel count from 0 to 6 after CHANNELS, found " + quote(count_text));
+    for (int i = 0; i < count; ++i) {
+      in_.skip_white();
+      const std::size_t name_at = in_.pos();
+      const std::string_view name = in_.word();
+      const auto channel = parse_channel(name);
+      if (!channel) {
+        in_.fail(name_at, "CHANNELS " + std::to_string(count) + " lists " + std::to_string(i) +
+                              " channel name" + (i == 1 ? "" : "s") + ", then " + quote(name) +
+                              " (expected Xposition, Yposition, Zposition, Xrotation, "
+                              "Yrotation or Zrotation)");
+      }
+      if (std::find(joint.channels.begin(), joint.channels.end(), *channel) != joint.channels.end())
+        in_.fail(name_at, "channel " + quote(name) + " listed twice");
+      joint.channels.push_back(*channel);
+    }
+    joint.first_channel = skeleton_.channel_count;
+    skeleton_.channel_count += count;
+  }
+
+  Cursor& in_;
+  Skeleton skeleton_;
+  std::vector<char> offsets_seen_, channels_seen_;
+};
+
+// Reads "Frames: N" and "Frame Time: T", the colon attached or not.
+struct MotionHeader {
+  long long frames = 0;
+  double frame_time = 0;
+  int frames_line = 0;
+};
+
+void expect_colon(Cursor& in, std::string_view& after_keyword) {
+  if (!after_keyword.empty() && after_keyword.back() == ':') return;
+  in.skip_spaces();
+  if (!in.at_end() && in.text()[in.pos()] == ':') in.rewind_to(in.pos() + 1);
+}
+
+MotionHeader read_motion_header(Cursor& in) {
+  MotionHeader header;
+  in.skip_white();
+  std::size_t at = in.pos();
+  std::string_view word = in.word();
+  if (word.empty()) throw InputError(in.line_only(), "unexpected end of file: expected 'Frames:'");
+  if (!(iequals(word, "Frames:") || iequals(word, "Frames")))
+    in.fail(at, "expected 'Frames:' after MOTION, found " + quote(word));
+  expect_colon(in, word);
+  header.frames_line = in.line();
+  in.skip_spaces();
+  at = in.pos();
+  const std::string_view count = in.word();
+  const auto frames = parse_number(count.data(), count.data() + count.size());
+  if (!frames || *frames != std::floor(*frames) || *frames < 0)
+    in.fail(at, "expected a frame count after 'Frames:', found " + quote(count));
+  if (*frames > std::numeric_limits<int>::max())
+    in.fail(at, "frame count " + quote(count) + " is out of range");
+  header.frames = static_cast<long long>(*frames);
+
+  in.skip_white();
+  at = in.pos();
+  word = in.word();
+  if (word.empty())
+    throw InputError(in.line_only(), "unexpected end of file: expected 'Frame Time:'");
+  if (!iequals(word, "Frame")) in.fail(at, "expected 'Frame Time:', found " + quote(word));
+  in.skip_spaces();
+  const std::size_t time_at = in.pos();
+  word = in.word();
+  if (!(iequals(word, "Time:") || iequals(word, "Time")))
+    in.fail(time_at, "expected 'Frame Time:', found " + quote("Frame " + std::string(word)));
+  expect_colon(in, word);
+  in.skip_spaces();
+  at = in.pos();
+  const std::string_view time = in.word();
+  const auto frame_time = parse_number(time.data(), time.data() + time.size());
+  if (!frame_time) in.fail(at, "expected a number after 'Frame Time:', found " + quote(time));
+  if (!std::isfinite(*frame_time) || *frame_time <= 0)
+    in.fail(at, "frame time must be positive, found " + quote(time));
+  if (*frame_time > kMaxFrameTime)
+    in.fail(at, "frame time " + quote(time) + " is out of range (at most 60 seconds)");
+  header.frame_time = *frame_time;
+  // Whatever else is on this line is not a frame.
+  in.skip_spaces();
+  if (!in.at_end() && !is_line_end(in.text()[in.pos()]))
+    in.fail(in.pos(), "unexpected " + quote(in.rest_of_line()) + " after the frame time");
+  return header;
+}
+
+// Reads the frame lines: each non-blank line holds exactly `width` numbers.
+void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
+                 std::vector<std::string>* warnings) {
+  const auto width = static_cast<std::size_t>(motion.skeleton.channel_count);
+  const std::string_view text = in.text();
+  // Reserve only what the remaining bytes can hold: a value takes at least
+  // two bytes ("0 "), so a lying frame count cannot make us allocate.
+  const std::size_t remaining = text.size() - in.pos();
+  motion.channel_values.reserve(
+      std::min<std::size_t>(static_cast<std::size_t>(header.frames) * width, remaining / 2 + 1));
+
+  long long frames = 0;
+  // Start on the line after the frame time.
+  in.next_line();
+  std::size_t p = in.pos();
+  int line = in.line();
+  std::size_t line_start = p;
+  const char* const base = text.data();
+  const std::size_t size = text.size();
+  while (p < size) {
+    // One physical line.
+    std::size_t values = 0;
+    while (p < size && !is_line_end(text[p])) {
+      while (p < size && is_space(text[p])) ++p;
+      if (p >= size || is_line_end(text[p])) break;
+      const std::size_t token_start = p;
+      while (p < size && !is_space(text[p]) && !is_line_end(text[p])) ++p;
+      SourceLocation where{motion.source, line, static_cast<int>(token_start - line_start) + 1};
+      if (frames >= header.frames) {
+        throw InputError({motion.source, line, 0},
+                         "more frame lines than 'Frames: " + std::to_string(header.frames) +
+                             "' declares (line " + std::to_string(header.frames_line) + ")");
+      }
+      const auto value = parse_number(base + token_start, base + p);
+      const std::string_view token = text.substr(token_start, p - token_start);
+      if (!value) throw InputError(where, "expected a number, found " + quote(token));
+      if (!std::isfinite(*value) || std::abs(*value) > kMaxAbsValue)
+        throw InputError(where, "value out of range: " + quote(token));
+      if (values == width)
+        throw InputError(where, "frame line has more than the " + std::to_string(width) +
+                                    " values the CHANNELS declare");
+      motion.channel_values.push_back(*value);
+      ++values;
+    }
+    if (values > 0) {
+      if (values < width)
+        throw InputError({motion.source, line, 0},
+                         "frame line has " + std::to_string(values) + " values, expected " +
+                             std::to_string(width) + " (one per channel)");
+      ++frames;
+    }
+    // Line end: LF, CRLF or lone CR.
+    if (p < size && text[p] == '\r') {
+      ++p;
+      if (p < size && text[p] == '\n') ++p;
+    } else if (p < size) {
+      ++p;
+    }
+    ++line;
+    line_start = p;
+  }
+  if (width == 0) {
+    // Nothing to read per frame: the declared count is all there is.
+    frames = header.frames;
+  }
+  if (frames < header.frames) {
+    if (warnings) {
+      warnings->push_back(motion.source + ":" + std::to_string(line - 1) +
+                          ": warning: the file ends after " + std::to_string(frames) +
+                          " of the " + std::to_string(header.frames) +
+                          " frames declared; keeping the complete frames");
+    }
+  }
+  motion.frame_count = static_cast<int>(frames);
+}
+
+}  // namespace
+
+Motion read_bvh(std::string_view text, const std::string& file_name,
+                std::vector<std::string>* warnings) {
+  Motion motion;
+  motion.source = file_name;
+  Cursor cursor(text, motion.source);
+  motion.skeleton = HierarchyReader(cursor).read();
+  const MotionHeader header = read_motion_header(cursor);
+  motion.frame_time = header.frame_time;
+  read_frames(cursor, header, motion, warnings);
+  if (motion.frame_count == 0)
+    throw InputError({file_name, header.frames_line, 0}, "the motion has no frames");
+  return motion;
+}
+
+Motion read_bvh_file(const std::string& path, std::vector<std::string>* warnings) {
+  std::string text;
+  std::error_code error;
+  if (path == "-") {
+    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+  } else if (std::filesystem::is_directory(path, error)) {
+    throw InputError({path, 0, 0}, "is a folder, not a motion file");
+  } else {
+    std::ifstream file(path, std::ios::binary);
+    if (!file) throw InputError({path, 0, 0}, "cannot open the motion file");
+    if (std::filesystem::is_regular_file(path, error)) {
+      text.resize(static_cast<std::size_t>(std::filesystem::file_size(path, error)));
+      if (error || !file.read(text.data(), static_cast<std::streamsize>(text.size())))
+        throw InputError({path, 0, 0}, "cannot read the motion file");
+    } else {
+      text.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+    }
+  }
+  return read_bvh(text, path, warnings);
+}
+
+}  // namespace dyncomic

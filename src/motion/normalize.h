@@ -23,4 +23,7 @@ std::string_view to_string(UpAxis axis);
 std::optional<UpAxis> parse_up_axis(std::string_view text);
 std::string_view to_string(LengthUnit unit);
 
+// The unit vector of an axis in the file's frame ("-z" → (0, 0, -1)).
+Eigen::Vector3d up_vector(UpAxis axis);
+
 }  // namespace dyncomic

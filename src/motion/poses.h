@@ -16,7 +16,7 @@ enum class UpAxis : std::uint8_t { kPosX, kNegX, kPosY, kNegY, kPosZ, kNegZ };
 
 // Coarse guess of the file's length unit from the body height; shown to the
 // user, never used by the method (every threshold is relative to body height).
-enum class LengthUnit : std::uint8_t { kUnknown, kMetre, kCentimetre, kInch, kCmuUnit };
+enum class LengthUnit : std::uint8_t { kUnknown, kMetre, kCentimetre, kMillimetre, kInch, kCmuUnit };
 
 struct Poses {
   std::string source;                    // file name, for captions and messages
@@ -28,6 +28,9 @@ struct Poses {
   // such as Bandai's joint_Root→Hips, which drawing, trajectory choice and
   // pose distance leave out (DESIGN §3.1).
   std::vector<std::uint8_t> is_bone;
+  // 1 where that link's length changes over the motion (a helper link); the
+  // other non-bones are roots and zero-length links (coincident joints).
+  std::vector<std::uint8_t> is_helper_link;
   std::vector<int> subject;              // index of the subject (ROOT) each joint belongs to
 
   int frame_count = 0;
