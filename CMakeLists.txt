@@ -16,6 +16,11 @@ option(DYNCOMIC_WERROR "Treat warnings as errors" OFF)
 
 # Warnings on everywhere, none left (see docs/conventions.md).
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# GCC 12 warns falsely about memcpy overlap in `"literal" + std::string`
+# (GCC bug 105651); the warning is off for that compiler only.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(DYNCOMIC_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -40,6 +45,7 @@ set(DYNCOMIC_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder with real motion capture for tests (../shared/data)")
 
 add_subdirectory(src)
+add_subdirectory(examples)
 if(DYNCOMIC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -21,6 +21,8 @@
 #include <iterator>
 #include <limits>
 #include <optional>
+#include <span>
+#include <thread>
 
 #include <fast_float/fast_float.h>
 
@@ -402,78 +404,193 @@ MotionHeader read_motion_header(Cursor& in) {
   return header;
 }
 
-// Reads the frame lines: each non-blank line holds exactly `width` numbers.
+// Frame lines are parsed in chunks of at least this many bytes, one thread
+// each: the motion section is nearly the whole file, and number parsing is
+// nearly all of reading it.
+constexpr std::size_t kMinChunkBytes = std::size_t{1} << 20;
+constexpr unsigned kMaxParseThreads = 8;
+
+// What went wrong first in a chunk of frame lines.
+struct ChunkError {
+  enum class Kind { kNotANumber, kOutOfRange, kTooManyValues, kTooFewValues };
+  Kind kind;
+  std::size_t offset;       // of the token (or of the line, for kTooFewValues)
+  std::size_t line_offset;  // of the line's start
+  std::size_t values = 0;   // kTooFewValues: how many the line had
+};
+
+struct ChunkResult {
+  std::vector<double> values;
+  std::vector<std::size_t> frame_lines;  // offset of each frame line's start
+  std::optional<ChunkError> error;
+};
+
+// The position after the first line end at or after `p` (LF, CRLF or a lone CR).
+std::size_t next_line_start(std::string_view text, std::size_t p) {
+  while (p < text.size() && !is_line_end(text[p])) ++p;
+  if (p < text.size() && text[p] == '\r') ++p;
+  if (p < text.size() && text[p] == '\n') ++p;
+  return p;
+}
+
+// Parses the frame lines in [begin, end): each non-blank line must hold
+// exactly `width` finite numbers. Stops at the first error.
+ChunkResult parse_frame_lines(std::string_view text, std::size_t begin, std::size_t end,
+                              std::size_t width) {
+  ChunkResult result;
+  // Reserve from the first line's length, bounded by what the bytes can
+  // hold (a value takes at least two: "0 "), so a lying count allocates nothing.
+  const std::size_t first_line = next_line_start(text, begin) - begin;
+  if (first_line > 0 && width > 0) {
+    const std::size_t estimate = (end - begin) / first_line * width + width;
+    result.values.reserve(std::min(estimate + estimate / 8, (end - begin) / 2 + 1));
+  }
+  const char* const base = text.data();
+  std::size_t p = begin;
+  while (p < end) {
+    const std::size_t line_start = p;
+    std::size_t values = 0;
+    for (;;) {
+      while (p < end && is_space(text[p])) ++p;
+      if (p >= end || is_line_end(text[p])) break;
+      const std::size_t token = p;
+      const char* first = base + p;
+      if (*first == '+') ++first;  // as strtod accepts it
+      double value = 0;
+      const auto parsed = fast_float::from_chars(first, base + end, value);
+      const auto stop = static_cast<std::size_t>(parsed.ptr - base);
+      if (parsed.ec != std::errc() ||
+          (stop < end && !is_space(text[stop]) && !is_line_end(text[stop]))) {
+        result.error = ChunkError{ChunkError::Kind::kNotANumber, token, line_start};
+        return result;
+      }
+      if (!std::isfinite(value) || std::abs(value) > kMaxAbsValue) {
+        result.error = ChunkError{ChunkError::Kind::kOutOfRange, token, line_start};
+        return result;
+      }
+      if (values == width) {
+        result.error = ChunkError{ChunkError::Kind::kTooManyValues, token, line_start};
+        return result;
+      }
+      result.values.push_back(value);
+      ++values;
+      p = stop;
+    }
+    if (values > 0) {
+      if (values < width) {
+        result.error = ChunkError{ChunkError::Kind::kTooFewValues, line_start, line_start, values};
+        return result;
+      }
+      result.frame_lines.push_back(line_start);
+    }
+    p = next_line_start(text, p);
+  }
+  return result;
+}
+
+// The 1-based line of `offset`, counting from `from` which is on line `line`.
+int line_of(std::string_view text, std::size_t from, int line, std::size_t offset) {
+  for (std::size_t p = from; p < offset;) {
+    const std::size_t next = next_line_start(text, p);
+    if (next > offset) break;
+    p = next;
+    ++line;
+  }
+  return line;
+}
+
+// Reads the frame lines: each non-blank line holds exactly one number per channel.
 void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
                  std::vector<std::string>* warnings) {
   const auto width = static_cast<std::size_t>(motion.skeleton.channel_count);
   const std::string_view text = in.text();
-  // Reserve only what the remaining bytes can hold: a value takes at least
-  // two bytes ("0 "), so a lying frame count cannot make us allocate.
-  const std::size_t remaining = text.size() - in.pos();
-  motion.channel_values.reserve(
-      std::min<std::size_t>(static_cast<std::size_t>(header.frames) * width, remaining / 2 + 1));
+  in.next_line();  // frames start on the line after the frame time
+  const std::size_t data_start = in.pos();
+  const int data_line = in.line();
 
-  long long frames = 0;
-  // Start on the line after the frame time.
-  in.next_line();
-  std::size_t p = in.pos();
-  int line = in.line();
-  std::size_t line_start = p;
-  const char* const base = text.data();
-  const std::size_t size = text.size();
-  while (p < size) {
-    // One physical line.
-    std::size_t values = 0;
-    while (p < size && !is_line_end(text[p])) {
-      while (p < size && is_space(text[p])) ++p;
-      if (p >= size || is_line_end(text[p])) break;
-      const std::size_t token_start = p;
-      while (p < size && !is_space(text[p]) && !is_line_end(text[p])) ++p;
-      SourceLocation where{motion.source, line, static_cast<int>(token_start - line_start) + 1};
-      if (frames >= header.frames) {
-        throw InputError({motion.source, line, 0},
-                         "more frame lines than 'Frames: " + std::to_string(header.frames) +
-                             "' declares (line " + std::to_string(header.frames_line) + ")");
+  // Split at line starts, parse the chunks side by side.
+  const std::size_t bytes = text.size() - data_start;
+  const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t chunks = std::clamp<std::size_t>(bytes / kMinChunkBytes, 1,
+                                                     std::min(hardware, kMaxParseThreads));
+  std::vector<std::size_t> bounds{data_start};
+  for (std::size_t c = 1; c < chunks; ++c)
+    bounds.push_back(std::max(bounds.back(), next_line_start(text, data_start + bytes * c / chunks)));
+  bounds.push_back(text.size());
+  std::vector<ChunkResult> results(chunks);
+  {
+    std::vector<std::jthread> workers;
+    for (std::size_t c = 1; c < chunks; ++c)
+      workers.emplace_back([&, c] { results[c] = parse_frame_lines(text, bounds[c], bounds[c + 1], width); });
+    results[0] = parse_frame_lines(text, bounds[0], bounds[1], width);
+  }
+
+  // Report what a front-to-back reading meets first: a bad line, or a
+  // frame line beyond the declared count.
+  const auto declared = static_cast<std::size_t>(header.frames);
+  std::size_t frames = 0;
+  auto fail_at = [&](std::size_t offset, std::size_t line_offset, const std::string& message,
+                     bool with_column) -> void {
+    const int line = line_of(text, data_start, data_line, line_offset);
+    const int column = with_column ? static_cast<int>(offset - line_offset) + 1 : 0;
+    throw InputError({motion.source, line, column}, message);
+  };
+  for (const ChunkResult& chunk : results) {
+    const std::size_t error_at = chunk.error ? chunk.error->line_offset : text.size();
+    for (std::size_t line_offset : chunk.frame_lines) {
+      if (line_offset >= error_at) break;
+      if (frames == declared) {
+        fail_at(line_offset, line_offset,
+                "more frame lines than 'Frames: " + std::to_string(declared) + "' declares (line " +
+                    std::to_string(header.frames_line) + ")",
+                false);
       }
-      const auto value = parse_number(base + token_start, base + p);
-      const std::string_view token = text.substr(token_start, p - token_start);
-      if (!value) throw InputError(where, "expected a number, found " + quote(token));
-      if (!std::isfinite(*value) || std::abs(*value) > kMaxAbsValue)
-        throw InputError(where, "value out of range: " + quote(token));
-      if (values == width)
-        throw InputError(where, "frame line has more than the " + std::to_string(width) +
-                                    " values the CHANNELS declare");
-      motion.channel_values.push_back(*value);
-      ++values;
-    }
-    if (values > 0) {
-      if (values < width)
-        throw InputError({motion.source, line, 0},
-                         "frame line has " + std::to_string(values) + " values, expected " +
-                             std::to_string(width) + " (one per channel)");
       ++frames;
     }
-    // Line end: LF, CRLF or lone CR.
-    if (p < size && text[p] == '\r') {
-      ++p;
-      if (p < size && text[p] == '\n') ++p;
-    } else if (p < size) {
-      ++p;
+    if (const auto& error = chunk.error) {
+      if (frames == declared && error->kind != ChunkError::Kind::kTooFewValues) {
+        fail_at(error->line_offset, error->line_offset,
+                "more frame lines than 'Frames: " + std::to_string(declared) + "' declares (line " +
+                    std::to_string(header.frames_line) + ")",
+                false);
+      }
+      std::size_t token_end = error->offset;
+      while (token_end < text.size() && !is_space(text[token_end]) && !is_line_end(text[token_end]))
+        ++token_end;
+      const std::string_view token = text.substr(error->offset, token_end - error->offset);
+      std::string message;
+      switch (error->kind) {
+        case ChunkError::Kind::kNotANumber: message = "expected a number, found " + quote(token); break;
+        case ChunkError::Kind::kOutOfRange: message = "value out of range: " + quote(token); break;
+        case ChunkError::Kind::kTooManyValues:
+          message = "frame line has more than the " + std::to_string(width) +
+                    " values the CHANNELS declare";
+          break;
+        case ChunkError::Kind::kTooFewValues:
+          message = "frame line has " + std::to_string(error->values) + " values, expected " +
+                    std::to_string(width) + " (one per channel)";
+          break;
+      }
+      fail_at(error->offset, error->line_offset, message,
+              error->kind != ChunkError::Kind::kTooFewValues);
     }
-    ++line;
-    line_start = p;
   }
-  if (width == 0) {
-    // Nothing to read per frame: the declared count is all there is.
-    frames = header.frames;
+
+  std::size_t total = 0;
+  for (const ChunkResult& chunk : results) total += chunk.values.size();
+  motion.channel_values = std::move(results[0].values);
+  motion.channel_values.reserve(total);
+  for (ChunkResult& chunk : std::span(results).subspan(1)) {
+    motion.channel_values.insert(motion.channel_values.end(), chunk.values.begin(), chunk.values.end());
+    chunk.values = {};
   }
-  if (frames < header.frames) {
-    if (warnings) {
-      warnings->push_back(motion.source + ":" + std::to_string(line - 1) +
-                          ": warning: the file ends after " + std::to_string(frames) +
-                          " of the " + std::to_string(header.frames) +
-                          " frames declared; keeping the complete frames");
-    }
+  // With no channels a frame line is empty: the declared count is all there is.
+  if (width == 0) frames = declared;
+  if (frames < declared && warnings) {
+    const int last_line = line_of(text, data_start, data_line, text.size());
+    warnings->push_back(motion.source + ":" + std::to_string(last_line) +
+                        ": warning: the file ends after " + std::to_string(frames) + " of the " +
+                        std::to_string(declared) + " frames declared; keeping the complete frames");
   }
   motion.frame_count = static_cast<int>(frames);
 }

@@ -18,11 +18,12 @@ namespace {
 // the mean of its unit vectors) to be trusted; a body that lies or tumbles
 // for most of the motion falls back to the geometric test.
 constexpr double kMinHeadFeetAgreement = 0.3;
-// Body height: this percentile of the per-frame vertical extent of the body.
-// Standing, walking and most actions keep the body upright most of the time;
-// the percentile ignores brief stretches (arms raised in a jump) above it
-// and crouches below it.
-constexpr double kHeightPercentile = 0.9;
+// Body height: this percentile (the median) of the per-frame vertical extent
+// of the body. Standing, walking and most actions keep the body upright most
+// of the time; the median ignores stretches with the arms raised above the
+// head (a wave) as well as crouches and jumps. The top of the skull is not a
+// joint in most skeletons, so this is a little below stature.
+constexpr double kHeightPercentile = 0.5;
 
 constexpr std::array<std::pair<UpAxis, std::string_view>, 6> kAxisNames{{
     {UpAxis::kPosX, "x"},
