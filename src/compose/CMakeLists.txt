@@ -1,4 +1,12 @@
-# Sources of the compose stage (§5.3, §6) are listed here as they land.
+# The compose stage (§5.3, §6): cuts of the snapshot tree, the time bar, row
+# wrapping and pages, independent of any drawing library.
 dyncomic_stage(compose
-  SOURCES placeholder.cpp
-  DEPENDS dyncomic::tree)
+  SOURCES
+    complexity_cuts.cpp
+    length.cpp
+    page_planner.cpp
+    panel_width.cpp
+    row_wrapping.cpp
+    timebar.cpp
+  DEPENDS dyncomic::tree
+  PRIVATE_LIBS nlohmann_json::nlohmann_json FastFloat::fast_float)

@@ -1,4 +1,17 @@
 // Planning pages: from a tree and page geometry to a PageLayout (§6.3).
+//
+// How the modes fill pages (docs/composition.md says more):
+// - kPanels, kThreshold, kDefault: the cut is given (cut_with_panels,
+//   cut_by_threshold); its panels are wrapped into the number of rows of least
+//   §6.3 cost (wrap_rows_any_count), and the rows are spread as evenly as
+//   possible over as few pages as hold them, so no page is left nearly empty.
+//   The row breaks are one optimum over all rows, so each page's breaks are
+//   optimal for that page's panels too.
+// - kFit (§6.3, "by window area"): one page of R rows (rows_per_page()); the
+//   target length is R × row width (plus the gutters the R − 1 breaks remove);
+//   the comic of the §6.1 sequence that fits it best; then exactly min(R, k)
+//   rows by wrap_rows, whose cost is PageLayout::row_cost.
+// - kTimebar (§6.2): one page, one row as wide as the bar (fit_timebar).
 #pragma once
 
 #include <string>
@@ -16,11 +29,37 @@ struct PlanRequest {
   double timebar_width = 0;  // kTimebar: bar width in points
 };
 
-// Lays the requested comic out on pages of `geometry`.
+// The combining complexity below which kDefault collapses a node (§6.1's
+// default comic). Complexities are Eq. 9's weighted sum of terms normalised to
+// [0, 1] (w1 = 0.5, w2 = 1, w3 = 0.01), so a node above 0.5 differs from its
+// children clearly in pose or in view.
+inline constexpr double kDefaultComplexityThreshold = 0.5;
+
+// The number of rows on a page: geometry.rows_per_page when set, else as many
+// panel + caption bands (with the row gutter between them) as fit the content
+// height. 0 when not even one fits.
+int rows_per_page(const PageGeometry& geometry);
+
+// What is wrong with `geometry` for planning ("" when nothing): lengths that
+// are negative or not finite, no room for a panel across or one row down, more
+// rows_per_page than fit.
+std::string page_geometry_problem(const PageGeometry& geometry);
+
+// Lays the requested comic out on pages of `geometry`. Throws
+// std::invalid_argument, with a message for the user, when the geometry has a
+// problem (page_geometry_problem), kPanels asks for fewer than 1 or more panels
+// than the tree has leaves, the threshold is not a number, or the time bar is
+// not positive or wider than the page's content width.
 PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
                       const PlanRequest& request);
 
-// The plan as JSON (schema in docs/plan-json.md).
+// The mode's name in the plan: "default", "panels", "threshold", "fit", "timebar".
+std::string plan_mode_name(PlanRequest::Mode mode);
+
+// The plan as JSON (schema in docs/composition.md): page (width, height,
+// margins [top, right, bottom, left], gutter), mode, pages → rows (y, height,
+// width, panels → node, first, last, x, y, w, h, natural_w), and row_cost for
+// "fit". Lengths in points. Deterministic: the same layout gives the same bytes.
 std::string page_layout_json(const PageLayout& layout);
 
 }  // namespace dyncomic

@@ -1,1 +1,13 @@
-# compose stage tests are added here as they land.
+# compose stage tests (§5.3, §6): synthetic trees with known answers and
+# properties against brute force.
+add_library(dyncomic_compose_test_support STATIC synthetic_tree.cpp layout_checks.cpp)
+target_link_libraries(dyncomic_compose_test_support PUBLIC dyncomic::compose GTest::gtest)
+
+dyncomic_test_suite(dyncomic_compose_tests
+  SOURCES
+    complexity_cuts_test.cpp
+    length_test.cpp
+    page_planner_test.cpp
+    row_wrapping_test.cpp
+    timebar_test.cpp
+  LIBS dyncomic::compose dyncomic_compose_test_support)

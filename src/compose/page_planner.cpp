@@ -1,0 +1,318 @@
+#include "compose/page_planner.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "compose/complexity_cuts.h"
+#include "compose/panel_width.h"
+#include "compose/row_wrapping.h"
+#include "compose/timebar.h"
+
+namespace dyncomic {
+namespace {
+
+std::string format_points(double value) {
+  std::ostringstream out;
+  out << value << " pt";
+  return out.str();
+}
+
+// The vertical space one row takes: its panels, their caption band, and the
+// gap to the next row.
+double row_pitch(const PageGeometry& g) { return g.panel_height + g.caption_height + g.row_gutter; }
+
+double content_top(const PageGeometry& g) { return g.margin_top + g.header_height; }
+
+// A panel placed at `x` on the row at `y`, its caption band below it.
+PanelPlacement place_panel(const SnapshotTree& tree, int node, double x, double y, double width,
+                           double natural_width, const PageGeometry& g) {
+  PanelPlacement placement;
+  placement.node = node;
+  placement.frames = tree.nodes[node].snapshot.range;
+  placement.panel = {x, y, width, g.panel_height};
+  placement.caption = {x, y + g.panel_height, width, g.caption_height};
+  placement.natural_width = natural_width;
+  return placement;
+}
+
+// One row of `nodes` with `widths` (already justified), from the left margin.
+RowLayout place_row(const SnapshotTree& tree, std::span<const int> nodes,
+                    std::span<const double> natural, std::span<const double> widths, double y,
+                    double row_width, double gutter, const PageGeometry& g) {
+  RowLayout row;
+  row.y = y;
+  row.height = g.panel_height;
+  row.width = row_width;
+  const double left = g.margin_left, right = g.margin_left + row_width;
+  double x = left;
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    // Rounding must not carry the last panel past the row's end.
+    const double width = std::min(widths[i], right - x);
+    row.panels.push_back(place_panel(tree, nodes[i], x, y, width, natural[i], g));
+    x += width + gutter;
+  }
+  return row;
+}
+
+std::vector<double> natural_widths_of(const SnapshotTree& tree, const Cut& cut,
+                                      const PageGeometry& g) {
+  std::vector<double> widths;
+  widths.reserve(cut.nodes.size());
+  for (const int node : cut.nodes)
+    widths.push_back(natural_panel_width(tree.nodes[node].aspect, g.panel_height, g.content_width()));
+  return widths;
+}
+
+// The rows of `breaks` over the panels of `cut`, justified, each row's y
+// from `row_y`.
+std::vector<RowLayout> place_rows(const SnapshotTree& tree, const Cut& cut,
+                                  std::span<const double> natural, const RowBreaks& breaks,
+                                  const PageGeometry& g) {
+  std::vector<RowLayout> rows;
+  const std::span<const int> nodes(cut.nodes);
+  for (std::size_t r = 0; r < breaks.row_starts.size(); ++r) {
+    const std::size_t first = breaks.row_starts[r];
+    const std::size_t end =
+        r + 1 < breaks.row_starts.size() ? breaks.row_starts[r + 1] : cut.nodes.size();
+    const auto row_natural = natural.subspan(first, end - first);
+    const std::vector<double> widths = justify_row(row_natural, g.gutter, g.content_width());
+    rows.push_back(place_row(tree, nodes.subspan(first, end - first), row_natural, widths, 0,
+                             g.content_width(), g.gutter, g));
+  }
+  return rows;
+}
+
+// Moves the rows onto pages: `rows_on_page[p]` rows on page p, top down.
+std::vector<PageLayoutPage> paginate(std::vector<RowLayout> rows,
+                                     const std::vector<int>& rows_on_page, const PageGeometry& g) {
+  std::vector<PageLayoutPage> pages;
+  std::size_t next = 0;
+  for (const int count : rows_on_page) {
+    PageLayoutPage page;
+    for (int r = 0; r < count; ++r, ++next) {
+      RowLayout row = std::move(rows[next]);
+      const double y = content_top(g) + r * row_pitch(g);
+      row.y = y;
+      for (PanelPlacement& panel : row.panels) {
+        panel.panel.y = y;
+        panel.caption.y = y + g.panel_height;
+      }
+      page.rows.push_back(std::move(row));
+    }
+    pages.push_back(std::move(page));
+  }
+  assert(next == rows.size());
+  return pages;
+}
+
+// `rows` rows over as few pages of `per_page` rows as hold them, spread as
+// evenly as possible (the earlier pages take the one extra row): 11 rows of 5
+// a page make pages of 4, 4 and 3 rows, not 5, 5 and 1.
+std::vector<int> spread_rows(int rows, int per_page) {
+  const int pages = (rows + per_page - 1) / per_page;
+  std::vector<int> counts(pages, rows / pages);
+  for (int p = 0; p < rows % pages; ++p) ++counts[p];
+  return counts;
+}
+
+// §6.3: the comic of the §6.1 sequence whose length best fits `rows` rows of
+// the content width. A comic's length is its panels' natural widths with a
+// gutter between each two; broken into `rows` rows it loses rows − 1 gutters,
+// so the target is rows × width + (rows − 1) × gutter. The choice is the
+// longest comic not longer than the target, or the next one when that
+// overshoots by less than the former falls short. Both candidates only move
+// to longer comics as the target grows, so a larger page never gets fewer
+// panels.
+Cut fit_window(const SnapshotTree& tree, const PageGeometry& g, int rows) {
+  const std::vector<int> order = expansion_order(tree);
+  const double target = rows * g.content_width() + (rows - 1) * g.gutter;
+  const auto width = [&](int node) {
+    return natural_panel_width(tree.nodes[node].aspect, g.panel_height, g.content_width());
+  };
+  // length[k − 1]: the length of the comic of k panels.
+  std::vector<double> length{width(tree.root)};
+  for (const int node : order) {
+    const SnapshotNode& n = tree.nodes[node];
+    length.push_back(length.back() - width(node) + width(n.children[0]) + g.gutter +
+                     width(n.children[1]));
+  }
+  int fitting = 0;  // panels of the longest comic within the target; 0: none
+  for (std::size_t k = 1; k <= length.size(); ++k)
+    if (length[k - 1] <= target) fitting = static_cast<int>(k);
+  int panels = std::max(fitting, 1);
+  if (fitting == 0) {
+    panels = 1;
+  } else if (fitting < static_cast<int>(length.size())) {
+    const double short_by = target - length[fitting - 1];
+    const double over_by = length[fitting] - target;
+    if (over_by < short_by) panels = fitting + 1;
+  }
+  return cut_after_expansions(tree, order, panels - 1);
+}
+
+PageLayout plan_timebar(const SnapshotTree& tree, const PageGeometry& g, double bar_width) {
+  const TimebarComic comic = fit_timebar(tree, bar_width, g.panel_height);
+  PageLayout layout;
+  layout.geometry = g;
+  RowLayout row = place_row(tree, comic.cut.nodes, comic.natural_widths, comic.widths,
+                            content_top(g), bar_width, 0.0, g);
+  layout.pages.push_back({{std::move(row)}});
+  return layout;
+}
+
+}  // namespace
+
+int rows_per_page(const PageGeometry& g) {
+  if (g.rows_per_page > 0) return g.rows_per_page;
+  const double band = g.panel_height + g.caption_height;
+  if (!(band > 0) || g.content_height() < band) return 0;
+  // n rows take n bands and n − 1 row gutters.
+  return static_cast<int>(std::floor((g.content_height() + g.row_gutter) / row_pitch(g)));
+}
+
+std::string page_geometry_problem(const PageGeometry& g) {
+  const struct {
+    const char* name;
+    double value;
+  } lengths[] = {{"page width", g.width},          {"page height", g.height},
+                 {"top margin", g.margin_top},     {"right margin", g.margin_right},
+                 {"bottom margin", g.margin_bottom}, {"left margin", g.margin_left},
+                 {"gutter", g.gutter},             {"row gutter", g.row_gutter},
+                 {"panel height", g.panel_height}, {"caption height", g.caption_height},
+                 {"header height", g.header_height}, {"footer height", g.footer_height}};
+  for (const auto& length : lengths) {
+    if (!std::isfinite(length.value) || length.value < 0)
+      return std::string("the ") + length.name + " must be a length of 0 or more";
+  }
+  if (!(g.panel_height > 0)) return "the panel height must be more than 0";
+  if (!(g.content_width() > 0))
+    return "the margins (" + format_points(g.margin_left + g.margin_right) +
+           ") leave no room across a page " + format_points(g.width) + " wide";
+  const double band = g.panel_height + g.caption_height;
+  if (g.content_height() < band)
+    return "a page " + format_points(g.height) + " high leaves " +
+           format_points(g.content_height()) +
+           " inside its margins, header and footer: less than one row of panel and caption (" +
+           format_points(band) + ")";
+  if (g.rows_per_page < 0) return "rows per page must be 0 (as many as fit) or more";
+  if (g.rows_per_page > 0) {
+    const double needed = g.rows_per_page * band + (g.rows_per_page - 1) * g.row_gutter;
+    if (needed > g.content_height())
+      return std::to_string(g.rows_per_page) + " rows per page need " + format_points(needed) +
+             " but the page has " + format_points(g.content_height()) + " inside its margins";
+  }
+  return "";
+}
+
+std::string plan_mode_name(PlanRequest::Mode mode) {
+  switch (mode) {
+    case PlanRequest::Mode::kDefault: return "default";
+    case PlanRequest::Mode::kPanels: return "panels";
+    case PlanRequest::Mode::kThreshold: return "threshold";
+    case PlanRequest::Mode::kFit: return "fit";
+    case PlanRequest::Mode::kTimebar: return "timebar";
+  }
+  return "default";
+}
+
+PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
+                      const PlanRequest& request) {
+  if (const std::string problem = page_geometry_problem(geometry); !problem.empty())
+    throw std::invalid_argument(problem);
+  assert(tree.root >= 0);
+  const PageGeometry& g = geometry;
+  using Mode = PlanRequest::Mode;
+
+  if (request.mode == Mode::kTimebar) {
+    if (!(request.timebar_width > 0) || !std::isfinite(request.timebar_width))
+      throw std::invalid_argument("the time bar must be wider than 0");
+    if (request.timebar_width > g.content_width() * (1 + 1e-12))
+      throw std::invalid_argument("a time bar " + format_points(request.timebar_width) +
+                                  " wide does not fit the page's content width (" +
+                                  format_points(g.content_width()) + ")");
+    PageLayout layout = plan_timebar(tree, g, std::min(request.timebar_width, g.content_width()));
+    layout.mode = plan_mode_name(request.mode);
+    return layout;
+  }
+
+  const int per_page = rows_per_page(g);
+  PageLayout layout;
+  layout.geometry = g;
+  layout.mode = plan_mode_name(request.mode);
+  Cut cut;
+  switch (request.mode) {
+    case Mode::kPanels:
+      if (request.panels < 1 || request.panels > tree.leaf_count())
+        throw std::invalid_argument("asked for " + std::to_string(request.panels) +
+                                    " panels; this motion's tree gives 1 to " +
+                                    std::to_string(tree.leaf_count()));
+      cut = cut_with_panels(tree, request.panels);
+      break;
+    case Mode::kThreshold:
+      if (std::isnan(request.threshold))
+        throw std::invalid_argument("the complexity threshold must be a number");
+      cut = cut_by_threshold(tree, request.threshold);
+      break;
+    case Mode::kDefault: cut = cut_by_threshold(tree, kDefaultComplexityThreshold); break;
+    case Mode::kFit: cut = fit_window(tree, g, per_page); break;
+    case Mode::kTimebar: break;  // handled above
+  }
+
+  const std::vector<double> natural = natural_widths_of(tree, cut, g);
+  const int panels = cut.panel_count();
+  RowBreaks breaks;
+  std::vector<int> rows_on_page;
+  if (request.mode == Mode::kFit) {
+    const int rows = std::min(per_page, panels);
+    breaks = wrap_rows(natural, g.gutter, g.content_width(), rows);
+    rows_on_page = {rows};
+  } else {
+    breaks = wrap_rows_any_count(natural, g.gutter, g.content_width(), panels);
+    rows_on_page = spread_rows(static_cast<int>(breaks.row_starts.size()), per_page);
+  }
+  layout.row_cost = breaks.cost;
+  layout.pages = paginate(place_rows(tree, cut, natural, breaks, g), rows_on_page, g);
+  return layout;
+}
+
+std::string page_layout_json(const PageLayout& layout) {
+  using Json = nlohmann::ordered_json;
+  const PageGeometry& g = layout.geometry;
+  Json plan;
+  plan["page"] = {{"width", g.width},
+                  {"height", g.height},
+                  {"margins", {g.margin_top, g.margin_right, g.margin_bottom, g.margin_left}},
+                  {"gutter", g.gutter}};
+  plan["mode"] = layout.mode;
+  Json pages = Json::array();
+  for (const PageLayoutPage& page : layout.pages) {
+    Json rows = Json::array();
+    for (const RowLayout& row : page.rows) {
+      Json panels = Json::array();
+      for (const PanelPlacement& p : row.panels) {
+        panels.push_back({{"node", p.node},
+                          {"first", p.frames.first},
+                          {"last", p.frames.last},
+                          {"x", p.panel.x},
+                          {"y", p.panel.y},
+                          {"w", p.panel.w},
+                          {"h", p.panel.h},
+                          {"natural_w", p.natural_width}});
+      }
+      rows.push_back(
+          {{"y", row.y}, {"height", row.height}, {"width", row.width}, {"panels", std::move(panels)}});
+    }
+    pages.push_back({{"rows", std::move(rows)}});
+  }
+  plan["pages"] = std::move(pages);
+  if (layout.mode == "fit") plan["row_cost"] = layout.row_cost;
+  return plan.dump(2) + "\n";
+}
+
+}  // namespace dyncomic
