@@ -236,7 +236,8 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
       throw std::invalid_argument("a time bar " + format_points(request.timebar_width) +
                                   " wide does not fit the page's content width (" +
                                   format_points(g.content_width()) + ")");
-    PageLayout layout = plan_timebar(tree, g, std::min(request.timebar_width, g.content_width()));
+    // Within rounding of the content width (a strip page made for the bar), the bar keeps its width.
+    PageLayout layout = plan_timebar(tree, g, request.timebar_width);
     layout.mode = plan_mode_name(request.mode);
     return layout;
   }

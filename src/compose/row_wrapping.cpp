@@ -4,6 +4,7 @@
 #include <cassert>
 #include <limits>
 #include <numeric>
+#include <vector>
 
 namespace dyncomic {
 namespace {
@@ -102,20 +103,68 @@ RowBreaks wrap_rows(std::span<const double> natural_widths, double gutter, doubl
 
 RowBreaks wrap_rows_any_count(std::span<const double> natural_widths, double gutter,
                               double row_width, int max_rows) {
-  assert(1 <= max_rows && max_rows <= static_cast<int>(natural_widths.size()));
-  RowProgramme programme(natural_widths, gutter, row_width);
-  int best_rows = 1;
-  programme.add_layer();
-  for (int r = 2; r <= max_rows; ++r) {
-    programme.add_layer();
-    const double cost = programme.best_of_all(r);
-    if (cost < programme.best_of_all(best_rows)) {
-      best_rows = r;
-    } else if (cost > programme.best_of_all(best_rows)) {
-      break;  // convex in the row count: more rows only cost more from here on
+  const int n = static_cast<int>(natural_widths.size());
+  assert(1 <= max_rows && max_rows <= n);
+  // With the row count free the layers collapse into one: best[j] = min_i
+  // best[i] + cost(i, j). A later break i' that beats an earlier one at some j
+  // beats it at every later j too (Monge costs), so the candidates that can
+  // still win form a queue, each winning an interval of j found by binary
+  // search: O(n log n) in all (Galil & Park 1992).
+  std::vector<double> reach(natural_widths.size() + 1, 0.0);
+  for (int m = 0; m < n; ++m) reach[m + 1] = reach[m] + natural_widths[m] + gutter;
+  const auto row_cost = [&](int i, int j) {
+    const double slack = row_width - (reach[j] - reach[i] - gutter);
+    return slack * slack;
+  };
+  std::vector<double> best(natural_widths.size() + 1, kInfinity);
+  std::vector<int> split(natural_widths.size() + 1, 0);
+  best[0] = 0;
+  const auto via = [&](int i, int j) { return best[i] + row_cost(i, j); };
+  struct Candidate {
+    int split;  // the break before the row
+    int from;   // the first row end j it wins
+  };
+  std::vector<Candidate> queue{{0, 1}};
+  std::size_t head = 0;
+  for (int j = 1; j <= n; ++j) {
+    while (head + 1 < queue.size() && queue[head + 1].from <= j) ++head;
+    split[j] = queue[head].split;
+    best[j] = via(split[j], j);
+    if (j == n) break;
+    // Break j as a candidate for the row ends after it: the candidates at the
+    // queue's back that it beats where they would start winning never win.
+    while (queue.size() > head) {
+      const Candidate& back = queue.back();
+      const int at = std::max(back.from, j + 1);
+      if (!(via(j, at) < via(back.split, at))) break;
+      queue.pop_back();
     }
+    if (queue.size() == head) {
+      queue.push_back({j, j + 1});
+      continue;
+    }
+    // Else j takes over from the back candidate where it first beats it, if anywhere.
+    const Candidate& back = queue.back();
+    int low = std::max(back.from, j + 1) + 1, high = n + 1;
+    while (low < high) {
+      const int mid = low + (high - low) / 2;
+      if (via(j, mid) < via(back.split, mid)) {
+        high = mid;
+      } else {
+        low = mid + 1;
+      }
+    }
+    if (low <= n) queue.push_back({j, low});
   }
-  return programme.breaks(best_rows);
+  RowBreaks result;
+  for (int j = n; j > 0; j = split[j]) result.row_starts.push_back(split[j]);
+  std::reverse(result.row_starts.begin(), result.row_starts.end());
+  result.cost = best[n];
+  // The least cost of k rows is convex in k: when the best wrapping needs
+  // more rows than allowed, the best within the limit uses all of them.
+  if (static_cast<int>(result.row_starts.size()) > max_rows)
+    return wrap_rows(natural_widths, gutter, row_width, max_rows);
+  return result;
 }
 
 double row_breaks_cost(std::span<const double> natural_widths, double gutter, double row_width,

@@ -8,7 +8,8 @@
 // inequality (they are Monge); the best split point of a row ending at j then
 // never moves left as j grows, and each row count's layer of the dynamic
 // programme is filled by divide and conquer in O(n log n): O(R·n log n) for R
-// rows instead of O(R·n²), and no search over the C(n−1, R−1) splits.
+// rows instead of O(R·n²), and no search over the C(n−1, R−1) splits. With
+// the row count free, one programme of O(n log n) does (wrap_rows_any_count).
 #pragma once
 
 #include <span>
@@ -30,10 +31,12 @@ struct RowBreaks {
 RowBreaks wrap_rows(std::span<const double> natural_widths, double gutter, double row_width,
                     int rows);
 
-// Like wrap_rows, with the number of rows free in [1, max_rows]: the row count
-// of least cost (ties: fewer rows). The least cost of k rows is convex in k
-// (Monge costs; Aggarwal, Schieber & Tokuyama 1994), so the layers stop as
-// soon as one more row costs more. Requires 1 <= max_rows <= natural_widths.size().
+// Like wrap_rows, with the number of rows free in [1, max_rows]: the
+// wrapping of least cost over every row count. Without the limit the layers
+// of wrap_rows collapse into one programme, solved in O(n log n). The least
+// cost of k rows is convex in k (Monge costs; Aggarwal, Schieber & Tokuyama
+// 1994), so when the best wrapping has more than max_rows rows the best
+// within the limit has exactly max_rows. Requires 1 <= max_rows <= natural_widths.size().
 RowBreaks wrap_rows_any_count(std::span<const double> natural_widths, double gutter,
                               double row_width, int max_rows);
 

@@ -106,19 +106,56 @@ TEST(RowWrapping, FreeRowCountIsTheBestOfAllCounts) {
     const int n = 1 + trial % 12;
     std::vector<double> widths(n);
     for (double& w : widths) w = width(rng);
-    SCOPED_TRACE("trial " + std::to_string(trial));
+    // Every other trial limits the rows, often below the free optimum's count.
+    const int max_rows = trial % 2 ? n : std::uniform_int_distribution<int>(1, n)(rng);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", at most " + std::to_string(max_rows) +
+                 " rows");
     double best = brute_force_cost(widths, 8, 500, 1);
     int best_rows = 1;
-    for (int rows = 2; rows <= n; ++rows) {
+    for (int rows = 2; rows <= max_rows; ++rows) {
       const double cost = brute_force_cost(widths, 8, 500, rows);
       if (cost < best - 1e-9 * best) {
         best = cost;
         best_rows = rows;
       }
     }
-    const RowBreaks breaks = wrap_rows_any_count(widths, 8, 500, n);
+    const RowBreaks breaks = wrap_rows_any_count(widths, 8, 500, max_rows);
     EXPECT_NEAR(breaks.cost, best, 1e-9 * std::max(1.0, best));
     EXPECT_EQ(static_cast<int>(breaks.row_starts.size()), best_rows);
+    expect_valid_breaks(breaks, n, best_rows);
+    EXPECT_NEAR(row_breaks_cost(widths, 8, 500, breaks.row_starts), breaks.cost,
+                1e-9 * std::max(1.0, best));
+  }
+}
+
+// The textbook O(n²) programme with the row count free.
+double quadratic_free_count_cost(const std::vector<double>& widths, double gutter,
+                                 double row_width) {
+  const int n = static_cast<int>(widths.size());
+  std::vector<double> best(n + 1, std::numeric_limits<double>::infinity());
+  best[0] = 0;
+  for (int j = 1; j <= n; ++j) {
+    double length = -gutter;
+    for (int i = j - 1; i >= 0; --i) {
+      length += widths[i] + gutter;
+      best[j] = std::min(best[j], best[i] + (row_width - length) * (row_width - length));
+    }
+  }
+  return best[n];
+}
+
+TEST(RowWrapping, FreeRowCountEqualsTheQuadraticProgrammeOnLongComics) {
+  std::mt19937 rng(75);
+  std::uniform_real_distribution<double> width(40, 523);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 100 + 150 * trial;
+    std::vector<double> widths(n);
+    for (double& w : widths) w = width(rng);
+    SCOPED_TRACE(std::to_string(n) + " panels");
+    const double expected = quadratic_free_count_cost(widths, 8, 523);
+    const RowBreaks breaks = wrap_rows_any_count(widths, 8, 523, n);
+    EXPECT_NEAR(breaks.cost, expected, 1e-9 * expected);
+    EXPECT_NEAR(row_breaks_cost(widths, 8, 523, breaks.row_starts), breaks.cost, 1e-9 * expected);
   }
 }
 

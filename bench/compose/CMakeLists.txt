@@ -1,0 +1,4 @@
+# compose benchmarks: planning the pages of a 10-minute 120 fps motion from its
+# built tree (issue 4 asks for under 1 s). Run build/bench/compose/dyncomic_compose_bench.
+add_executable(dyncomic_compose_bench compose_bench.cpp)
+target_link_libraries(dyncomic_compose_bench PRIVATE dyncomic::compose benchmark::benchmark)

@@ -1,0 +1,127 @@
+// Planning pages from a built snapshot tree (issue 4: a 10-minute 120 fps
+// motion's pages in under 1 s). The tree is built before timing starts.
+//
+// Synthetic trees stand for a 10-minute motion at 120 fps: 72,000 frames in
+// 3,000 leaves of 24 frames (0.2 s, a short monotonic segment), merged at
+// random adjacent pairs, with complexities growing upwards and every tenth
+// internal picture very wide (a long walk from the side).
+#include <random>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "compose/complexity_cuts.h"
+#include "compose/page_planner.h"
+#include "compose/row_wrapping.h"
+#include "compose/timebar.h"
+
+namespace dyncomic {
+namespace {
+
+constexpr int kFramesPerLeaf = 24;
+
+SnapshotTree synthetic_tree(int leaves, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  SnapshotTree tree;
+  tree.frame_time = 1.0 / 120;
+  for (int i = 0; i < leaves; ++i) {
+    SnapshotNode leaf;
+    leaf.snapshot.range = {i * kFramesPerLeaf, (i + 1) * kFramesPerLeaf - 1};
+    leaf.aspect = 0.4 + 2.0 * unit(rng);
+    tree.nodes.push_back(leaf);
+  }
+  tree.frame_count = leaves * kFramesPerLeaf;
+  std::vector<int> row(leaves);
+  for (int i = 0; i < leaves; ++i) row[i] = i;
+  while (row.size() > 1) {
+    const int p = std::uniform_int_distribution<int>(0, static_cast<int>(row.size()) - 2)(rng);
+    SnapshotNode parent;
+    const SnapshotNode& left = tree.nodes[row[p]];
+    const SnapshotNode& right = tree.nodes[row[p + 1]];
+    parent.children = {row[p], row[p + 1]};
+    parent.snapshot.range = {left.snapshot.range.first, right.snapshot.range.last};
+    parent.complexity =
+        std::max(left.complexity.value_or(0), right.complexity.value_or(0)) + 0.01 * unit(rng);
+    parent.aspect = unit(rng) < 0.1 ? 20 + 40 * unit(rng) : (left.aspect + right.aspect) * 0.8;
+    const int index = static_cast<int>(tree.nodes.size());
+    tree.nodes[row[p]].parent = index;
+    tree.nodes[row[p + 1]].parent = index;
+    tree.nodes.push_back(parent);
+    row.erase(row.begin() + p + 1);
+    row[p] = index;
+  }
+  tree.root = row[0];
+  return tree;
+}
+
+const SnapshotTree& ten_minute_tree() {
+  static const SnapshotTree tree = synthetic_tree(3000, 4);
+  return tree;
+}
+
+void plan(benchmark::State& state, const SnapshotTree& tree, const PlanRequest& request) {
+  const PageGeometry geometry;  // A4
+  int pages = 0, panels = 0;
+  for (auto _ : state) {
+    const PageLayout layout = plan_pages(tree, geometry, request);
+    benchmark::DoNotOptimize(layout.pages.data());
+    pages = static_cast<int>(layout.pages.size());
+    panels = 0;
+    for (const PageLayoutPage& page : layout.pages)
+      for (const RowLayout& row : page.rows) panels += static_cast<int>(row.panels.size());
+  }
+  state.counters["leaves"] = tree.leaf_count();
+  state.counters["pages"] = pages;
+  state.counters["panels"] = panels;
+}
+
+using Mode = PlanRequest::Mode;
+
+void BM_SyntheticAllLeaves(benchmark::State& state) {
+  plan(state, ten_minute_tree(), {.mode = Mode::kPanels, .panels = ten_minute_tree().leaf_count()});
+}
+void BM_SyntheticHalfTheLeaves(benchmark::State& state) {
+  plan(state, ten_minute_tree(), {.mode = Mode::kPanels, .panels = ten_minute_tree().leaf_count() / 2});
+}
+void BM_SyntheticDefault(benchmark::State& state) { plan(state, ten_minute_tree(), {}); }
+void BM_SyntheticThreshold(benchmark::State& state) {
+  plan(state, ten_minute_tree(), {.mode = Mode::kThreshold, .threshold = 0.0});
+}
+void BM_SyntheticFit(benchmark::State& state) { plan(state, ten_minute_tree(), {.mode = Mode::kFit}); }
+void BM_SyntheticTimebar(benchmark::State& state) {
+  plan(state, ten_minute_tree(), {.mode = Mode::kTimebar, .timebar_width = 500});
+}
+BENCHMARK(BM_SyntheticAllLeaves)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SyntheticHalfTheLeaves)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SyntheticDefault)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SyntheticThreshold)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SyntheticFit)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SyntheticTimebar)->Unit(benchmark::kMillisecond);
+
+// The parts: the §6.1 sequence (every comic from 1 panel to all leaves) and
+// the row wrapping of all leaves in a free number of rows.
+void BM_SyntheticCutSequence(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(expansion_order(ten_minute_tree()).data());
+}
+BENCHMARK(BM_SyntheticCutSequence)->Unit(benchmark::kMillisecond);
+
+void BM_WrapRowsAnyCount(benchmark::State& state) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> width(55, 440);
+  std::vector<double> widths(static_cast<std::size_t>(state.range(0)));
+  for (double& w : widths) w = width(rng);
+  int rows = 0;
+  for (auto _ : state) {
+    const RowBreaks breaks = wrap_rows_any_count(widths, 8, 523, static_cast<int>(widths.size()));
+    rows = static_cast<int>(breaks.row_starts.size());
+    benchmark::DoNotOptimize(breaks.cost);
+  }
+  state.counters["rows"] = rows;
+}
+BENCHMARK(BM_WrapRowsAnyCount)->Arg(100)->Arg(1000)->Arg(3000)->Arg(12000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace dyncomic
+
+BENCHMARK_MAIN();
