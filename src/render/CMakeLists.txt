@@ -1,6 +1,20 @@
-# Sources of the render stage (Cairo, HarfBuzz, Poppler) are listed here as they land.
+# The render stage: Cairo drawing of Scene2D panels and pages, text shaped by
+# HarfBuzz with FreeType fonts (fontconfig fallback), background sheets through
+# Poppler → PDF / SVG / PNG.
 dyncomic_stage(render
-  SOURCES placeholder.cpp
+  SOURCES
+    output_format.cpp
+    font_face.cpp
+    shaped_text.cpp
+    text_fitting.cpp
+    text_box.cpp
+    polyline.cpp
+    panel_painter.cpp
+    background_sheet.cpp
+    render_surface.cpp
+    document_renderer.cpp
   DEPENDS dyncomic::layout
-  PRIVATE_LIBS PkgConfig::CAIRO PkgConfig::HARFBUZZ PkgConfig::FREETYPE PkgConfig::FONTCONFIG
-               PkgConfig::POPPLER_GLIB)
+  PRIVATE_LIBS PkgConfig::POPPLER_GLIB PkgConfig::FONTCONFIG)
+# Cairo, HarfBuzz and FreeType types appear in the stage's headers
+# (render/panel_painter.h, render/shaped_text.h), which its tests use.
+target_link_libraries(dyncomic_render PUBLIC PkgConfig::CAIRO PkgConfig::HARFBUZZ PkgConfig::FREETYPE)

@@ -1,1 +1,3 @@
-# layout stage tests are added here as they land.
+dyncomic_test_suite(dyncomic_layout_tests
+  SOURCES layout_test.cpp template_test.cpp resources_test.cpp color_test.cpp
+  LIBS dyncomic::layout)

@@ -1,0 +1,106 @@
+// Templates (templates/*.xml): the look of a comic — colours, line widths,
+// fonts, ghosting, frame style, an optional background sheet from a PDF.
+// The format is documented in docs/template-format.md.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "common/error.h"
+#include "layout/color.h"
+
+namespace dyncomic {
+
+enum class FrameStyle { kNone, kSquare, kRounded };
+// How a trajectory shows which way time runs (DESIGN §3.6).
+enum class DirectionCue { kNone, kArrow, kTaper, kArrowAndTaper };
+enum class GroundStyle { kNone, kLine, kShadow };
+enum class TextAlign { kLeft, kCenter, kRight };
+
+// A font role: which file, how big, what colour.
+struct FontStyle {
+  std::string file;        // path of an OpenType/TrueType file, resolved when read
+  int face_index = 0;      // face inside a collection (.ttc)
+  double size = 8;         // points
+  Color color{0, 0, 0, 1};
+  TextAlign align = TextAlign::kCenter;
+};
+
+struct TrajectoryStyle {
+  Color color{0, 0, 0, 1};
+  double width = 1.2;              // points
+  std::vector<double> dash;        // on/off lengths in points; empty = solid
+};
+
+// A page of a PDF drawn (as vectors, through Poppler) under every page.
+struct BackgroundSheet {
+  std::string pdf;                 // resolved path
+  int page = 1;                    // 1-based
+  SourceLocation where;            // of the <background> element, for later errors
+};
+
+struct ComicTemplate {
+  std::string name;
+  std::string description;
+  std::string source;              // the file it was read from
+
+  Color page_color{1, 1, 1, 1};    // under everything (and the bleed)
+  std::optional<BackgroundSheet> background;
+
+  struct Panel {
+    Color fill{1, 1, 1, 1};
+    FrameStyle frame = FrameStyle::kSquare;
+    Color frame_color{0, 0, 0, 1};
+    double frame_width = 1.0;      // points
+    double corner_radius = 0;      // points, kRounded
+    double padding = 5;            // points between the frame and the picture
+  } panel;
+
+  struct Figure {
+    Color color{0.1, 0.1, 0.1, 1};
+    double width = 2.2;            // limb stroke width, points (thinner for small figures)
+    double head_scale = 1.0;       // × the scene's head radius
+    // Strength of the earliest key pose (mixed towards the panel fill); the
+    // latest is drawn at full strength, the ones between in proportion.
+    double ghost_lightest = 0.3;
+    // A band of the panel fill around every limb, so crossing limbs and
+    // overlapping poses stay apart; points on each side.
+    double halo = 0.8;
+    // Limbs on the far side (by depth) are mixed this much towards the fill.
+    double far_side_fade = 0.3;
+  } figure;
+
+  std::array<TrajectoryStyle, 2> trajectories{
+      TrajectoryStyle{{0.85, 0.15, 0.2, 1}, 1.3, {}},
+      TrajectoryStyle{{0.1, 0.35, 0.8, 1}, 1.3, {}}};
+  DirectionCue cue = DirectionCue::kArrowAndTaper;
+  double cue_size = 4.5;           // arrowhead length, points
+
+  struct Ground {
+    GroundStyle style = GroundStyle::kLine;
+    Color color{0.55, 0.55, 0.55, 1};
+    double width = 0.8;            // points
+  } ground;
+
+  FontStyle caption_font, header_font, footer_font;
+
+  struct Timebar {
+    Color axis{0.2, 0.2, 0.2, 1};
+    Color link{0.55, 0.55, 0.55, 1};
+    double axis_width = 0.8;       // points
+  } timebar;
+};
+
+// Parses a template; relative paths (fonts, background PDF) are looked up
+// beside `file_name` first, then in the shipped fonts/ (layout/resources.h).
+// Throws InputError (file:line:col) for malformed XML, unknown elements or
+// attributes, bad values and files that do not exist.
+ComicTemplate parse_template(std::string_view text, const std::string& file_name);
+
+// Reads and parses the template file at `path`.
+ComicTemplate read_template_file(const std::string& path);
+
+}  // namespace dyncomic

@@ -1,0 +1,183 @@
+#include "layout/layout.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <filesystem>
+#include <optional>
+
+#include "layout/str_cat.h"
+#include "layout/xml_reader.h"
+
+namespace dyncomic {
+namespace {
+
+constexpr double kPointsPerMillimetre = 72.0 / 25.4;
+constexpr double kPointsPerInch = 72.0;
+
+// Trim sizes by name, portrait, in points: ISO 216 A and B series (mm), the
+// North American sizes (in), and the US comic book trim (6 5/8 × 10 1/4 in).
+struct NamedSize {
+  std::string_view name;
+  double width, height;
+};
+constexpr std::array kPageSizes = {
+    NamedSize{"A3", 297 * kPointsPerMillimetre, 420 * kPointsPerMillimetre},
+    NamedSize{"A4", 210 * kPointsPerMillimetre, 297 * kPointsPerMillimetre},
+    NamedSize{"A5", 148 * kPointsPerMillimetre, 210 * kPointsPerMillimetre},
+    NamedSize{"A6", 105 * kPointsPerMillimetre, 148 * kPointsPerMillimetre},
+    NamedSize{"B4", 250 * kPointsPerMillimetre, 353 * kPointsPerMillimetre},
+    NamedSize{"B5", 176 * kPointsPerMillimetre, 250 * kPointsPerMillimetre},
+    NamedSize{"Letter", 8.5 * kPointsPerInch, 11 * kPointsPerInch},
+    NamedSize{"Legal", 8.5 * kPointsPerInch, 14 * kPointsPerInch},
+    NamedSize{"Tabloid", 11 * kPointsPerInch, 17 * kPointsPerInch},
+    NamedSize{"Comic", 6.625 * kPointsPerInch, 10.25 * kPointsPerInch},
+};
+
+// The largest page we accept (A0 is 841 × 1189 mm; PDF itself stops at 200 in).
+constexpr double kMaxPageSide = 200 * kPointsPerInch;
+
+bool equal_ignoring_case(std::string_view a, std::string_view b) {
+  return a.size() == b.size() &&
+         std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+           return std::tolower(static_cast<unsigned char>(x)) ==
+                  std::tolower(static_cast<unsigned char>(y));
+         });
+}
+
+enum class Orientation { kAsGiven, kPortrait, kLandscape };
+
+void read_page(const ElementReader& page, Layout& layout) {
+  page.children({});
+  PageGeometry& g = layout.geometry;
+  const auto size = page.string("size");
+  const auto width = page.length("width", 1, kMaxPageSide);
+  const auto height = page.length("height", 1, kMaxPageSide);
+  if (size && (width || height)) page.fail("size", "give either size or width and height, not both");
+  if (size) {
+    const auto found = std::find_if(kPageSizes.begin(), kPageSizes.end(),
+                                    [&](const NamedSize& s) { return equal_ignoring_case(s.name, *size); });
+    if (found == kPageSizes.end()) {
+      std::string names;
+      for (const NamedSize& s : kPageSizes) names += str_cat(names.empty() ? "" : ", ", s.name);
+      page.fail("size", "unknown page size '" + *size + "' (expected one of: " + names +
+                            "; or width and height)");
+    }
+    g.width = found->width;
+    g.height = found->height;
+  } else if (width || height) {
+    if (!width) page.fail("", "<page> has a height but no width");
+    if (!height) page.fail("", "<page> has a width but no height");
+    g.width = *width;
+    g.height = *height;
+  }
+  const auto orientation = page.choice<Orientation>(
+      "orientation", {{"portrait", Orientation::kPortrait}, {"landscape", Orientation::kLandscape}});
+  if (orientation) {
+    const bool landscape = *orientation == Orientation::kLandscape;
+    if ((g.width > g.height) != landscape) std::swap(g.width, g.height);
+  }
+  if (const auto bleed = page.length("bleed", 0, 36)) layout.bleed = *bleed;
+}
+
+void read_margins(const ElementReader& margins, PageGeometry& g) {
+  margins.children({});
+  if (const auto all = margins.length("all", 0, kMaxPageSide)) {
+    g.margin_top = g.margin_right = g.margin_bottom = g.margin_left = *all;
+  }
+  if (const auto v = margins.length("top", 0, kMaxPageSide)) g.margin_top = *v;
+  if (const auto v = margins.length("right", 0, kMaxPageSide)) g.margin_right = *v;
+  if (const auto v = margins.length("bottom", 0, kMaxPageSide)) g.margin_bottom = *v;
+  if (const auto v = margins.length("left", 0, kMaxPageSide)) g.margin_left = *v;
+}
+
+void read_panels(const ElementReader& panels, PageGeometry& g) {
+  panels.children({});
+  if (const auto v = panels.length("height", 1, kMaxPageSide)) g.panel_height = *v;
+  if (const auto v = panels.length("gutter", 0, kMaxPageSide)) g.gutter = *v;
+  if (const auto v = panels.length("row-gutter", 0, kMaxPageSide)) g.row_gutter = *v;
+  if (const auto rows = panels.string("rows")) {
+    g.rows_per_page = *rows == "auto" ? 0 : panels.integer("rows", 1, 1000).value();
+  }
+}
+
+void read_caption(const ElementReader& caption, Layout& layout) {
+  caption.children({});
+  if (const auto v = caption.length("height", 0, kMaxPageSide)) layout.geometry.caption_height = *v;
+  if (const auto text = caption.string("text")) layout.caption = *text;
+}
+
+void read_band(const ElementReader& band, PageBand& text, double& height) {
+  if (const auto v = band.length("height", 0, kMaxPageSide)) height = *v;
+  for (const pugi::xml_node child : band.children({"left", "center", "right"})) {
+    const ElementReader part(band.file(), child, {});
+    part.children({}, /*text_allowed=*/true);
+    const std::string_view name = child.name();
+    std::string& slot = name == "left" ? text.left : name == "center" ? text.center : text.right;
+    slot = part.text();
+  }
+}
+
+// The page must hold one row at least, or the planner could never place a panel.
+void check_room(const ElementReader& root, const Layout& layout) {
+  const PageGeometry& g = layout.geometry;
+  if (g.content_width() < g.panel_height * 0.25) {
+    root.fail("", str_cat("the margins leave ", std::to_string(static_cast<int>(g.content_width())),
+                          " pt of width: too little for a panel"));
+  }
+  const double row = g.panel_height + g.caption_height;
+  if (row > g.content_height() + 1e-6) {
+    root.fail("", str_cat("one row (panel height + caption band = ",
+                          std::to_string(static_cast<int>(row)), " pt) does not fit the ",
+                          std::to_string(static_cast<int>(g.content_height())),
+                          " pt left between margins, header and footer"));
+  }
+}
+
+}  // namespace
+
+Layout parse_layout(std::string_view text, const std::string& file_name) {
+  const XmlFile file{std::string(text), file_name};
+  const pugi::xml_node root_node = file.root();
+  if (std::string_view(root_node.name()) != "layout") {
+    throw InputError(file.where(root_node),
+                     str_cat("expected <layout> as the root element, found <", root_node.name(), ">"));
+  }
+  const ElementReader root(file, root_node, {"name", "description"});
+  Layout layout;
+  layout.source = file_name;
+  layout.name = root.string("name").value_or(std::filesystem::path(file_name).stem().string());
+  layout.description = root.string("description").value_or("");
+  std::vector<std::string> seen;
+  for (const pugi::xml_node child :
+       root.children({"page", "margins", "panels", "caption", "header", "footer"})) {
+    const std::string name = child.name();
+    if (std::find(seen.begin(), seen.end(), name) != seen.end())
+      throw InputError(file.where(child), str_cat("<", name, "> given twice"));
+    seen.push_back(name);
+    if (name == "page") {
+      read_page(ElementReader(file, child, {"size", "width", "height", "orientation", "bleed"}),
+                layout);
+    } else if (name == "margins") {
+      read_margins(ElementReader(file, child, {"all", "top", "right", "bottom", "left"}),
+                   layout.geometry);
+    } else if (name == "panels") {
+      read_panels(ElementReader(file, child, {"height", "gutter", "row-gutter", "rows"}),
+                  layout.geometry);
+    } else if (name == "caption") {
+      read_caption(ElementReader(file, child, {"height", "text"}), layout);
+    } else if (name == "header") {
+      read_band(ElementReader(file, child, {"height"}), layout.header, layout.geometry.header_height);
+    } else {
+      read_band(ElementReader(file, child, {"height"}), layout.footer, layout.geometry.footer_height);
+    }
+  }
+  check_room(root, layout);
+  return layout;
+}
+
+Layout read_layout_file(const std::string& path) {
+  return parse_layout(read_text_file(path), path);
+}
+
+}  // namespace dyncomic

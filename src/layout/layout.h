@@ -1,0 +1,49 @@
+// Layouts (layouts/*.xml): page geometry, captions, header and footer.
+// The format is documented in docs/layout-format.md.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "compose/page_geometry.h"
+
+namespace dyncomic {
+
+// Text of a header or footer band, left-, centre- and right-aligned; each may
+// hold placeholders ({title}, {page}, {pages}, {file}, {motion}).
+struct PageBand {
+  std::string left, center, right;
+
+  bool empty() const { return left.empty() && center.empty() && right.empty(); }
+};
+
+struct Layout {
+  std::string name;         // the <layout name="..."> or the file's stem
+  std::string description;
+  std::string source;       // the file it was read from, for messages
+  // The trim page (what the reader holds), margins, gutters, panel height,
+  // caption band, header and footer heights, rows per page: what the page
+  // planner (compose/) needs. Points.
+  PageGeometry geometry;
+  // Printed beyond the trim edge on every side, so backgrounds reach the
+  // cut after trimming; the output page is the trim page plus twice this. Points.
+  double bleed = 0;
+  // Each panel's caption, with placeholders ({frames}, {first}, {last},
+  // {time}, {start}, {end}, {duration}, {panel}, {motion}); "\n" breaks lines.
+  std::string caption = "{frames}\n{time}";
+  PageBand header, footer;
+
+  // The size of each output page (trim plus bleed), points.
+  double media_width() const { return geometry.width + 2 * bleed; }
+  double media_height() const { return geometry.height + 2 * bleed; }
+};
+
+// Parses a layout. `file_name` is used in messages. Throws InputError
+// (file:line:col) for malformed XML, unknown elements or attributes, bad
+// values and geometry that leaves no room for one row.
+Layout parse_layout(std::string_view text, const std::string& file_name);
+
+// Reads and parses the layout file at `path`.
+Layout read_layout_file(const std::string& path);
+
+}  // namespace dyncomic

@@ -1,0 +1,76 @@
+#include "layout/resources.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+
+#include "common/error.h"
+#include "layout/str_cat.h"
+
+namespace dyncomic {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool names_a_file(std::string_view argument) {
+  return argument.find('/') != std::string_view::npos || argument.ends_with(".xml");
+}
+
+fs::path find_named(std::string_view kind, std::string_view name) {
+  return find_data_file(fs::path(kind) / str_cat(name, ".xml"));
+}
+
+[[noreturn]] void no_such(std::string_view kind, std::string_view singular, std::string_view name) {
+  std::string shipped;
+  for (const std::string& n : shipped_names(kind)) shipped += str_cat(shipped.empty() ? "" : ", ", n);
+  throw InputError({std::string(name), 0, 0},
+                   str_cat("no such ", singular, " (shipped: ",
+                           shipped.empty() ? std::string("none found") : shipped,
+                           "; or give the path of an XML file)"));
+}
+
+}  // namespace
+
+std::vector<fs::path> data_dirs() {
+  std::vector<fs::path> dirs;
+  if (const char* env = std::getenv("DYNCOMIC_DATA_DIR"); env != nullptr && *env != '\0')
+    dirs.emplace_back(env);
+  dirs.emplace_back(DYNCOMIC_SOURCE_DIR);
+  return dirs;
+}
+
+fs::path find_data_file(const fs::path& relative) {
+  for (const fs::path& dir : data_dirs()) {
+    std::error_code error;
+    const fs::path candidate = dir / relative;
+    if (fs::is_regular_file(candidate, error)) return candidate.lexically_normal();
+  }
+  return {};
+}
+
+std::vector<std::string> shipped_names(std::string_view kind) {
+  std::set<std::string> names;
+  for (const fs::path& dir : data_dirs()) {
+    std::error_code error;
+    for (fs::directory_iterator it(dir / kind, error), end; !error && it != end; it.increment(error)) {
+      if (it->path().extension() == ".xml") names.insert(it->path().stem().string());
+    }
+  }
+  return {names.begin(), names.end()};
+}
+
+Layout load_layout(std::string_view name_or_path) {
+  if (names_a_file(name_or_path)) return read_layout_file(std::string(name_or_path));
+  const fs::path file = find_named("layouts", name_or_path);
+  if (file.empty()) no_such("layouts", "layout", name_or_path);
+  return read_layout_file(file.string());
+}
+
+ComicTemplate load_template(std::string_view name_or_path) {
+  if (names_a_file(name_or_path)) return read_template_file(std::string(name_or_path));
+  const fs::path file = find_named("templates", name_or_path);
+  if (file.empty()) no_such("templates", "template", name_or_path);
+  return read_template_file(file.string());
+}
+
+}  // namespace dyncomic

@@ -1,0 +1,27 @@
+#include "render/output_format.h"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+
+namespace dyncomic {
+
+std::optional<OutputFormat> parse_output_format(std::string_view name) {
+  std::string lower(name);
+  std::transform(lower.begin(), lower.end(), lower.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (lower == "pdf") return OutputFormat::kPdf;
+  if (lower == "svg") return OutputFormat::kSvg;
+  if (lower == "png") return OutputFormat::kPng;
+  return std::nullopt;
+}
+
+std::optional<OutputFormat> output_format_for_path(std::string_view path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::string_view name = slash == std::string_view::npos ? path : path.substr(slash + 1);
+  const std::size_t dot = name.find_last_of('.');
+  if (dot == std::string_view::npos || dot == 0) return std::nullopt;
+  return parse_output_format(name.substr(dot + 1));
+}
+
+}  // namespace dyncomic

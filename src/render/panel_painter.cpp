@@ -1,0 +1,363 @@
+#include "render/panel_painter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "render/polyline.h"
+
+namespace dyncomic {
+namespace {
+
+// Limbs are at most this fraction of the figure's size thick, so the
+// template's width reads well on a full-height figure yet does not blot out
+// a small one (a bird's-eye view of a long walk, §4.3). Calibrated by eye:
+// 2.2 pt limbs on a 95 pt figure look like a comic's.
+constexpr double kMaxLimbWidthPerFigure = 0.03;
+// Thinnest limb drawn, points: below this a printed line breaks up.
+constexpr double kMinLimbWidth = 0.35;
+// Page tolerance of trajectory simplification, points: a tenth of a point
+// is below what a 1200 dpi printer resolves well (0.06 pt per dot is finer,
+// but nothing of the curve's shape changes at this scale).
+constexpr double kSimplifyTolerance = 0.1;
+// Trajectory taper: starts at this fraction of the full width and widens
+// over this many stretches of equal length.
+constexpr double kTaperStart = 0.3;
+constexpr int kTaperSteps = 8;
+// Arrowhead: half its width relative to its length.
+constexpr double kArrowHalfWidth = 0.42;
+// The halo drawn under trajectories, points on each side.
+constexpr double kTrajectoryHalo = 0.7;
+// Shadow ellipses: height relative to width.
+constexpr double kShadowFlatness = 0.16;
+
+void set_color(cairo_t* cr, const Color& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
+
+void move_line(cairo_t* cr, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  cairo_move_to(cr, a.x(), a.y());
+  cairo_line_to(cr, b.x(), b.y());
+}
+
+void rounded_rect(cairo_t* cr, const Rect& r, double radius) {
+  radius = std::min({radius, r.w / 2, r.h / 2});
+  if (radius <= 0) {
+    cairo_rectangle(cr, r.x, r.y, r.w, r.h);
+    return;
+  }
+  constexpr double kQuarter = std::numbers::pi / 2;
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, r.x + r.w - radius, r.y + radius, radius, -kQuarter, 0);
+  cairo_arc(cr, r.x + r.w - radius, r.y + r.h - radius, radius, 0, kQuarter);
+  cairo_arc(cr, r.x + radius, r.y + r.h - radius, radius, kQuarter, 2 * kQuarter);
+  cairo_arc(cr, r.x + radius, r.y + radius, radius, 2 * kQuarter, 3 * kQuarter);
+  cairo_close_path(cr);
+}
+
+Rect inset(const Rect& r, double by) {
+  const double dx = std::min(by, r.w / 2), dy = std::min(by, r.h / 2);
+  return {r.x + dx, r.y + dy, r.w - 2 * dx, r.h - 2 * dy};
+}
+
+struct PoseBox {
+  Eigen::Vector2d min, max;  // page points
+};
+
+PoseBox pose_box(const Scene2D::KeyPose& pose, const SceneTransform& to_page) {
+  PoseBox box{Eigen::Vector2d::Constant(1e300), Eigen::Vector2d::Constant(-1e300)};
+  const auto add = [&](const Eigen::Vector2d& p) {
+    box.min = box.min.cwiseMin(p);
+    box.max = box.max.cwiseMax(p);
+  };
+  for (const Scene2D::Bone& bone : pose.bones) {
+    add(to_page.apply(bone.from));
+    add(to_page.apply(bone.to));
+  }
+  if (pose.head) {
+    const Eigen::Vector2d c = to_page.apply(*pose.head);
+    const double r = pose.head_radius * to_page.scale;
+    add(c - Eigen::Vector2d(r, r));
+    add(c + Eigen::Vector2d(r, r));
+  }
+  return box;
+}
+
+// Strength of key pose i of n: the latest at full strength, the earliest at
+// the template's lightest (§3.6: older poses lighter).
+double ghost_strength(std::size_t i, std::size_t n, double lightest) {
+  if (n <= 1) return 1.0;
+  return lightest + (1.0 - lightest) * static_cast<double>(i) / static_cast<double>(n - 1);
+}
+
+void paint_pose(cairo_t* cr, const Scene2D::KeyPose& pose, const SceneTransform& to_page,
+                const ComicTemplate& look, double strength, double limb_width, double halo) {
+  const Color& fill = look.panel.fill;
+  const Color color = mix(fill, look.figure.color, strength);
+  std::vector<const Scene2D::Bone*> bones;
+  double near = -1e300, far = 1e300;
+  for (const Scene2D::Bone& bone : pose.bones) {
+    bones.push_back(&bone);
+    near = std::max(near, bone.depth);
+    far = std::min(far, bone.depth);
+  }
+  // Far limbs first, so nearer ones cross over them.
+  std::stable_sort(bones.begin(), bones.end(),
+                   [](const Scene2D::Bone* a, const Scene2D::Bone* b) { return a->depth < b->depth; });
+  const double head_radius = pose.head ? pose.head_radius * to_page.scale * look.figure.head_scale : 0;
+  const Eigen::Vector2d head = pose.head ? to_page.apply(*pose.head) : Eigen::Vector2d::Zero();
+
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  // The halo of the whole figure first: it parts this pose from the ones
+  // under it and from the trajectories, but not from itself.
+  if (halo > 0) {
+    set_color(cr, fill);
+    cairo_set_line_width(cr, limb_width + 2 * halo);
+    for (const Scene2D::Bone* bone : bones) move_line(cr, to_page.apply(bone->from), to_page.apply(bone->to));
+    cairo_stroke(cr);
+    if (head_radius > 0) {
+      cairo_arc(cr, head.x(), head.y(), head_radius + halo, 0, 2 * std::numbers::pi);
+      cairo_fill(cr);
+    }
+  }
+  cairo_set_line_width(cr, limb_width);
+  const double depth_span = near - far;
+  for (const Scene2D::Bone* bone : bones) {
+    const double farness = depth_span > 0 ? (near - bone->depth) / depth_span : 0;
+    set_color(cr, mix(color, fill, look.figure.far_side_fade * farness));
+    move_line(cr, to_page.apply(bone->from), to_page.apply(bone->to));
+    cairo_stroke(cr);
+  }
+  if (head_radius > 0) {
+    set_color(cr, color);
+    cairo_arc(cr, head.x(), head.y(), head_radius, 0, 2 * std::numbers::pi);
+    cairo_fill(cr);
+  }
+}
+
+void paint_ground(cairo_t* cr, const Scene2D& scene, const SceneTransform& to_page,
+                  const Rect& inner, const ComicTemplate& look,
+                  const std::vector<PoseBox>& boxes) {
+  if (!scene.ground_y || look.ground.style == GroundStyle::kNone) return;
+  const double y = to_page.apply({0, *scene.ground_y}).y();
+  if (look.ground.style == GroundStyle::kLine) {
+    set_color(cr, look.ground.color);
+    cairo_set_line_width(cr, look.ground.width);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+    cairo_move_to(cr, inner.x, y);
+    cairo_line_to(cr, inner.x + inner.w, y);
+    cairo_stroke(cr);
+    return;
+  }
+  // Shadows: a flat ellipse under each key pose, lighter for earlier poses.
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    const PoseBox& box = boxes[i];
+    if (box.min.x() > box.max.x()) continue;
+    const double rx = std::max((box.max.x() - box.min.x()) * 0.55, 2.0);
+    const double ry = rx * kShadowFlatness;
+    const double strength = ghost_strength(i, boxes.size(), look.figure.ghost_lightest);
+    set_color(cr, mix(look.panel.fill, look.ground.color, strength));
+    cairo_save(cr);
+    cairo_translate(cr, (box.min.x() + box.max.x()) / 2, y);
+    cairo_scale(cr, rx, ry);
+    cairo_arc(cr, 0, 0, 1, 0, 2 * std::numbers::pi);
+    cairo_restore(cr);
+    cairo_fill(cr);
+  }
+}
+
+// The point `distance` back from the polyline's end, and the index of the
+// first vertex after it.
+std::pair<Eigen::Vector2d, std::size_t> point_back_from_end(const std::vector<Eigen::Vector2d>& line,
+                                                            double distance) {
+  for (std::size_t i = line.size() - 1; i > 0; --i) {
+    const double segment = (line[i] - line[i - 1]).norm();
+    if (segment >= distance && segment > 0) {
+      return {line[i] + (line[i - 1] - line[i]) * (distance / segment), i};
+    }
+    distance -= segment;
+  }
+  return {line.front(), 1};
+}
+
+void stroke_polyline(cairo_t* cr, const std::vector<Eigen::Vector2d>& line) {
+  cairo_move_to(cr, line.front().x(), line.front().y());
+  for (std::size_t i = 1; i < line.size(); ++i) cairo_line_to(cr, line[i].x(), line[i].y());
+  cairo_stroke(cr);
+}
+
+// Splits `line` into `steps` pieces of equal length (sharing end points).
+std::vector<std::vector<Eigen::Vector2d>> split_by_length(const std::vector<Eigen::Vector2d>& line,
+                                                          int steps) {
+  const double total = polyline_length(line);
+  std::vector<std::vector<Eigen::Vector2d>> pieces(static_cast<std::size_t>(steps));
+  double walked = 0;
+  std::size_t piece = 0;
+  pieces[0].push_back(line.front());
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    Eigen::Vector2d from = line[i - 1];
+    double segment = (line[i] - from).norm();
+    while (piece + 1 < pieces.size() && walked + segment >= total * static_cast<double>(piece + 1) / steps) {
+      const double t = (total * static_cast<double>(piece + 1) / steps - walked) / segment;
+      const Eigen::Vector2d cut = from + (line[i] - from) * t;
+      pieces[piece].push_back(cut);
+      ++piece;
+      pieces[piece].push_back(cut);
+      walked += (cut - from).norm();
+      segment = (line[i] - cut).norm();
+      from = cut;
+    }
+    pieces[piece].push_back(line[i]);
+    walked += segment;
+  }
+  return pieces;
+}
+
+void paint_trajectory(cairo_t* cr, const Scene2D::Trajectory& trajectory,
+                      const SceneTransform& to_page, const TrajectoryStyle& style,
+                      const ComicTemplate& look, double cue_scale) {
+  if (trajectory.points.empty()) return;
+  std::vector<Eigen::Vector2d> page;
+  page.reserve(trajectory.points.size());
+  for (const Eigen::Vector2d& p : trajectory.points) page.push_back(to_page.apply(p));
+  std::vector<Eigen::Vector2d> line = simplify_polyline(page, kSimplifyTolerance);
+  const double width = style.width;
+  const double length = polyline_length(line);
+  const Color& fill = look.panel.fill;
+  const bool arrow = look.cue == DirectionCue::kArrow || look.cue == DirectionCue::kArrowAndTaper;
+  const bool taper = look.cue == DirectionCue::kTaper || look.cue == DirectionCue::kArrowAndTaper;
+  const double arrow_length = std::min(look.cue_size * cue_scale, length * 0.45);
+
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  // A point-like path (standing still): a dot says "stays here".
+  if (length < 2 * width) {
+    set_color(cr, fill);
+    cairo_arc(cr, line.back().x(), line.back().y(), width * 1.6 + kTrajectoryHalo, 0, 2 * std::numbers::pi);
+    cairo_fill(cr);
+    set_color(cr, style.color);
+    cairo_arc(cr, line.back().x(), line.back().y(), width * 1.6, 0, 2 * std::numbers::pi);
+    cairo_fill(cr);
+    return;
+  }
+  // The arrowhead replaces the last stretch of the line.
+  Eigen::Vector2d tip = line.back(), base = tip;
+  if (arrow && arrow_length > width) {
+    const auto [back, after] = point_back_from_end(line, arrow_length);
+    base = back;
+    line.resize(after);
+    line.push_back(base + (tip - base) * 0.25);  // under the arrow's base, no gap
+  }
+  // Halo under the whole line.
+  set_color(cr, fill);
+  cairo_set_dash(cr, nullptr, 0, 0);
+  cairo_set_line_width(cr, width + 2 * kTrajectoryHalo);
+  stroke_polyline(cr, line);
+
+  set_color(cr, style.color);
+  if (!style.dash.empty()) cairo_set_dash(cr, style.dash.data(), static_cast<int>(style.dash.size()), 0);
+  if (taper) {
+    // Wider with time: thin where the duration starts, full where it ends.
+    const auto pieces = split_by_length(line, kTaperSteps);
+    double offset = 0;
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      if (pieces[k].size() < 2) continue;
+      const double t = static_cast<double>(k + 1) / kTaperSteps;
+      cairo_set_line_width(cr, width * (kTaperStart + (1 - kTaperStart) * t));
+      if (!style.dash.empty())
+        cairo_set_dash(cr, style.dash.data(), static_cast<int>(style.dash.size()), offset);
+      stroke_polyline(cr, pieces[k]);
+      offset += polyline_length(pieces[k]);
+    }
+  } else {
+    cairo_set_line_width(cr, width);
+    stroke_polyline(cr, line);
+  }
+  cairo_set_dash(cr, nullptr, 0, 0);
+  // Start: a small dot, so the line's two ends are told apart even in grey.
+  cairo_arc(cr, page.front().x(), page.front().y(), width * (taper ? 0.9 : 1.1), 0, 2 * std::numbers::pi);
+  cairo_fill(cr);
+  if (arrow && base != tip) {
+    const Eigen::Vector2d along = (tip - base).normalized();
+    const Eigen::Vector2d across(-along.y(), along.x());
+    const double half = (tip - base).norm() * kArrowHalfWidth;
+    const Eigen::Vector2d left = base + across * half, right = base - across * half;
+    cairo_move_to(cr, tip.x(), tip.y());
+    cairo_line_to(cr, left.x(), left.y());
+    cairo_line_to(cr, right.x(), right.y());
+    cairo_close_path(cr);
+    // The fill's halo around the head too.
+    cairo_save(cr);
+    set_color(cr, fill);
+    cairo_set_line_width(cr, 2 * kTrajectoryHalo);
+    cairo_stroke_preserve(cr);
+    cairo_restore(cr);
+    cairo_fill(cr);
+  }
+}
+
+}  // namespace
+
+SceneTransform fit_scene(const Scene2D& scene, const Rect& area) {
+  SceneTransform t;
+  const Eigen::Vector2d size = (scene.max - scene.min).cwiseMax(Eigen::Vector2d::Constant(1e-9));
+  t.scale = std::min(area.w / size.x(), area.h / size.y());
+  if (!std::isfinite(t.scale) || t.scale <= 0) t.scale = 1;
+  t.scene_center = (scene.min + scene.max) / 2;
+  t.page_center = {area.x + area.w / 2, area.y + area.h / 2};
+  return t;
+}
+
+void panel_path(cairo_t* cr, const Rect& panel, const ComicTemplate& look) {
+  rounded_rect(cr, panel, look.panel.frame == FrameStyle::kRounded ? look.panel.corner_radius : 0);
+}
+
+void paint_panel(cairo_t* cr, const Scene2D& scene, const Rect& panel, const ComicTemplate& look) {
+  cairo_save(cr);
+  panel_path(cr, panel, look);
+  set_color(cr, look.panel.fill);
+  cairo_fill_preserve(cr);
+  cairo_clip(cr);
+
+  const Rect inner = inset(panel, look.panel.padding + look.panel.frame_width / 2);
+  const SceneTransform to_page = fit_scene(scene, inner);
+  std::vector<PoseBox> boxes;
+  double figure_size = 0;
+  for (const Scene2D::KeyPose& pose : scene.key_poses) {
+    boxes.push_back(pose_box(pose, to_page));
+    const PoseBox& b = boxes.back();
+    if (b.min.x() <= b.max.x()) figure_size = std::max({figure_size, b.max.x() - b.min.x(), b.max.y() - b.min.y()});
+  }
+  const double limb_width = std::clamp(figure_size * kMaxLimbWidthPerFigure, kMinLimbWidth,
+                                       std::max(look.figure.width, kMinLimbWidth));
+  const double thinning = limb_width / std::max(look.figure.width, kMinLimbWidth);
+  const double halo = look.figure.halo * thinning;
+
+  paint_ground(cr, scene, to_page, inner, look, boxes);
+  for (std::size_t i = 0; i < scene.key_poses.size(); ++i) {
+    paint_pose(cr, scene.key_poses[i], to_page, look,
+               ghost_strength(i, scene.key_poses.size(), look.figure.ghost_lightest), limb_width, halo);
+  }
+  // Arrowheads shrink with the panel, never beyond a third of its height.
+  const double cue_scale = std::min(1.0, inner.h / (3 * look.cue_size));
+  for (std::size_t k = 0; k < scene.trajectories.size(); ++k) {
+    paint_trajectory(cr, scene.trajectories[k], to_page, look.trajectories[k], look, cue_scale);
+  }
+  cairo_restore(cr);
+
+  if (look.panel.frame != FrameStyle::kNone && look.panel.frame_width > 0) {
+    cairo_save(cr);
+    // The frame's stroke lies inside the panel rectangle, so neighbours
+    // never touch across the gutter.
+    const Rect stroke = inset(panel, look.panel.frame_width / 2);
+    ComicTemplate::Panel p = look.panel;
+    rounded_rect(cr, stroke, p.frame == FrameStyle::kRounded ? std::max(0.0, p.corner_radius - p.frame_width / 2) : 0);
+    set_color(cr, p.frame_color);
+    cairo_set_line_width(cr, p.frame_width);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);
+    cairo_stroke(cr);
+    cairo_restore(cr);
+  }
+}
+
+}  // namespace dyncomic

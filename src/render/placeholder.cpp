@@ -1,1 +1,0 @@
-// Placeholder so the render library has a source until its first file lands; delete then.

@@ -1,0 +1,231 @@
+#include "render/render_surface.h"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <map>
+#include <stdexcept>
+
+#include "common/error.h"
+#include "layout/str_cat.h"
+
+namespace dyncomic {
+namespace {
+
+cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
+void check(cairo_status_t status, const char* what) {
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(str_cat(what, ": ", cairo_status_to_string(status)));
+}
+
+std::string iso_date(std::int64_t seconds) {
+  const std::time_t t = static_cast<std::time_t>(seconds);
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+std::string creator() { return str_cat("dyncomic ", DYNCOMIC_VERSION); }
+
+std::string render_pdf(const SurfaceRequest& request, const RenderOptions& options,
+                       const std::function<void(cairo_t*, int)>& paint) {
+  std::string bytes;
+  cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(append_bytes, &bytes,
+                                                                 request.page_width, request.page_height);
+  const std::string date = iso_date(document_timestamp(options));
+  if (!request.title.empty())
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, request.title.c_str());
+  if (!request.subject.empty())
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_SUBJECT, request.subject.c_str());
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, creator().c_str());
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, date.c_str());
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_MOD_DATE, date.c_str());
+  cairo_t* cr = cairo_create(surface);
+  try {
+    for (int page = 0; page < request.pages; ++page) {
+      cairo_save(cr);
+      paint(cr, page);
+      cairo_restore(cr);
+      cairo_show_page(cr);
+    }
+  } catch (...) {
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+    throw;
+  }
+  // Outline entries: Cairo numbers them from 1 in the order they are added.
+  std::vector<int> ids;
+  for (const OutlineEntry& entry : request.outline) {
+    const int parent = entry.parent >= 0 && entry.parent < static_cast<int>(ids.size())
+                           ? ids[static_cast<std::size_t>(entry.parent)]
+                           : CAIRO_PDF_OUTLINE_ROOT;
+    const std::string link = str_cat("page=", std::to_string(entry.page + 1));
+    ids.push_back(cairo_pdf_surface_add_outline(
+        surface, parent, entry.label.c_str(), link.c_str(),
+        entry.parent < 0 ? CAIRO_PDF_OUTLINE_FLAG_OPEN : static_cast<cairo_pdf_outline_flags_t>(0)));
+  }
+  const cairo_status_t status = cairo_status(cr);
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const cairo_status_t finished = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  check(status, "drawing the PDF");
+  check(finished, "writing the PDF");
+  return bytes;
+}
+
+// Cairo numbers SVG surfaces ("surface149") with a counter global to the
+// process; renumbering them in order of appearance makes a document's bytes
+// independent of what was drawn before it.
+void renumber_svg_surfaces(std::string& svg) {
+  constexpr std::string_view kWord = "surface";
+  std::map<std::string, std::string> names;
+  std::string result;
+  result.reserve(svg.size());
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t found = svg.find(kWord, at);
+    if (found == std::string::npos) break;
+    std::size_t end = found + kWord.size();
+    while (end < svg.size() && svg[end] >= '0' && svg[end] <= '9') ++end;
+    result.append(svg, at, found - at);
+    if (end == found + kWord.size()) {
+      result.append(kWord);
+    } else {
+      const std::string number = svg.substr(found + kWord.size(), end - found - kWord.size());
+      auto [it, added] = names.emplace(number, std::to_string(names.size() + 1));
+      result.append(kWord);
+      result.append(it->second);
+    }
+    at = end;
+  }
+  result.append(svg, at, std::string::npos);
+  svg = std::move(result);
+}
+
+// Puts <title> (the accessible name of the figure) just inside the root element.
+void add_svg_title(std::string& svg, const std::string& title) {
+  if (title.empty()) return;
+  const std::size_t root = svg.find("<svg");
+  const std::size_t end = root == std::string::npos ? root : svg.find('>', root);
+  if (end == std::string::npos) return;
+  std::string escaped;
+  for (const char c : title) {
+    switch (c) {
+      case '&': escaped += "&amp;"; break;
+      case '<': escaped += "&lt;"; break;
+      case '>': escaped += "&gt;"; break;
+      default: escaped += c;
+    }
+  }
+  svg.insert(end + 1, str_cat("\n<title>", escaped, "</title>"));
+}
+
+std::string render_svg(const SurfaceRequest& request,
+                       const std::function<void(cairo_t*, int)>& paint) {
+  std::string bytes;
+  cairo_surface_t* surface = cairo_svg_surface_create_for_stream(
+      append_bytes, &bytes, request.page_width, request.page_height * request.pages);
+  cairo_svg_surface_restrict_to_version(surface, CAIRO_SVG_VERSION_1_1);
+  cairo_svg_surface_set_document_unit(surface, CAIRO_SVG_UNIT_PT);
+  cairo_t* cr = cairo_create(surface);
+  try {
+    for (int page = 0; page < request.pages; ++page) {
+      cairo_save(cr);
+      cairo_translate(cr, 0, page * request.page_height);
+      paint(cr, page);
+      cairo_restore(cr);
+    }
+  } catch (...) {
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+    throw;
+  }
+  const cairo_status_t status = cairo_status(cr);
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const cairo_status_t finished = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  check(status, "drawing the SVG");
+  check(finished, "writing the SVG");
+  renumber_svg_surfaces(bytes);
+  add_svg_title(bytes, request.title);
+  return bytes;
+}
+
+std::string render_png(const SurfaceRequest& request, const RenderOptions& options,
+                       const std::function<void(cairo_t*, int)>& paint) {
+  const double scale = options.dpi / 72.0;
+  const double width = std::round(request.page_width * scale);
+  const double height = std::round(request.page_height * request.pages * scale);
+  if (width > kMaxPngSide || height > kMaxPngSide || width * height > kMaxPngPixels) {
+    throw InputError({"<output>", 0, 0},
+                     str_cat("a PNG of ", std::to_string(static_cast<long long>(width)), " × ",
+                             std::to_string(static_cast<long long>(height)), " pixels (",
+                             std::to_string(request.pages),
+                             " pages) is too large; lower --dpi, show fewer frames, or write PDF"));
+  }
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
+                                                        static_cast<int>(height));
+  check(cairo_surface_status(surface), "creating the PNG image");
+  cairo_t* cr = cairo_create(surface);
+  try {
+    for (int page = 0; page < request.pages; ++page) {
+      cairo_save(cr);
+      cairo_scale(cr, scale, scale);
+      cairo_translate(cr, 0, page * request.page_height);
+      paint(cr, page);
+      cairo_restore(cr);
+    }
+  } catch (...) {
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+    throw;
+  }
+  const cairo_status_t status = cairo_status(cr);
+  cairo_destroy(cr);
+  std::string bytes;
+  const cairo_status_t written = cairo_surface_write_to_png_stream(surface, append_bytes, &bytes);
+  cairo_surface_destroy(surface);
+  check(status, "drawing the PNG");
+  check(written, "writing the PNG");
+  return bytes;
+}
+
+}  // namespace
+
+std::int64_t document_timestamp(const RenderOptions& options) {
+  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch != nullptr && *epoch != '\0') {
+    std::int64_t seconds = 0;
+    const char* end = epoch + std::char_traits<char>::length(epoch);
+    const auto [stop, error] = std::from_chars(epoch, end, seconds);
+    if (error == std::errc() && stop == end && seconds >= 0) return seconds;
+  }
+  return options.timestamp.value_or(0);
+}
+
+std::string render_pages(const SurfaceRequest& request, const RenderOptions& options,
+                         const std::function<void(cairo_t*, int)>& paint) {
+  switch (options.format) {
+    case OutputFormat::kPdf:
+      return render_pdf(request, options, paint);
+    case OutputFormat::kSvg:
+      return render_svg(request, paint);
+    case OutputFormat::kPng:
+      return render_png(request, options, paint);
+  }
+  return {};
+}
+
+}  // namespace dyncomic

@@ -1,0 +1,34 @@
+// Cairo surfaces that write PDF, SVG or PNG into memory, page by page.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <cairo.h>
+
+#include "render/comic_document.h"
+#include "render/output_format.h"
+
+namespace dyncomic {
+
+struct SurfaceRequest {
+  double page_width = 0, page_height = 0;  // points
+  int pages = 1;
+  std::string title;                       // PDF metadata (and the SVG's <title>)
+  std::string subject;
+  std::vector<OutlineEntry> outline;       // PDF only
+};
+
+// Calls `paint(cr, page)` for every page on a fresh context whose origin is
+// the page's top-left corner in points, then returns the file's bytes.
+// Throws InputError ("<output>") when a PNG would exceed kMaxPngSide or
+// kMaxPngPixels, or std::runtime_error when Cairo fails.
+std::string render_pages(const SurfaceRequest& request, const RenderOptions& options,
+                         const std::function<void(cairo_t*, int)>& paint);
+
+// The document date: $SOURCE_DATE_EPOCH if set and valid, else
+// options.timestamp, else 0; seconds since 1970 UTC.
+std::int64_t document_timestamp(const RenderOptions& options);
+
+}  // namespace dyncomic

@@ -1,0 +1,310 @@
+#include "render/document_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cairo-pdf.h>
+#include <pugixml.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "common/error.h"
+#include "layout/resources.h"
+#include "pdf_inspect.h"
+#include "synthetic_scene.h"
+
+namespace dyncomic {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::PdfInfo;
+
+constexpr const char* kJapaneseTitle = "\xE6\xAD\xA9\xE3\x81\x84\xE3\x81\xA6\xE6\x89\x8B\xE3\x82\x92\xE6\x8C\xAF\xE3\x82\x8B";  // 歩いて手を振る
+
+std::string render(const ComicDocument& document, const Layout& layout, const ComicTemplate& look,
+                   OutputFormat format = OutputFormat::kPdf, double dpi = 72) {
+  RenderOptions options;
+  options.format = format;
+  options.dpi = dpi;
+  return render_document(document, layout, look, options);
+}
+
+unsigned rgb(const Color& c) {
+  const auto byte = [](double v) { return static_cast<unsigned>(std::lround(v * 255)); };
+  return (byte(c.r) << 16) | (byte(c.g) << 8) | byte(c.b);
+}
+
+// Removes all whitespace: pdftotext-style extraction splits lines its own way.
+std::string squeeze(const std::string& s) {
+  std::string out;
+  for (const char c : s)
+    if (c != ' ' && c != '\n' && c != '\t') out += c;
+  return out;
+}
+
+bool inside(const Rect& inner, const Rect& outer, double slack) {
+  return inner.x >= outer.x - slack && inner.y >= outer.y - slack &&
+         inner.x + inner.w <= outer.x + outer.w + slack && inner.y + inner.h <= outer.y + outer.h + slack;
+}
+
+// The page count and size, each caption's text, ink in every panel, the
+// metadata and the outline: read back by Poppler.
+TEST(RenderDocument, PdfReadsBack) {
+  const Layout layout = load_layout("a4-storyboard");
+  const ComicTemplate look = load_template("classic");
+  const PageLayout plan = testing::synthetic_plan(layout, 23);
+  ASSERT_GE(plan.pages.size(), 2u);
+  const ComicDocument document = testing::synthetic_document(plan, "Walk test");
+  const std::string pdf = render(document, layout, look);
+  const PdfInfo info = testing::read_pdf(pdf);
+  ASSERT_EQ(info.pages.size(), plan.pages.size());
+  EXPECT_EQ(info.title, "Walk test");
+  EXPECT_EQ(info.creator, "dyncomic " DYNCOMIC_VERSION);
+  ASSERT_FALSE(info.outline.empty());
+  EXPECT_EQ(info.outline[0], "Walk test");
+  for (std::size_t p = 0; p < plan.pages.size(); ++p) {
+    SCOPED_TRACE("page " + std::to_string(p + 1));
+    const auto& page = info.pages[p];
+    EXPECT_NEAR(page.width, 595.276, 0.01);
+    EXPECT_NEAR(page.height, 841.89, 0.01);
+    EXPECT_NE(page.text.find("Walk test"), std::string::npos);  // header
+    EXPECT_NE(page.text.find("page " + std::to_string(p + 1) + " of " + std::to_string(plan.pages.size())),
+              std::string::npos);
+    for (const PanelContent& panel : document.pages[p].panels) {
+      EXPECT_NE(squeeze(page.text).find(squeeze(panel.caption_text)), std::string::npos) << panel.caption_text;
+      const Rect inner{panel.panel.x + 4, panel.panel.y + 4, panel.panel.w - 8, panel.panel.h - 8};
+      EXPECT_GT(testing::ink_fraction(pdf, static_cast<int>(p), inner, rgb(look.panel.fill)), 0.02);
+    }
+  }
+}
+
+// Captions too long for their box shrink, wrap or end in "…", and every
+// character Poppler finds lies inside its own caption box, the header or the
+// footer: text never overlaps a neighbour.
+TEST(RenderDocument, LongCaptionsStayInTheirBoxes) {
+  const Layout layout = load_layout("a4-storyboard");
+  const ComicTemplate look = load_template("paper");
+  ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 9), "Captions");
+  int k = 0;
+  for (PanelContent& panel : document.pages[0].panels) {
+    panel.caption_text = std::string("take ") + std::to_string(k++) + ": ";
+    for (int i = 0; i < k * 4; ++i) panel.caption_text += "walking ";
+  }
+  const PdfInfo info = testing::read_pdf(render(document, layout, look));
+  ASSERT_EQ(info.pages.size(), 1u);
+  const PageGeometry& g = layout.geometry;
+  std::vector<Rect> allowed{{g.margin_left, g.margin_top, g.content_width(), g.header_height},
+                            {g.margin_left, g.height - g.margin_bottom - g.footer_height, g.content_width(),
+                             g.footer_height}};
+  for (const PanelContent& panel : document.pages[0].panels) allowed.push_back(panel.caption);
+  ASSERT_GT(info.pages[0].chars.size(), 100u);
+  for (const testing::PdfCharBox& c : info.pages[0].chars) {
+    const bool ok = std::any_of(allowed.begin(), allowed.end(), [&](const Rect& r) {
+      return inside(c.box, r, 0.75);
+    });
+    EXPECT_TRUE(ok) << "'" << c.text << "' at " << c.box.x << "," << c.box.y << " " << c.box.w << "x" << c.box.h;
+  }
+  // The shortest caption is whole; the longest was cut short.
+  EXPECT_NE(squeeze(info.pages[0].text).find("take0:walkingwalkingwalkingwalking"), std::string::npos);
+  EXPECT_NE(info.pages[0].text.find("\xE2\x80\xA6"), std::string::npos);
+}
+
+// Every shipped layout × template: qpdf finds no damage, pdffonts lists only
+// embedded fonts and no Type 3, the page size is the layout's.
+TEST(RenderDocument, ShippedLooksPassQpdfAndPdffonts) {
+  if (!testing::have_tool("qpdf") || !testing::have_tool("pdffonts"))
+    GTEST_SKIP() << "qpdf or pdffonts (poppler-utils) not installed";
+  for (const std::string& layout_name : shipped_names("layouts")) {
+    for (const std::string& template_name : shipped_names("templates")) {
+      SCOPED_TRACE(layout_name + " × " + template_name);
+      const Layout layout = load_layout(layout_name);
+      const ComicTemplate look = load_template(template_name);
+      const ComicDocument document =
+          testing::synthetic_document(testing::synthetic_plan(layout, 7), std::string("Look ") + kJapaneseTitle);
+      const std::string pdf = render(document, layout, look);
+      const std::string path = testing::write_temp_file(pdf, ".pdf");
+      const testing::ToolResult check = testing::run_tool("qpdf --check '" + path + "'");
+      EXPECT_EQ(check.exit_code, 0) << check.output;
+      const auto fonts = testing::pdf_fonts(path);
+      EXPECT_GE(fonts.size(), 1u);
+      for (const testing::PdfFont& font : fonts) {
+        EXPECT_TRUE(font.embedded) << font.name;
+        EXPECT_EQ(font.type.find("Type 3"), std::string::npos) << font.name << ": " << font.type;
+      }
+      const PdfInfo info = testing::read_pdf(pdf);
+      ASSERT_FALSE(info.pages.empty());
+      EXPECT_NEAR(info.pages[0].width, layout.media_width(), 0.01);
+      EXPECT_NEAR(info.pages[0].height, layout.media_height(), 0.01);
+      fs::remove(path);
+    }
+  }
+}
+
+TEST(RenderDocument, JapaneseTitleIsExtractableText) {
+  const Layout layout = load_layout("a4-storyboard");
+  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 3), kJapaneseTitle);
+  const PdfInfo info = testing::read_pdf(render(document, layout, load_template("classic")));
+  EXPECT_EQ(info.title, kJapaneseTitle);
+  ASSERT_EQ(info.pages.size(), 1u);
+  EXPECT_NE(info.pages[0].text.find(kJapaneseTitle), std::string::npos) << info.pages[0].text;
+}
+
+TEST(RenderDocument, TextWithoutAnyFontIsAnError) {
+  const Layout layout = load_layout("figure-strip");
+  ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 2), "x");
+  document.pages[0].panels[0].caption_text = "\xF3\xB0\x80\x80";  // U+F0000
+  try {
+    render(document, layout, load_template("paper"));
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(std::string(e.what()).starts_with("synthetic.bvh: no installed font has a glyph for U+F0000"))
+        << e.what();
+  }
+}
+
+// Same inputs, same bytes: PDF (dates from SOURCE_DATE_EPOCH or the given
+// timestamp), SVG and PNG.
+TEST(RenderDocument, ByteIdentical) {
+  const Layout layout = load_layout("letter-landscape");
+  const ComicTemplate look = load_template("blueprint");
+  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 8), "Same");
+  for (const OutputFormat format : {OutputFormat::kPdf, OutputFormat::kSvg, OutputFormat::kPng}) {
+    EXPECT_EQ(render(document, layout, look, format), render(document, layout, look, format));
+  }
+}
+
+TEST(RenderDocument, SourceDateEpoch) {
+  const Layout layout = load_layout("figure-strip");
+  const ComicTemplate look = load_template("paper");
+  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 3), "Dated");
+  RenderOptions options;
+  options.timestamp = 1600000000;
+  ::unsetenv("SOURCE_DATE_EPOCH");
+  EXPECT_EQ(testing::read_pdf(render_document(document, layout, look, options)).creation_date, 1600000000);
+  ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
+  const std::string first = render_document(document, layout, look, options);
+  EXPECT_EQ(testing::read_pdf(first).creation_date, 1700000000);
+  EXPECT_EQ(first, render_document(document, layout, look, options));
+  ::unsetenv("SOURCE_DATE_EPOCH");
+}
+
+// SVG: well-formed XML of the layout's size (pages stacked), and rsvg-convert renders it.
+TEST(RenderDocument, SvgParsesAndRenders) {
+  const Layout layout = load_layout("figure-strip");
+  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 9), "Figure");
+  const std::string svg = render(document, layout, load_template("paper"), OutputFormat::kSvg);
+  pugi::xml_document xml;
+  ASSERT_TRUE(xml.load_buffer(svg.data(), svg.size())) << svg.substr(0, 200);
+  const pugi::xml_node root = xml.document_element();
+  EXPECT_STREQ(root.name(), "svg");
+  const double pages = static_cast<double>(document.pages.size());
+  EXPECT_NEAR(std::stod(root.attribute("width").value()), layout.media_width(), 0.01);
+  EXPECT_NEAR(std::stod(root.attribute("height").value()), layout.media_height() * pages, 0.01);
+  EXPECT_STREQ(root.child("title").text().get(), "Figure");
+  if (!testing::have_tool("rsvg-convert")) GTEST_SKIP() << "rsvg-convert (librsvg2-bin) not installed";
+  const std::string in = testing::write_temp_file(svg, ".svg");
+  const std::string out = in + ".png";
+  const testing::ToolResult converted = testing::run_tool("rsvg-convert -o '" + out + "' '" + in + "'");
+  EXPECT_EQ(converted.exit_code, 0) << converted.output;
+  EXPECT_GT(fs::file_size(out), 1000u);
+  fs::remove(in);
+  fs::remove(out);
+}
+
+// PNG: the pixel size the layout and --dpi ask for.
+TEST(RenderDocument, PngHasTheRequestedSize) {
+  const Layout layout = load_layout("a4-storyboard");
+  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 4), "Preview");
+  for (const double dpi : {72.0, 150.0}) {
+    const std::string png = render(document, layout, load_template("classic"), OutputFormat::kPng, dpi);
+    ASSERT_GT(png.size(), 24u);
+    ASSERT_EQ(png.substr(1, 3), "PNG");
+    const auto be32 = [&](std::size_t at) {
+      return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+             (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+    };
+    EXPECT_EQ(be32(16), std::lround(layout.media_width() * dpi / 72)) << dpi;
+    EXPECT_EQ(be32(20), std::lround(layout.media_height() * dpi / 72)) << dpi;
+  }
+}
+
+// A PNG larger than one image can be is refused, not half-drawn.
+TEST(RenderDocument, HugePngIsAnError) {
+  const Layout layout = load_layout("a4-storyboard");
+  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 60), "Many");
+  EXPECT_THROW(render(document, layout, load_template("classic"), OutputFormat::kPng, 1200), InputError);
+}
+
+// Bleed: the output page is the trim page plus bleed, and the page colour
+// reaches its edge.
+TEST(RenderDocument, BleedEnlargesThePage) {
+  const Layout layout = load_layout("comic-book");
+  ASSERT_GT(layout.bleed, 0);
+  const ComicTemplate look = load_template("blueprint");
+  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 3), "Bleed");
+  const std::string pdf = render(document, layout, look);
+  const PdfInfo info = testing::read_pdf(pdf);
+  ASSERT_EQ(info.pages.size(), 1u);
+  EXPECT_NEAR(info.pages[0].width, 6.875 * 72, 0.01);
+  EXPECT_NEAR(info.pages[0].height, 10.5 * 72, 0.01);
+  // The bleed band is the page colour (dark), not white.
+  EXPECT_LT(testing::ink_fraction(pdf, 0, {0, 0, 8, 8}, rgb(look.page_color)), 0.01);
+  EXPECT_GT(testing::ink_fraction(pdf, 0, {0, 0, 8, 8}, 0xFFFFFF), 0.99);
+}
+
+// A background sheet from a PDF is drawn under every page, as vectors.
+TEST(RenderDocument, BackgroundSheet) {
+  // The sheet: a green band across the top and a thin rule, made with Cairo.
+  const fs::path dir = fs::temp_directory_path() / ("dyncomic-sheet-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  {
+    cairo_surface_t* s = cairo_pdf_surface_create((dir / "sheet.pdf").c_str(), 300, 400);
+    cairo_t* cr = cairo_create(s);
+    cairo_set_source_rgb(cr, 0, 0.6, 0.2);
+    cairo_rectangle(cr, 0, 0, 300, 12);
+    cairo_fill(cr);
+    cairo_show_page(cr);
+    cairo_destroy(cr);
+    cairo_surface_destroy(s);
+  }
+  std::ofstream(dir / "sheet.xml") << R"(<template><background pdf="sheet.pdf"/></template>)";
+  const ComicTemplate look = read_template_file((dir / "sheet.xml").string());
+  ASSERT_TRUE(look.background);
+  const Layout layout = load_layout("a4-storyboard");
+  ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 30), "Sheet");
+  const std::string pdf = render(document, layout, look);
+  const PdfInfo info = testing::read_pdf(pdf);
+  ASSERT_GE(info.pages.size(), 2u);
+  for (int page = 0; page < static_cast<int>(info.pages.size()); ++page) {
+    // The band is stretched over the top 12/400 of the page: green there.
+    EXPECT_LT(testing::ink_fraction(pdf, page, {100, 5, 300, 15}, 0x009933), 0.02) << page;
+  }
+  EXPECT_EQ(pdf.find("/Subtype /Image"), std::string::npos) << "the sheet was rasterised";
+
+  // A page the sheet does not have is an error at the template's line.
+  std::ofstream(dir / "bad.xml") << "<template>\n  <background pdf=\"sheet.pdf\" page=\"3\"/>\n</template>";
+  const ComicTemplate bad = read_template_file((dir / "bad.xml").string());
+  try {
+    render(document, layout, bad);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_NE(std::string(e.what()).find("has 1 page, no page 3"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+TEST(OutputFormat, FromExtension) {
+  EXPECT_EQ(output_format_for_path("a/b.pdf"), OutputFormat::kPdf);
+  EXPECT_EQ(output_format_for_path("FIG.SVG"), OutputFormat::kSvg);
+  EXPECT_EQ(output_format_for_path("x.png"), OutputFormat::kPng);
+  EXPECT_FALSE(output_format_for_path("-"));
+  EXPECT_FALSE(output_format_for_path("comic.jpeg"));
+  EXPECT_FALSE(output_format_for_path("dir.pdf/file"));
+  EXPECT_FALSE(output_format_for_path(".pdf"));
+}
+
+}  // namespace
+}  // namespace dyncomic

@@ -1,0 +1,59 @@
+// Reading produced PDFs back for the render tests, through Poppler (glib) and
+// the poppler-utils / qpdf command-line tools.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "compose/page_layout.h"
+
+namespace dyncomic::testing {
+
+struct PdfCharBox {
+  std::string text;     // one character (UTF-8)
+  Rect box;             // points, y down
+};
+
+struct PdfPageInfo {
+  double width = 0, height = 0;   // points
+  std::string text;               // all text on the page (UTF-8)
+  std::vector<PdfCharBox> chars;  // every character and where it is drawn
+};
+
+struct PdfInfo {
+  std::vector<PdfPageInfo> pages;
+  std::string title, creator;
+  long long creation_date = -1;   // seconds since 1970
+  std::vector<std::string> outline;  // every entry's title, depth first
+};
+
+// Parses `pdf` (bytes). Fails the test (and returns empty) when Poppler cannot.
+PdfInfo read_pdf(const std::string& pdf);
+
+// Fraction of the pixels inside `rect` (points) of page `page`, rasterised
+// by Poppler at `dpi`, that differ clearly (by more than 48 of 255 in some
+// channel) from `background` (0xRRGGBB).
+double ink_fraction(const std::string& pdf, int page, const Rect& rect, unsigned background,
+                    double dpi = 60);
+
+// Writes `bytes` to a fresh file in the temporary folder; returns its path.
+std::string write_temp_file(const std::string& bytes, const std::string& suffix);
+
+struct ToolResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+// Runs a shell command line (the tests build it from fixed tool names and temp paths).
+ToolResult run_tool(const std::string& command_line);
+
+// True when `tool` is on PATH.
+bool have_tool(const std::string& tool);
+
+// The fonts pdffonts lists: {name, type, embedded}.
+struct PdfFont {
+  std::string name, type;
+  bool embedded = false;
+};
+std::vector<PdfFont> pdf_fonts(const std::string& pdf_path);
+
+}  // namespace dyncomic::testing

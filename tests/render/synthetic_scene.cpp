@@ -1,0 +1,164 @@
+#include "synthetic_scene.h"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace dyncomic::testing {
+namespace {
+
+using Eigen::Vector2d;
+
+// A stick figure in the sagittal plane at hip position (x, hip height),
+// walking phase `phase` (radians); depth: right side nearer (+).
+Scene2D::KeyPose figure(double x, double phase, int frame) {
+  Scene2D::KeyPose pose;
+  pose.frame = frame;
+  const double hip_y = 0.95 + 0.03 * std::cos(2 * phase);
+  const Vector2d hip(x, hip_y);
+  const Vector2d neck(x + 0.05, hip_y + 0.55);
+  const Vector2d head(x + 0.07, hip_y + 0.68);
+  const auto limb = [&](Vector2d root, double angle, double bend, double l1, double l2, double depth) {
+    const Vector2d knee = root + l1 * Vector2d(std::sin(angle), -std::cos(angle));
+    const Vector2d foot = knee + l2 * Vector2d(std::sin(angle - bend), -std::cos(angle - bend));
+    pose.bones.push_back({root, knee, depth});
+    pose.bones.push_back({knee, foot, depth});
+    return foot;
+  };
+  pose.bones.push_back({hip, neck, 0.0});
+  pose.bones.push_back({neck, head - Vector2d(0, 0.1), 0.0});
+  const double swing = 0.45 * std::sin(phase);
+  limb(hip, swing, 0.1 + 0.4 * std::max(0.0, std::sin(phase + 1.2)), 0.47, 0.47, 0.1);
+  limb(hip, -swing, 0.1 + 0.4 * std::max(0.0, std::sin(phase + 1.2 + std::numbers::pi)), 0.47, 0.47, -0.1);
+  limb(neck, -0.6 * swing, -0.3, 0.3, 0.28, 0.12);
+  limb(neck, 0.6 * swing, -0.3, 0.3, 0.28, -0.12);
+  pose.head = head;
+  pose.head_radius = 0.11;
+  return pose;
+}
+
+}  // namespace
+
+Scene2D walking_scene(int frames, int poses, double distance, double turn) {
+  Scene2D scene;
+  const auto path_x = [&](double t) { return distance * t; };
+  const auto path_y = [&](double t) { return turn * 0.6 * t * t; };
+  for (int k = 0; k < 2; ++k) {
+    Scene2D::Trajectory& trajectory = scene.trajectories[static_cast<std::size_t>(k)];
+    trajectory.joint = k == 0 ? 20 : 4;
+    for (int f = 0; f < frames; ++f) {
+      const double t = frames > 1 ? static_cast<double>(f) / (frames - 1) : 0;
+      const double phase = 2 * std::numbers::pi * 2.5 * t;
+      const Vector2d p = k == 0 ? Vector2d(path_x(t) + 0.2 * std::sin(phase), 1.0 + 0.06 * std::cos(phase))
+                                : Vector2d(path_x(t) + 0.25 * std::sin(phase + 1),
+                                           0.04 + 0.12 * std::max(0.0, std::sin(phase)));
+      trajectory.points.push_back(p + Vector2d(0, path_y(t)));
+      trajectory.frames.push_back(f);
+    }
+  }
+  for (int i = 0; i < poses; ++i) {
+    const double t = poses > 1 ? static_cast<double>(i) / (poses - 1) : 0.5;
+    Scene2D::KeyPose pose = figure(path_x(t), 2 * std::numbers::pi * 2.5 * t, static_cast<int>(t * (frames - 1)));
+    for (Scene2D::Bone& b : pose.bones) {
+      b.from.y() += path_y(t);
+      b.to.y() += path_y(t);
+    }
+    *pose.head += Vector2d(0, path_y(t));
+    scene.key_poses.push_back(pose);
+  }
+  scene.ground_y = turn > 0 ? std::nullopt : std::optional<double>(0.0);
+  scene.min = Vector2d(-0.45, -0.1);
+  scene.max = Vector2d(distance + 0.45, 1.85 + turn * 0.6);
+  return scene;
+}
+
+Scene2D top_view_scene(int frames) {
+  Scene2D scene;
+  for (int k = 0; k < 2; ++k) {
+    auto& trajectory = scene.trajectories[static_cast<std::size_t>(k)];
+    for (int f = 0; f < frames; ++f) {
+      const double t = static_cast<double>(f) / (frames - 1);
+      const double r = 0.5 + 2.0 * t + 0.08 * k;
+      const double a = 3 * std::numbers::pi * t;
+      trajectory.points.emplace_back(r * std::cos(a), r * std::sin(a));
+      trajectory.frames.push_back(f);
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double t = i / 2.0;
+    const double r = 0.5 + 2.0 * t, a = 3 * std::numbers::pi * t;
+    Scene2D::KeyPose pose;
+    pose.frame = static_cast<int>(t * (frames - 1));
+    const Vector2d c(r * std::cos(a), r * std::sin(a));
+    pose.bones.push_back({c - Vector2d(0.2, 0), c + Vector2d(0.2, 0), 1.0});
+    pose.bones.push_back({c, c + Vector2d(0.1, 0.25), 0.5});
+    pose.head = c;
+    pose.head_radius = 0.1;
+    scene.key_poses.push_back(pose);
+  }
+  scene.min = Vector2d(-2.8, -2.8);
+  scene.max = Vector2d(2.8, 2.8);
+  return scene;
+}
+
+PageLayout synthetic_plan(const Layout& layout, int panels) {
+  PageLayout plan;
+  plan.geometry = layout.geometry;
+  plan.mode = "panels";
+  const PageGeometry& g = layout.geometry;
+  const double natural = walking_scene().aspect() * g.panel_height;
+  const double row_width = g.content_width();
+  const int per_row = std::max(1, static_cast<int>((row_width + g.gutter) / (natural + g.gutter)));
+  const double width = (row_width - g.gutter * (per_row - 1)) / per_row;
+  const double row_height = g.panel_height + g.caption_height + g.row_gutter;
+  int rows_per_page = g.rows_per_page;
+  if (rows_per_page <= 0)
+    rows_per_page = std::max(1, static_cast<int>((g.content_height() + g.row_gutter) / row_height));
+  int placed = 0;
+  while (placed < panels) {
+    PageLayoutPage page;
+    for (int r = 0; r < rows_per_page && placed < panels; ++r) {
+      RowLayout row;
+      row.y = g.margin_top + g.header_height + r * row_height;
+      row.height = g.panel_height;
+      row.width = row_width;
+      for (int c = 0; c < per_row && placed < panels; ++c, ++placed) {
+        PanelPlacement p;
+        p.node = placed;
+        p.frames = {placed * 120, placed * 120 + 119};
+        p.panel = {g.margin_left + c * (width + g.gutter), row.y, width, g.panel_height};
+        p.caption = {p.panel.x, row.y + g.panel_height, width, g.caption_height};
+        p.natural_width = natural;
+        row.panels.push_back(p);
+      }
+      page.rows.push_back(row);
+    }
+    plan.pages.push_back(page);
+  }
+  return plan;
+}
+
+ComicDocument synthetic_document(const PageLayout& plan, const std::string& title) {
+  ComicDocument document;
+  document.title = title;
+  document.text_origin = "synthetic.bvh";
+  for (const PageLayoutPage& page : plan.pages) {
+    DocumentPage out;
+    out.motion = "synthetic";
+    out.file = "synthetic.bvh";
+    for (const RowLayout& row : page.rows) {
+      for (const PanelPlacement& p : row.panels) {
+        char caption[96];
+        std::snprintf(caption, sizeof caption, "frames %d\xE2\x80\x93%d\n%.2f\xE2\x80\x93%.2f s",
+                      p.frames.first, p.frames.last, p.frames.first / 120.0, (p.frames.last + 1) / 120.0);
+        out.panels.push_back({p.panel, p.caption, walking_scene(120, 3, 2.0, p.node % 3 == 2 ? 0.8 : 0.0),
+                              caption});
+      }
+    }
+    document.pages.push_back(std::move(out));
+  }
+  document.outline.push_back({title, 0, -1});
+  return document;
+}
+
+}  // namespace dyncomic::testing
