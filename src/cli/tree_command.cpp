@@ -1,11 +1,102 @@
-// Placeholder until the stage that owns `dyncomic tree` lands; replaced, not extended.
+// `dyncomic tree`: build the snapshot tree of a motion (§5), print a summary,
+// optionally write the whole tree as JSON.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <string>
+
 #include "cli/commands.h"
+#include "cli/motion_input.h"
+#include "cli/output.h"
+#include "tree/tree_builder.h"
+#include "tree/tree_json.h"
 
 namespace dyncomic::cli {
+namespace {
+
+struct TreeOptions {
+  MotionInput input;
+  std::string json;  // --json FILE; "-" for standard output; "" for none
+};
+
+std::string format(const char* pattern, double value) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, pattern, value);
+  return buffer;
+}
+
+std::string summary(const SnapshotTree& tree, const Poses& poses, double seconds) {
+  std::ostringstream out;
+  const double rate = poses.frame_time > 0 ? 1.0 / poses.frame_time : 0.0;
+  out << poses.source << ": " << poses.frame_count << " frames at " << format("%.4g", rate)
+      << " fps (" << format("%.2f", poses.duration()) << " s)\n";
+  out << "snapshot tree: " << tree.leaf_count() << " leaves, " << tree.nodes.size()
+      << " nodes, depth " << tree_depth(tree) << "\n";
+  double low = 0, high = 0;
+  bool any = false;
+  for (const SnapshotNode& node : tree.nodes) {
+    if (!node.complexity) continue;
+    low = any ? std::min(low, *node.complexity) : *node.complexity;
+    high = any ? std::max(high, *node.complexity) : *node.complexity;
+    any = true;
+  }
+  if (any)
+    out << "combining complexity of the merges: " << format("%.4f", low) << " to "
+        << format("%.4f", high) << "\n";
+  else
+    out << "combining complexity of the merges: none (a single leaf)\n";
+  const Snapshot& root = tree.nodes[tree.root].snapshot;
+  const double elevation =
+      std::asin(std::clamp(root.view_direction.y(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  out << "root: view (" << format("%.3f", root.view_direction.x()) << ", "
+      << format("%.3f", root.view_direction.y()) << ", " << format("%.3f", root.view_direction.z())
+      << "), elevation " << format("%.0f", elevation) << " deg; trajectories "
+      << display_joint_name(poses, root.trajectory_joints[0]) << " and "
+      << display_joint_name(poses, root.trajectory_joints[1]) << "; " << root.key_frames.size()
+      << " key pose" << (root.key_frames.size() == 1 ? "" : "s") << "\n";
+  out << "built in " << format("%.2f", seconds) << " s\n";
+  return out.str();
+}
+
+}  // namespace
 
 void add_tree_command(CLI::App& app) {
-  auto* command = app.add_subcommand("tree", "(not yet available)");
-  command->callback([] { throw UsageError("'tree' is not implemented yet"); });
+  auto options = std::make_shared<TreeOptions>();
+  auto* command = app.add_subcommand(
+      "tree", "Build the snapshot tree of a motion and print a summary (or write it as JSON)");
+  command->description(
+      "Builds the snapshot tree of Choi et al. 2013 (§5): the motion is cut into monotonic\n"
+      "segments (the leaves, §5.1), each drawn as a snapshot (§4: two trajectories, key poses\n"
+      "from the pool of segment ends, an optimised orthographic view); then the adjacent pair\n"
+      "of least combining complexity (Eq. 9: view change, pose difference, length difference)\n"
+      "is merged, again and again, until one root covers every frame.\n"
+      "\n"
+      "Prints the number of leaves and nodes, the depth, the range of combining complexities\n"
+      "and the time taken. With --json, writes the whole tree: frame_count, frame_time, root\n"
+      "(a node index) and nodes, each with first and last (inclusive 0-based frames),\n"
+      "children ([] or [left, right]), complexity (null for leaves), view (unit vector towards\n"
+      "the eye, y-up), trajectory_joints (two joint names; end sites as 'Parent/End Site'),\n"
+      "key_frames and aspect (picture width / height). The same input always gives the same\n"
+      "JSON, byte for byte.");
+  add_motion_input(*command, options->input);
+  command->add_option("--json", options->json,
+                      "Write the tree as JSON to FILE ('-' for standard output; the summary then "
+                      "goes to standard error)")
+      ->type_name("FILE");
+  command->callback([options] {
+    const auto start = std::chrono::steady_clock::now();
+    const Poses poses = load_poses(options->input);
+    const SnapshotTree tree = build_snapshot_tree(poses);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!options->json.empty()) write_output(options->json, snapshot_tree_json(tree, poses));
+    (options->json == "-" ? std::cerr : std::cout) << summary(tree, poses, seconds);
+  });
 }
 
 }  // namespace dyncomic::cli

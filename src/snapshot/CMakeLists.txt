@@ -1,4 +1,13 @@
-# Sources of the snapshot stage (§4, §5.1) are listed here as they land.
+# The snapshot stage: leaf segments (§5.1) and one snapshot of any duration (§4).
 dyncomic_stage(snapshot
-  SOURCES scene2d.cpp
+  SOURCES
+    body_model.cpp
+    frame_subsample.cpp
+    key_pose_selection.cpp
+    pose_distance.cpp
+    scene2d.cpp
+    segmentation.cpp
+    snapshot_builder.cpp
+    trajectory_selection.cpp
+    view_selection.cpp
   DEPENDS dyncomic::motion)

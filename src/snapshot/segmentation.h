@@ -11,6 +11,27 @@ namespace dyncomic {
 // Consecutive ranges tiling frames [0, poses.frame_count): cut where the total
 // joint speed, lightly smoothed, has a local minimum, subject to a minimum
 // segment duration. `poses` must be normalised (y-up, body_height > 0).
+//
+// Choi et al. 2012's rule as §5.1 states it, made robust for real captures
+// (the constants and their reasoning are in segmentation.cpp):
+// - speed: the mean speed of the body points (BodyModel weights), in body
+//   heights per second, so skeletons of any size and joint count compare;
+// - a minimum is a cut only if the speed really dips there: by at least
+//   kMinDipSpeed and kMinDipFraction of the lower neighbouring peak
+//   (topological persistence), so sensor jitter during a still stretch
+//   makes no cuts and a long still stretch stays one segment;
+// - no segment shorter than half the motion's tempo (the median spacing of
+//   those dips), and never shorter than kMinSegmentSeconds;
+// - with several subjects (§5.1, Fig. 7), also where they come into contact
+//   or part.
+// A motion of one frame, or one that never dips, is a single segment. The
+// last frame of each segment is a speed minimum: the extreme pose of a
+// monotonic stroke, the natural key pose of §4.2.
 std::vector<FrameRange> segment_monotonic(const Poses& poses);
+
+// The speed signal the cuts are taken from: per frame, the weighted mean
+// speed of the body points in body heights per second, smoothed with a
+// Gaussian of kSpeedSmoothingSeconds. For tests and calibration.
+std::vector<double> smoothed_body_speed(const Poses& poses);
 
 }  // namespace dyncomic

@@ -4,7 +4,9 @@
 #include <span>
 
 #include "motion/poses.h"
+#include "snapshot/body_model.h"
 #include "snapshot/frame_range.h"
+#include "snapshot/pose_distance.h"
 #include "snapshot/scene2d.h"
 #include "snapshot/snapshot.h"
 
@@ -16,12 +18,57 @@ struct SnapshotContext {
   // The whole motion's unconstrained view direction n*_entire; every
   // snapshot searches only directions within 90° of it (§4.3).
   Eigen::Vector3d entire_view = Eigen::Vector3d::UnitZ();
+  // Added by the snapshot stage:
+  // The screen-up of views from straight above (find_entire_view sets it).
+  Eigen::Vector3d top_view_up{0.0, 0.0, -1.0};
+  // Optional precomputations shared by many snapshots of one motion (owned by
+  // the caller, alive while the context is used): the body model and the
+  // pose clouds of every frame (row f = frame f). Null: computed per call.
+  const BodyModel* body = nullptr;
+  const PoseClouds* clouds = nullptr;
 };
 
+// The whole motion's view (§4.3): n*_entire, found without the 90° limit for
+// the snapshot of all frames, and the screen-up that views from straight
+// above use (top_view_screen_up). Uses context.key_frame_pool, body, clouds.
+struct EntireView {
+  Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
+  Eigen::Vector3d top_view_up{0.0, 0.0, -1.0};
+};
+EntireView find_entire_view(const Poses& poses, const SnapshotContext& context);
+
 // The snapshot of `range` (§4.1–4.3). `poses` normalised; `range` inside it.
+// Its view lies within 90° of context.entire_view.
 Snapshot make_snapshot(const Poses& poses, FrameRange range, const SnapshotContext& context);
 
 // The projected picture of a snapshot: what the renderer draws.
+//
+// Screen axes: y along snapshot.screen_up, x = screen_up × view_direction
+// (to the right for an eye looking along -view_direction); origin at the
+// centre of the selected components (§4.3: the centre of the bounding box of
+// the two trajectories and the key poses); lengths in the poses' units.
+// - trajectories: the two joints over every frame of the range, simplified
+//   (Ramer–Douglas–Peucker) to within kSceneToleranceFraction of the body
+//   height, each vertex keeping its frame;
+// - key poses: every drawn bone (BodyModel::bones) with the depth of its
+//   midpoint, and the head disc where a head is named;
+// - ground line: the floor's height (BodyModel::floor_height) below the
+//   scene centre, for views at most kGroundLineMaxElevationDegrees above
+//   the horizon;
+// - bounds: everything above (unsimplified) plus kSceneMarginFraction of the
+//   body height on every side.
 Scene2D make_scene(const Poses& poses, const Snapshot& snapshot);
+// The same with a precomputed body model of `poses`.
+Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& snapshot);
+
+// Trajectory simplification tolerance: 0.2% of the body height, a fraction of
+// a line width at any panel size (a panel is at least a body height tall).
+inline constexpr double kSceneToleranceFraction = 0.002;
+// Margin around the picture: 5% of the body height, so strokes and the head
+// disc do not touch the panel frame.
+inline constexpr double kSceneMarginFraction = 0.05;
+// Above this elevation the floor is seen as a plane, not as a line: no
+// ground line (views from above show the path on the floor instead).
+inline constexpr double kGroundLineMaxElevationDegrees = 30.0;
 
 }  // namespace dyncomic

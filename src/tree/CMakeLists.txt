@@ -1,4 +1,8 @@
-# Sources of the tree stage (§5.2) are listed here as they land.
+# The tree stage: bottom-up merging by combining complexity (§5.2).
 dyncomic_stage(tree
-  SOURCES tree_builder.cpp
-  DEPENDS dyncomic::snapshot)
+  SOURCES
+    combining_complexity.cpp
+    tree_builder.cpp
+    tree_json.cpp
+  DEPENDS dyncomic::snapshot
+  PRIVATE_LIBS nlohmann_json::nlohmann_json)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "motion/poses.h"
+#include "tree/combining_complexity.h"
 #include "tree/snapshot_tree.h"
 
 namespace dyncomic {
@@ -10,5 +11,12 @@ namespace dyncomic {
 // merges the adjacent pair of least combining complexity (Eq. 9) until one
 // root remains. `poses` must be normalised. Deterministic.
 SnapshotTree build_snapshot_tree(const Poses& poses);
+
+// Added by the tree stage: the same with a choice of how C_pose is evaluated
+// (the exact form is for calibration and for measuring the sampled one).
+struct TreeOptions {
+  PoseComplexityMethod pose_complexity = PoseComplexityMethod::kSampled;
+};
+SnapshotTree build_snapshot_tree(const Poses& poses, const TreeOptions& options);
 
 }  // namespace dyncomic

@@ -1,0 +1,138 @@
+#include "snapshot/body_model.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cctype>
+#include <limits>
+#include <string>
+
+#include "snapshot/frame_subsample.h"
+
+namespace dyncomic {
+namespace {
+
+// Frames the floor is judged on: enough to see every stretch of a long
+// capture, cheap enough to recompute for every picture.
+constexpr int kFloorFrames = 2048;
+
+std::string lower(const std::string& text) {
+  std::string out = text;
+  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+
+bool is_bone(const Poses& poses, int j) {
+  return j < static_cast<int>(poses.is_bone.size()) && poses.is_bone[j] != 0 &&
+         poses.parents[j] >= 0;
+}
+
+// The head: a joint (not an end site) named "head", preferring the shortest
+// such name ("Head" over "HeadTop_End"), then the first in file order.
+int find_head(const Poses& poses, const std::vector<std::uint8_t>& on_body) {
+  int best = -1;
+  for (int j = 0; j < poses.joint_count(); ++j) {
+    if (!on_body[j]) continue;
+    if (j < static_cast<int>(poses.is_end_site.size()) && poses.is_end_site[j]) continue;
+    const std::string name = lower(poses.joint_names[j]);
+    if (name.find("head") == std::string::npos) continue;
+    if (best < 0 || poses.joint_names[j].size() < poses.joint_names[best].size()) best = j;
+  }
+  return best;
+}
+
+}  // namespace
+
+BodyModel make_body_model(const Poses& poses) {
+  assert(poses.frame_count > 0);
+  const int joints = poses.joint_count();
+  BodyModel body;
+
+  std::vector<double> mass(joints, 0.0);
+  std::vector<std::uint8_t> on_body(joints, 0);
+  double total = 0;
+  for (int j = 0; j < joints; ++j) {
+    if (!is_bone(poses, j)) continue;
+    const int p = poses.parents[j];
+    const double length = (poses.at(0, j) - poses.at(0, p)).norm();
+    mass[j] += 0.5 * length;
+    mass[p] += 0.5 * length;
+    total += length;
+    on_body[j] = on_body[p] = 1;
+  }
+
+  for (int j = 0; j < joints; ++j) {
+    if (!on_body[j]) continue;
+    body.points.push_back(j);
+    body.weights.push_back(total > 0 ? mass[j] / total : 0.0);
+    const int subject = j < static_cast<int>(poses.subject.size()) ? poses.subject[j] : 0;
+    body.point_subject.push_back(subject);
+  }
+  // A skeleton without a single bone (one joint, or every link a helper):
+  // fall back to all joints, equally weighted, so the method still runs.
+  if (body.points.empty()) {
+    for (int j = 0; j < joints; ++j) {
+      body.points.push_back(j);
+      body.weights.push_back(1.0 / joints);
+      body.point_subject.push_back(j < static_cast<int>(poses.subject.size()) ? poses.subject[j]
+                                                                              : 0);
+      on_body[j] = 1;
+    }
+  }
+  // Renumber subjects 0.. in order of first appearance.
+  {
+    std::vector<int> seen;
+    for (int& s : body.point_subject) {
+      auto it = std::find(seen.begin(), seen.end(), s);
+      if (it == seen.end()) {
+        seen.push_back(s);
+        it = seen.end() - 1;
+      }
+      s = static_cast<int>(it - seen.begin());
+    }
+    body.subject_count = std::max<int>(1, static_cast<int>(seen.size()));
+  }
+
+  body.head = find_head(poses, on_body);
+  if (body.head >= 0) {
+    body.head_base = poses.parents[body.head];
+    body.head_radius = kHeadRadiusFraction * poses.body_height;
+  }
+
+  // The floor: kFloorPercentile of the per-frame lowest body point.
+  {
+    std::vector<double> lowest;
+    for (int f : evenly_spaced_frames({0, poses.frame_count - 1}, kFloorFrames)) {
+      double low = std::numeric_limits<double>::infinity();
+      for (int j : body.points) low = std::min(low, poses.at(f, j).y());
+      lowest.push_back(low);
+    }
+    const auto k = static_cast<std::size_t>(kFloorPercentile * static_cast<double>(lowest.size() - 1));
+    std::nth_element(lowest.begin(), lowest.begin() + static_cast<std::ptrdiff_t>(k), lowest.end());
+    body.floor_height = lowest[k];
+  }
+
+  // Bones inside the head (everything below the head joint) are covered by
+  // the head disc; drawing them would scribble a face rig over it.
+  std::vector<std::uint8_t> in_head(joints, 0);
+  if (body.head >= 0) {
+    for (int j = body.head + 1; j < joints; ++j) {
+      const int p = poses.parents[j];
+      if (p == body.head || (p >= 0 && in_head[p])) in_head[j] = 1;
+    }
+  }
+  for (int j = 0; j < joints; ++j) {
+    if (is_bone(poses, j) && !in_head[j]) body.bones.push_back({poses.parents[j], j});
+  }
+  return body;
+}
+
+Eigen::Vector3d head_centre(const Poses& poses, const BodyModel& body, int f) {
+  const Eigen::Vector3d head = poses.at(f, body.head);
+  if (body.head_base < 0) return head;
+  const Eigen::Vector3d along = head - poses.at(f, body.head_base);
+  const double length = along.norm();
+  if (length <= 0) return head;
+  return head + along * (body.head_radius / length);
+}
+
+}  // namespace dyncomic

@@ -1,0 +1,271 @@
+#include "snapshot/snapshot_builder.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <optional>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+
+#include "snapshot/frame_subsample.h"
+#include "snapshot/key_pose_selection.h"
+#include "snapshot/trajectory_selection.h"
+#include "snapshot/view_selection.h"
+
+namespace dyncomic {
+namespace {
+
+// The view search judges a trajectory by this many vertices, each the mean
+// position over an equal share of the duration. A picture is read at the
+// scale of its duration (§1: longer sequences show lower-resolution motion,
+// the finer strokes are in the descendants' snapshots): 16 vertices trace the
+// arc of a single stroke in detail, and the path of a long duration without
+// the sway and bob of its single steps, which would otherwise add up over the
+// steps and outweigh the key poses (a straight walk of a few seconds would be
+// seen from above for its sideways sway). It also bounds the search's cost.
+constexpr int kViewPathVertices = 16;
+// Each vertex averages at most this many evenly spaced frames of its share.
+constexpr int kViewPathFramesPerVertex = 16;
+
+ViewContent view_content(const Poses& poses, const BodyModel& body, FrameRange range,
+                         const std::array<int, 2>& joints, std::span<const int> key_frames) {
+  ViewContent content;
+  const int distinct = joints[0] == joints[1] ? 1 : 2;
+  const int vertices = std::min(range.size(), kViewPathVertices);
+  for (int t = 0; t < distinct; ++t) {
+    std::vector<Eigen::Vector3d> line;
+    line.reserve(static_cast<std::size_t>(vertices));
+    for (int v = 0; v < vertices; ++v) {
+      const FrameRange share{range.first + v * range.size() / vertices,
+                             range.first + (v + 1) * range.size() / vertices - 1};
+      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+      const std::vector<int> frames = evenly_spaced_frames(share, kViewPathFramesPerVertex);
+      for (int f : frames) sum += poses.at(f, joints[t]);
+      line.push_back(sum / static_cast<double>(frames.size()));
+    }
+    content.travel += (line.back() - line.front()) / distinct;
+    content.trajectories.push_back(std::move(line));
+  }
+  for (int f : key_frames) {
+    for (int subject = 0; subject < body.subject_count; ++subject) {
+      std::vector<Eigen::Vector3d> figure;
+      for (int k = 0; k < body.point_count(); ++k)
+        if (body.point_subject[k] == subject) figure.push_back(poses.at(f, body.points[k]));
+      content.figures.push_back(std::move(figure));
+    }
+  }
+  return content;
+}
+
+// Principal horizontal axis of the trajectory vertices (unit; zero if none).
+Eigen::Vector3d horizontal_spread(const ViewContent& content) {
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  int count = 0;
+  for (const auto& line : content.trajectories)
+    for (const auto& p : line) mean += Eigen::Vector2d(p.x(), p.z()), ++count;
+  if (count < 2) return Eigen::Vector3d::Zero();
+  mean /= count;
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
+  for (const auto& line : content.trajectories) {
+    for (const auto& p : line) {
+      const Eigen::Vector2d d = Eigen::Vector2d(p.x(), p.z()) - mean;
+      scatter += d * d.transpose();
+    }
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(scatter);
+  const Eigen::Vector2d axis = solver.eigenvectors().col(1);
+  return {axis.x(), 0.0, axis.y()};
+}
+
+struct ScreenBasis {
+  Eigen::Vector3d right, up, toward_eye, centre;
+  Eigen::Vector2d project(const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d d = p - centre;
+    return {d.dot(right), d.dot(up)};
+  }
+  double depth(const Eigen::Vector3d& p) const { return (p - centre).dot(toward_eye); }
+};
+
+ScreenBasis screen_basis(const Snapshot& snapshot) {
+  ScreenBasis basis;
+  basis.toward_eye = snapshot.view_direction.normalized();
+  Eigen::Vector3d up = snapshot.screen_up - snapshot.screen_up.dot(basis.toward_eye) *
+                                                basis.toward_eye;
+  basis.up = up.norm() > 1e-9 ? up.normalized()
+                              : screen_up_for(basis.toward_eye, Eigen::Vector3d(0, 0, -1));
+  basis.right = basis.up.cross(basis.toward_eye);
+  basis.centre = Eigen::Vector3d::Zero();
+  return basis;
+}
+
+// Ramer–Douglas–Peucker: indices of the vertices to keep (first and last
+// always), so that no dropped vertex is farther than `tolerance` from the
+// kept polyline.
+std::vector<std::size_t> simplify(const std::vector<Eigen::Vector2d>& points, double tolerance) {
+  const std::size_t n = points.size();
+  if (n <= 2) {
+    std::vector<std::size_t> all(n);
+    for (std::size_t i = 0; i < n; ++i) all[i] = i;
+    return all;
+  }
+  std::vector<std::uint8_t> keep(n, 0);
+  keep[0] = keep[n - 1] = 1;
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{0, n - 1}};
+  const double tolerance2 = tolerance * tolerance;
+  while (!stack.empty()) {
+    const auto [a, b] = stack.back();
+    stack.pop_back();
+    if (b <= a + 1) continue;
+    const Eigen::Vector2d base = points[a], span = points[b] - points[a];
+    const double span2 = span.squaredNorm();
+    double worst = -1;
+    std::size_t worst_index = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const Eigen::Vector2d d = points[i] - base;
+      const double t = span2 > 0 ? std::clamp(d.dot(span) / span2, 0.0, 1.0) : 0.0;
+      const double distance2 = (d - t * span).squaredNorm();
+      if (distance2 > worst) worst = distance2, worst_index = i;
+    }
+    if (worst > tolerance2) {
+      keep[worst_index] = 1;
+      stack.emplace_back(a, worst_index);
+      stack.emplace_back(worst_index, b);
+    }
+  }
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < n; ++i)
+    if (keep[i]) kept.push_back(i);
+  return kept;
+}
+
+struct Bounds {
+  Eigen::Vector2d min{std::numeric_limits<double>::infinity(),
+                      std::numeric_limits<double>::infinity()};
+  Eigen::Vector2d max = -min;
+  void add(const Eigen::Vector2d& p) {
+    min = min.cwiseMin(p);
+    max = max.cwiseMax(p);
+  }
+  void add(const Eigen::Vector2d& p, double radius) {
+    add(p - Eigen::Vector2d::Constant(radius));
+    add(p + Eigen::Vector2d::Constant(radius));
+  }
+};
+
+}  // namespace
+
+EntireView find_entire_view(const Poses& poses, const SnapshotContext& context) {
+  assert(poses.frame_count > 0 && poses.body_height > 0);
+  const BodyModel own = context.body ? BodyModel{} : make_body_model(poses);
+  const BodyModel& body = context.body ? *context.body : own;
+  const FrameRange all{0, poses.frame_count - 1};
+  const std::array<int, 2> joints = select_trajectory_joints(poses, body, all);
+  const std::vector<int> keys =
+      select_key_frames(poses, body, all, context.key_frame_pool, context.clouds);
+  const ViewContent content = view_content(poses, body, all, joints, keys);
+  const Eigen::Vector3d provisional_up(0.0, 0.0, -1.0);
+  EntireView view;
+  view.direction = choose_view(content, poses.body_height, std::nullopt, provisional_up).direction;
+  view.top_view_up = top_view_screen_up(view.direction, horizontal_spread(content), content.travel);
+  return view;
+}
+
+Snapshot make_snapshot(const Poses& poses, FrameRange range, const SnapshotContext& context) {
+  assert(poses.body_height > 0 && range.first >= 0 && range.last < poses.frame_count &&
+         range.first <= range.last);
+  const BodyModel own = context.body ? BodyModel{} : make_body_model(poses);
+  const BodyModel& body = context.body ? *context.body : own;
+  Snapshot snapshot;
+  snapshot.range = range;
+  snapshot.trajectory_joints = select_trajectory_joints(poses, body, range);
+  snapshot.key_frames = select_key_frames(poses, body, range, context.key_frame_pool,
+                                          context.clouds);
+  const ViewContent content =
+      view_content(poses, body, range, snapshot.trajectory_joints, snapshot.key_frames);
+  const ViewChoice choice =
+      choose_view(content, poses.body_height, context.entire_view, context.top_view_up);
+  snapshot.view_direction = choice.direction;
+  snapshot.screen_up = choice.screen_up;
+  return snapshot;
+}
+
+Scene2D make_scene(const Poses& poses, const Snapshot& snapshot) {
+  return make_scene(poses, make_body_model(poses), snapshot);
+}
+
+Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& snapshot) {
+  const FrameRange range = snapshot.range;
+  ScreenBasis basis = screen_basis(snapshot);
+
+  // Centre: middle of the 3D bounding box of the selected components.
+  Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d high = -low;
+  for (int joint : snapshot.trajectory_joints) {
+    for (int f = range.first; f <= range.last; ++f) {
+      low = low.cwiseMin(poses.at(f, joint));
+      high = high.cwiseMax(poses.at(f, joint));
+    }
+  }
+  for (int f : snapshot.key_frames) {
+    for (int j : body.points) {
+      low = low.cwiseMin(poses.at(f, j));
+      high = high.cwiseMax(poses.at(f, j));
+    }
+  }
+  basis.centre = 0.5 * (low + high);
+
+  Scene2D scene;
+  Bounds bounds;
+  const double tolerance = kSceneToleranceFraction * poses.body_height;
+  for (int t = 0; t < 2; ++t) {
+    const int joint = snapshot.trajectory_joints[t];
+    std::vector<Eigen::Vector2d> points;
+    points.reserve(static_cast<std::size_t>(range.size()));
+    for (int f = range.first; f <= range.last; ++f) {
+      points.push_back(basis.project(poses.at(f, joint)));
+      bounds.add(points.back());
+    }
+    Scene2D::Trajectory& trajectory = scene.trajectories[t];
+    trajectory.joint = joint;
+    for (std::size_t i : simplify(points, tolerance)) {
+      trajectory.points.push_back(points[i]);
+      trajectory.frames.push_back(static_cast<double>(range.first + static_cast<int>(i)));
+    }
+  }
+
+  for (int f : snapshot.key_frames) {
+    Scene2D::KeyPose pose;
+    pose.frame = f;
+    for (const auto& [parent, child] : body.bones) {
+      const Eigen::Vector3d& a = poses.at(f, parent);
+      const Eigen::Vector3d& b = poses.at(f, child);
+      Scene2D::Bone bone{basis.project(a), basis.project(b), basis.depth(0.5 * (a + b))};
+      bounds.add(bone.from);
+      bounds.add(bone.to);
+      pose.bones.push_back(bone);
+    }
+    if (body.head >= 0) {
+      pose.head = basis.project(head_centre(poses, body, f));
+      pose.head_radius = body.head_radius;
+      bounds.add(*pose.head, pose.head_radius);
+    }
+    scene.key_poses.push_back(std::move(pose));
+  }
+
+  const double elevation =
+      std::asin(std::clamp(basis.toward_eye.y(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  if (elevation <= kGroundLineMaxElevationDegrees) {
+    scene.ground_y = (body.floor_height - basis.centre.y()) * basis.up.y();
+    bounds.add(Eigen::Vector2d(bounds.min.x(), *scene.ground_y));
+  }
+
+  const double margin = kSceneMarginFraction * poses.body_height;
+  scene.min = bounds.min - Eigen::Vector2d::Constant(margin);
+  scene.max = bounds.max + Eigen::Vector2d::Constant(margin);
+  return scene;
+}
+
+}  // namespace dyncomic

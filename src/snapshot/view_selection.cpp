@@ -1,0 +1,176 @@
+#include "snapshot/view_selection.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Geometry>
+
+namespace dyncomic {
+namespace {
+
+// Scores this close (relative) are a tie, broken by the rules in the header;
+// far below any difference the grid can make, far above rounding noise.
+constexpr double kScoreTieTolerance = 1e-9;
+// Views within 90° of the cone axis: cos 90° = 0, less rounding.
+constexpr double kConeSlack = 1e-9;
+// Below this horizontal length a view counts as straight from above.
+constexpr double kVerticalEpsilon = 1e-9;
+
+struct Segments {
+  std::vector<Eigen::Vector3d> steps;
+  std::vector<double> squared;
+};
+
+Segments segments_of(const ViewContent& content) {
+  Segments s;
+  for (const auto& line : content.trajectories) {
+    for (std::size_t k = 1; k < line.size(); ++k) {
+      const Eigen::Vector3d step = line[k] - line[k - 1];
+      s.steps.push_back(step);
+      s.squared.push_back(step.squaredNorm());
+    }
+  }
+  return s;
+}
+
+double projected_length(const Segments& segments, const Eigen::Vector3d& n) {
+  double sum = 0;
+  for (std::size_t k = 0; k < segments.steps.size(); ++k) {
+    const double along = segments.steps[k].dot(n);
+    sum += std::sqrt(std::max(segments.squared[k] - along * along, 0.0));
+  }
+  return sum;
+}
+
+double projected_area(const ViewContent& content, const Eigen::Vector3d& n,
+                      std::vector<Eigen::Vector2d>& scratch) {
+  // Any orthonormal basis of the picture plane gives the same areas.
+  const Eigen::Vector3d helper =
+      std::abs(n.y()) < 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d e1 = helper.cross(n).normalized();
+  const Eigen::Vector3d e2 = n.cross(e1);
+  double sum = 0;
+  for (const auto& figure : content.figures) {
+    scratch.clear();
+    for (const auto& p : figure) scratch.emplace_back(p.dot(e1), p.dot(e2));
+    sum += convex_hull_area(scratch);
+  }
+  return sum;
+}
+
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> view_grid() {
+  std::vector<Eigen::Vector3d> grid;
+  const int steps = static_cast<int>(std::lround(360.0 / kViewGridStepDegrees));
+  const int rings = static_cast<int>(std::lround(90.0 / kViewGridStepDegrees));
+  const double step = kViewGridStepDegrees * std::numbers::pi / 180.0;
+  for (int ring = 0; ring < rings; ++ring) {
+    const double latitude = ring * step;
+    for (int k = 0; k < steps; ++k) {
+      const double longitude = k * step;
+      grid.emplace_back(std::cos(latitude) * std::sin(longitude), std::sin(latitude),
+                        std::cos(latitude) * std::cos(longitude));
+    }
+  }
+  grid.emplace_back(0.0, 1.0, 0.0);
+  return grid;
+}
+
+double view_score(const ViewContent& content, const Eigen::Vector3d& direction,
+                  double body_height) {
+  std::vector<Eigen::Vector2d> scratch;
+  return projected_length(segments_of(content), direction) / body_height +
+         projected_area(content, direction, scratch) / (body_height * body_height);
+}
+
+ViewChoice choose_view(const ViewContent& content, double body_height,
+                       const std::optional<Eigen::Vector3d>& cone_axis,
+                       const Eigen::Vector3d& top_view_up) {
+  const Segments segments = segments_of(content);
+  std::vector<Eigen::Vector2d> scratch;
+  ViewChoice best;
+  bool have = false;
+  double best_reading = 0, best_axis = 0;
+  for (const Eigen::Vector3d& n : view_grid()) {
+    const double axis = cone_axis ? n.dot(*cone_axis) : 0.0;
+    if (cone_axis && axis < -kConeSlack) continue;
+    const double score = projected_length(segments, n) / body_height +
+                         projected_area(content, n, scratch) / (body_height * body_height);
+    const Eigen::Vector3d up = screen_up_for(n, top_view_up);
+    const double reading = content.travel.dot(up.cross(n));  // travel along screen x
+    bool better = !have;
+    if (have) {
+      const double tolerance = kScoreTieTolerance * std::max(1.0, std::abs(best.score));
+      if (score > best.score + tolerance) {
+        better = true;
+      } else if (score >= best.score - tolerance) {
+        // A tie: read left to right, then nearer the cone axis, then grid order.
+        const bool reads = reading > 0, best_reads = best_reading > 0;
+        if (reads != best_reads)
+          better = reads;
+        else if (axis > best_axis + kScoreTieTolerance)
+          better = true;
+      }
+    }
+    if (better) {
+      best = {n, up, score};
+      best_reading = reading;
+      best_axis = axis;
+      have = true;
+    }
+  }
+  return best;
+}
+
+Eigen::Vector3d screen_up_for(const Eigen::Vector3d& direction,
+                              const Eigen::Vector3d& top_view_up) {
+  const Eigen::Vector3d world_up = Eigen::Vector3d::UnitY();
+  Eigen::Vector3d up = world_up - world_up.dot(direction) * direction;
+  if (up.norm() > kVerticalEpsilon) return up.normalized();
+  up = top_view_up - top_view_up.dot(direction) * direction;
+  if (up.norm() > kVerticalEpsilon) return up.normalized();
+  // top_view_up along the view: any perpendicular will do.
+  return direction.unitOrthogonal();
+}
+
+Eigen::Vector3d top_view_screen_up(const Eigen::Vector3d& entire_view,
+                                   const Eigen::Vector3d& spread, const Eigen::Vector3d& travel) {
+  const Eigen::Vector3d horizontal(entire_view.x(), 0.0, entire_view.z());
+  if (horizontal.norm() > kVerticalEpsilon) return -horizontal.normalized();
+  Eigen::Vector3d right(spread.x(), 0.0, spread.z());
+  if (right.norm() <= kVerticalEpsilon) return {0.0, 0.0, -1.0};  // screen x = world x
+  right.normalize();
+  if (right.dot(travel) < 0) right = -right;
+  // For a view along +y, right = up × y; so up = (right_z, 0, -right_x).
+  return {right.z(), 0.0, -right.x()};
+}
+
+double convex_hull_area(std::span<const Eigen::Vector2d> input) {
+  if (input.size() < 3) return 0;
+  std::vector<Eigen::Vector2d> points(input.begin(), input.end());
+  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  std::vector<Eigen::Vector2d> hull(2 * points.size());
+  std::size_t k = 0;
+  for (const auto& p : points) {  // lower hull
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0) --k;
+    hull[k++] = p;
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {  // upper hull
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  double twice = 0;
+  for (std::size_t i = 0; i + 1 < k; ++i)
+    twice += hull[i].x() * hull[i + 1].y() - hull[i + 1].x() * hull[i].y();
+  return 0.5 * std::abs(twice);
+}
+
+}  // namespace dyncomic
