@@ -1,49 +1,18 @@
 #include "layout/layout.h"
 
 #include <algorithm>
-#include <array>
-#include <cctype>
 #include <filesystem>
 #include <optional>
 
+#include "compose/length.h"
 #include "layout/str_cat.h"
 #include "layout/xml_reader.h"
 
 namespace dyncomic {
 namespace {
 
-constexpr double kPointsPerMillimetre = 72.0 / 25.4;
-constexpr double kPointsPerInch = 72.0;
-
-// Trim sizes by name, portrait, in points: ISO 216 A and B series (mm), the
-// North American sizes (in), and the US comic book trim (6 5/8 × 10 1/4 in).
-struct NamedSize {
-  std::string_view name;
-  double width, height;
-};
-constexpr std::array kPageSizes = {
-    NamedSize{"A3", 297 * kPointsPerMillimetre, 420 * kPointsPerMillimetre},
-    NamedSize{"A4", 210 * kPointsPerMillimetre, 297 * kPointsPerMillimetre},
-    NamedSize{"A5", 148 * kPointsPerMillimetre, 210 * kPointsPerMillimetre},
-    NamedSize{"A6", 105 * kPointsPerMillimetre, 148 * kPointsPerMillimetre},
-    NamedSize{"B4", 250 * kPointsPerMillimetre, 353 * kPointsPerMillimetre},
-    NamedSize{"B5", 176 * kPointsPerMillimetre, 250 * kPointsPerMillimetre},
-    NamedSize{"Letter", 8.5 * kPointsPerInch, 11 * kPointsPerInch},
-    NamedSize{"Legal", 8.5 * kPointsPerInch, 14 * kPointsPerInch},
-    NamedSize{"Tabloid", 11 * kPointsPerInch, 17 * kPointsPerInch},
-    NamedSize{"Comic", 6.625 * kPointsPerInch, 10.25 * kPointsPerInch},
-};
-
 // The largest page we accept (A0 is 841 × 1189 mm; PDF itself stops at 200 in).
 constexpr double kMaxPageSide = 200 * kPointsPerInch;
-
-bool equal_ignoring_case(std::string_view a, std::string_view b) {
-  return a.size() == b.size() &&
-         std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-           return std::tolower(static_cast<unsigned char>(x)) ==
-                  std::tolower(static_cast<unsigned char>(y));
-         });
-}
 
 enum class Orientation { kAsGiven, kPortrait, kLandscape };
 
@@ -55,16 +24,10 @@ void read_page(const ElementReader& page, Layout& layout) {
   const auto height = page.length("height", 1, kMaxPageSide);
   if (size && (width || height)) page.fail("size", "give either size or width and height, not both");
   if (size) {
-    const auto found = std::find_if(kPageSizes.begin(), kPageSizes.end(),
-                                    [&](const NamedSize& s) { return equal_ignoring_case(s.name, *size); });
-    if (found == kPageSizes.end()) {
-      std::string names;
-      for (const NamedSize& s : kPageSizes) names += str_cat(names.empty() ? "" : ", ", s.name);
-      page.fail("size", "unknown page size '" + *size + "' (expected one of: " + names +
-                            "; or width and height)");
-    }
-    g.width = found->width;
-    g.height = found->height;
+    // A name (A4, Letter, ...) or WIDTHxHEIGHT, as compose/length.h reads them.
+    const PageSize parsed = parse_page_size(*size, page.file().where(page.node(), "size"));
+    g.width = parsed.width;
+    g.height = parsed.height;
   } else if (width || height) {
     if (!width) page.fail("", "<page> has a height but no width");
     if (!height) page.fail("", "<page> has a width but no height");

@@ -10,15 +10,11 @@
 #include <sstream>
 
 #include "common/text_location.h"
+#include "compose/length.h"
 #include "layout/str_cat.h"
 
 namespace dyncomic {
 namespace {
-
-// Points per unit: 1 pt = 1/72 in (PostScript), 1 in = 25.4 mm, CSS px = 1/96 in.
-constexpr double kPointsPerInch = 72.0;
-constexpr double kPointsPerMillimetre = kPointsPerInch / 25.4;
-constexpr double kPointsPerPixel = kPointsPerInch / 96.0;
 
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
 
@@ -46,27 +42,6 @@ std::string format_number(double value) {
 }
 
 }  // namespace
-
-std::optional<double> parse_length_points(std::string_view text) {
-  text = trim(text);
-  struct Unit {
-    std::string_view suffix;
-    double points;
-  };
-  static constexpr Unit kUnits[] = {{"mm", kPointsPerMillimetre},
-                                    {"cm", 10 * kPointsPerMillimetre},
-                                    {"in", kPointsPerInch},
-                                    {"pt", 1.0},
-                                    {"px", kPointsPerPixel}};
-  for (const Unit& unit : kUnits) {
-    if (text.size() > unit.suffix.size() && text.ends_with(unit.suffix)) {
-      const auto value = parse_number(text.substr(0, text.size() - unit.suffix.size()));
-      if (!value || *value < 0) return std::nullopt;
-      return *value * unit.points;
-    }
-  }
-  return std::nullopt;
-}
 
 std::string read_text_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -186,7 +161,7 @@ std::optional<std::string> ElementReader::string(std::string_view name) const {
 std::optional<double> ElementReader::length(std::string_view name, double min, double max) const {
   const auto value = string(name);
   if (!value) return std::nullopt;
-  const auto points = parse_length_points(*value);
+  const auto points = parse_length(*value);
   if (!points) {
     fail(name, "'" + *value + "' is no length (expected a number with a unit: mm, cm, in, pt, px)");
   }
@@ -246,7 +221,7 @@ std::optional<std::vector<double>> ElementReader::lengths(std::string_view name)
     if (rest.empty()) break;
     std::size_t end = 0;
     while (end < rest.size() && !is_space(rest[end]) && rest[end] != ',') ++end;
-    const auto points = parse_length_points(rest.substr(0, end));
+    const auto points = parse_length(rest.substr(0, end));
     if (!points || *points < 0) {
       fail(name, str_cat("'", rest.substr(0, end),
                          "' is no length (expected a list of lengths with units, such as '3pt 2pt')"));

@@ -72,7 +72,8 @@ class ElementReader {
   std::string text() const;
 
   std::optional<std::string> string(std::string_view name) const;
-  // A length such as "12mm", "0.5in", "10pt", "3cm" or "24px" (1/96 in), in points.
+  // A length such as "12mm", "0.5in", "10pt", "3cm" or "24px" (1/96 in), in
+  // points, as compose/length.h parses it.
   std::optional<double> length(std::string_view name, double min = 0,
                                double max = 1e6) const;
   std::optional<double> number(std::string_view name, double min, double max) const;
@@ -102,9 +103,5 @@ class ElementReader {
   const XmlFile* file_;
   pugi::xml_node node_;
 };
-
-// Parses a length with its unit ("12mm", "0.5in", "10pt", "3cm", "24px"), in
-// points; nullopt when it does not parse.
-std::optional<double> parse_length_points(std::string_view text);
 
 }  // namespace dyncomic

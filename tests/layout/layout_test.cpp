@@ -65,6 +65,12 @@ TEST(ParseLayout, ExplicitSizeAndDefaults) {
   EXPECT_DOUBLE_EQ(layout.geometry.header_height, 0);
 }
 
+TEST(ParseLayout, SizeAsWidthByHeight) {
+  const Layout layout = parse_layout(R"(<layout><page size="200mmx100mm"/></layout>)", "t.xml");
+  EXPECT_NEAR(layout.geometry.width, 200 * kMm, 1e-9);
+  EXPECT_NEAR(layout.geometry.height, 100 * kMm, 1e-9);
+}
+
 TEST(ParseLayout, OrientationSwapsGivenSides) {
   const Layout portrait = parse_layout(R"(<layout><page width="11in" height="8.5in" orientation="portrait"/></layout>)", "t.xml");
   EXPECT_DOUBLE_EQ(portrait.geometry.width, 612);
@@ -90,8 +96,8 @@ TEST(ParseLayout, ErrorsAreLocated) {
       {"<layout>\n<margins top=\"-3mm\"/></layout>",
        "t.xml:2:10: '-3mm' is no length (expected a number with a unit: mm, cm, in, pt, px)"},
       {"<layout><page size=\"A7\"/></layout>",
-       "t.xml:1:15: unknown page size 'A7' (expected one of: A3, A4, A5, A6, B4, B5, Letter, "
-       "Legal, Tabloid, Comic; or width and height)"},
+       "t.xml:1:15: 'A7' is no page size (expected WIDTHxHEIGHT with units, such as 210mmx297mm, "
+       "or a name: A3, A4, A5, A6, B4, B5, Letter, Legal, Tabloid, Comic, optionally -landscape)"},
       {"<layout><page size=\"A4\" width=\"3in\"/></layout>",
        "t.xml:1:15: give either size or width and height, not both"},
       {"<layout><page width=\"3in\"/></layout>", "t.xml:1:9: <page> has a width but no height"},
