@@ -8,7 +8,8 @@ add_library(dyncomic_test_data STATIC support/shared_data.cpp)
 target_include_directories(dyncomic_test_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(dyncomic_test_data PUBLIC
   DYNCOMIC_SHARED_DATA="${DYNCOMIC_SHARED_DATA}"
-  DYNCOMIC_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  DYNCOMIC_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  DYNCOMIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dyncomic_test_data PUBLIC GTest::gtest)
 
 add_library(dyncomic_test_cli STATIC support/run_command.cpp)

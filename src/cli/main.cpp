@@ -2,6 +2,7 @@
 //
 // Exit codes: 0 success, 1 bad input (one line "file:line[:col]: message"),
 // 2 bad usage.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -28,6 +29,21 @@ int main(int argc, char** argv) {
   dyncomic::cli::add_comic_command(app);
   dyncomic::cli::add_timebar_command(app);
   dyncomic::cli::add_demo_command(app);
+
+  // CLI11 would answer a mistyped command with "A subcommand is required";
+  // name it instead.
+  if (argc > 1 && argv[1][0] != '-') {
+    const auto commands = app.get_subcommands([](const CLI::App*) { return true; });
+    const bool known = std::any_of(commands.begin(), commands.end(),
+                                   [&](const CLI::App* c) { return c->get_name() == argv[1]; });
+    if (!known) {
+      std::string names;
+      for (const CLI::App* c : commands) names += (names.empty() ? "" : ", ") + c->get_name();
+      std::cerr << "dyncomic: unknown command '" << argv[1] << "' (commands: " << names
+                << "; see dyncomic --help)\n";
+      return 2;
+    }
+  }
 
   try {
     app.parse(argc, argv);

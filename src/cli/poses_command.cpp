@@ -27,6 +27,16 @@ void append_number(std::string& out, double value) {
   out.append(buffer, result.ptr);
 }
 
+// Times are products of a frame index and a frame time printed with about 7
+// digits: 9 significant digits show them without binary noise (1.66667,
+// not 1.6666699999999999).
+void append_time(std::string& out, double seconds) {
+  char buffer[32];
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, seconds, std::chars_format::general, 9);
+  out.append(buffer, result.ptr);
+}
+
 // Column names: end sites take their parent's name plus "_end" (then "_end2", ...).
 std::vector<std::string> csv_joint_names(const Poses& poses) {
   std::vector<std::string> names;
@@ -60,7 +70,7 @@ std::string to_csv(const Poses& poses, const std::vector<int>& frames) {
     const int source_frame = poses.first_source_frame + f;
     out += std::to_string(source_frame);
     out += ',';
-    append_number(out, source_frame * poses.frame_time);
+    append_time(out, source_frame * poses.frame_time);
     for (const Eigen::Vector3d& p : poses.frame(f)) {
       for (int axis = 0; axis < 3; ++axis) {
         out += ',';

@@ -44,7 +44,7 @@ std::string quote(std::string_view text) {
   std::string shown(text.substr(0, kMaxQuote));
   if (text.size() > kMaxQuote) shown += "...";
   for (char& c : shown)
-    if (static_cast<unsigned char>(c) < 0x20) c = '?';
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
   return "'" + shown + "'";
 }
 
@@ -399,8 +399,8 @@ MotionHeader read_motion_header(Cursor& in) {
   header.frame_time = *frame_time;
   // Whatever else is on this line is not a frame.
   in.skip_spaces();
-  if (!in.at_end() && !is_line_end(in.text()[in.pos()]))
-    in.fail(in.pos(), "unexpected " + quote(in.rest_of_line()) + " after the frame time");
+  if (const std::size_t extra = in.pos(); !in.at_end() && !is_line_end(in.text()[extra]))
+    in.fail(extra, "unexpected " + quote(in.rest_of_line()) + " after the frame time");
   return header;
 }
 
@@ -587,7 +587,12 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
   // With no channels a frame line is empty: the declared count is all there is.
   if (width == 0) frames = declared;
   if (frames < declared && warnings) {
-    const int last_line = line_of(text, data_start, data_line, text.size());
+    // Name the last complete frame line (or the Frames: line when none is).
+    std::size_t last_frame_line = 0;
+    for (const ChunkResult& chunk : results)
+      if (!chunk.frame_lines.empty()) last_frame_line = chunk.frame_lines.back();
+    const int last_line = frames == 0 ? header.frames_line
+                                      : line_of(text, data_start, data_line, last_frame_line);
     warnings->push_back(motion.source + ":" + std::to_string(last_line) +
                         ": warning: the file ends after " + std::to_string(frames) + " of the " +
                         std::to_string(declared) + " frames declared; keeping the complete frames");

@@ -25,9 +25,10 @@ constexpr std::size_t kMaxPositions = std::size_t{64} << 20;
 // over the motion (real captures print 5–6 significant digits, so their
 // bones vary by ~1e-5); Bandai's joint_Root→Hips link changes by metres.
 constexpr double kRigidTolerance = 1e-3;
-// A link shorter than this fraction of all links' total length is a point
-// (CMU's zero LHipJoint offsets, Bandai's zero end sites), not a bone.
-constexpr double kDegenerateFraction = 1e-5;
+// A link shorter than this fraction of the median link is a point (CMU's
+// zero LHipJoint offsets, Bandai's zero end sites, Character Creator's
+// 0.0002 cm twist links), not a bone.
+constexpr double kDegenerateFraction = 1e-3;
 
 // Frames per thread below which threads cost more than they save.
 constexpr std::size_t kFramesPerThread = 512;
@@ -115,15 +116,20 @@ void find_bones(Poses& poses) {
       sum_length[j] += length;
     }
   }
-  double total = 0;
+  std::vector<double> means;
   for (int j = 0; j < joints; ++j)
-    if (poses.parents[j] >= 0) total += sum_length[j] / static_cast<double>(frames.size());
+    if (poses.parents[j] >= 0) means.push_back(sum_length[j] / static_cast<double>(frames.size()));
+  double median = 0;
+  if (!means.empty()) {
+    std::nth_element(means.begin(), means.begin() + static_cast<std::ptrdiff_t>(means.size() / 2), means.end());
+    median = means[means.size() / 2];
+  }
   poses.is_bone.assign(static_cast<std::size_t>(joints), 0);
   poses.is_helper_link.assign(static_cast<std::size_t>(joints), 0);
   for (int j = 0; j < joints; ++j) {
     if (poses.parents[j] < 0 || frames.empty()) continue;
     const double mean = sum_length[j] / static_cast<double>(frames.size());
-    const bool degenerate = mean <= kDegenerateFraction * total;
+    const bool degenerate = mean <= kDegenerateFraction * median;
     const bool rigid = max_length[j] - min_length[j] <= kRigidTolerance * mean;
     poses.is_bone[j] = !degenerate && rigid;
     poses.is_helper_link[j] = !rigid;
@@ -132,15 +138,24 @@ void find_bones(Poses& poses) {
 
 }  // namespace
 
-Poses compute_world_positions(const Motion& motion, std::span<const int> frames) {
-  const Skeleton& skeleton = motion.skeleton;
-  const std::size_t joints = skeleton.joints.size();
-  if (joints > 0 && frames.size() > kMaxPositions / joints) {
+namespace {
+
+void check_size(const Motion& motion, std::size_t frames) {
+  const std::size_t joints = motion.skeleton.joints.size();
+  if (joints > 0 && frames > kMaxPositions / joints) {
     throw InputError({motion.source, 0, 0},
-                     "too large: " + std::to_string(frames.size()) + " frames of " +
+                     "too large: " + std::to_string(frames) + " frames of " +
                          std::to_string(joints) + " joints exceed the limit of " +
                          std::to_string(kMaxPositions) + " joint positions");
   }
+}
+
+}  // namespace
+
+Poses compute_world_positions(const Motion& motion, std::span<const int> frames) {
+  const Skeleton& skeleton = motion.skeleton;
+  const std::size_t joints = skeleton.joints.size();
+  check_size(motion, frames.size());
   Poses poses;
   poses.source = motion.source;
   poses.frame_count = static_cast<int>(frames.size());
@@ -183,6 +198,7 @@ Poses compute_world_positions(const Motion& motion, std::span<const int> frames)
 }
 
 Poses compute_world_positions(const Motion& motion) {
+  check_size(motion, static_cast<std::size_t>(motion.frame_count));
   std::vector<int> all(static_cast<std::size_t>(motion.frame_count));
   for (int f = 0; f < motion.frame_count; ++f) all[static_cast<std::size_t>(f)] = f;
   return compute_world_positions(motion, all);

@@ -1,1 +1,5 @@
-# motion stage tests are added here as they land.
+dyncomic_test_suite(motion_tests
+  SOURCES bvh_reader_test.cpp forward_kinematics_test.cpp normalize_test.cpp
+          reference_positions_test.cpp examples_test.cpp
+  LIBS dyncomic::motion dyncomic_examples)
+target_include_directories(motion_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -1,0 +1,184 @@
+#include "motion/bvh_reader.h"
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "motion/malformed_cases.h"
+
+namespace dyncomic {
+namespace {
+
+using testing::kValidBvh;
+using testing::valid_with;
+
+std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = 0; (at = text.find(from, at)) != std::string::npos; at += to.size())
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(BvhReader, ReadsTheHierarchyAndFrames) {
+  const Motion motion = read_bvh(kValidBvh, "valid.bvh");
+  EXPECT_EQ(motion.source, "valid.bvh");
+  ASSERT_EQ(motion.skeleton.joint_count(), 3);
+  const auto& joints = motion.skeleton.joints;
+  EXPECT_EQ(joints[0].name, "Hips");
+  EXPECT_EQ(joints[0].parent, -1);
+  EXPECT_EQ(joints[0].channels.size(), 6u);
+  EXPECT_EQ(joints[0].channels[3], Channel::kZrotation);
+  EXPECT_EQ(joints[1].name, "Chest");
+  EXPECT_EQ(joints[1].parent, 0);
+  EXPECT_EQ(joints[1].first_channel, 6);
+  EXPECT_EQ(joints[1].offset, Eigen::Vector3d(0, 10, 0));
+  EXPECT_EQ(joints[1].line, 6);
+  EXPECT_TRUE(joints[2].is_end_site);
+  EXPECT_EQ(joints[2].name, "End Site");
+  EXPECT_EQ(joints[2].parent, 1);
+  EXPECT_EQ(motion.skeleton.channel_count, 9);
+  EXPECT_EQ(motion.frame_count, 2);
+  EXPECT_DOUBLE_EQ(motion.frame_time, 0.033333);
+  ASSERT_EQ(motion.channel_values.size(), 18u);
+  EXPECT_EQ(motion.frame(1)[0], 1.0);
+  EXPECT_EQ(motion.frame(1)[7], 90.0);
+}
+
+// Every variant a real file may use reads to the same motion as kValidBvh.
+TEST(BvhReader, AcceptsTheFormatAsFoundInTheWild) {
+  struct Variant {
+    const char* name;
+    std::string text;
+  };
+  const std::vector<Variant> variants = {
+      {"crlf", replace_all(kValidBvh, "\n", "\r\n")},
+      {"lone_cr", replace_all(kValidBvh, "\n", "\r")},
+      {"tabs", replace_all(kValidBvh, "  ", "\t")},
+      {"blank_lines", replace_all(kValidBvh, "\n", "\n\n  \n")},
+      {"utf8_bom", "\xEF\xBB\xBF" + kValidBvh},
+      {"frames_followed_by_tabs", valid_with("Frames: 2", "Frames:\t\t2")},
+      {"frames_colon_apart", valid_with("Frames: 2", "Frames : 2")},
+      {"end_site_upper_case", valid_with("End Site", "END SITE")},
+      {"end_site_lower_case", valid_with("End Site", "end site")},
+      {"keywords_any_case", valid_with("ROOT Hips", "root Hips")},
+      {"brace_on_joint_line", valid_with("JOINT Chest\n  {", "JOINT Chest {")},
+      {"brace_and_offset_on_one_line", valid_with("{\n    OFFSET 0 10 0", "{ OFFSET 0 10 0")},
+      {"leading_dot_and_exponent", valid_with("Frame Time: 0.033333", "Frame Time: .033333") },
+      {"plus_signs_and_exponents", valid_with("1 0 0 0 0 0 0 90 0", "+1 0E0 0.0e+00 -0 0 0 0 9.0E1 1.2E-16")},
+      {"trailing_spaces", replace_all(kValidBvh, "\n", " \t\n")},
+      {"no_final_newline", kValidBvh.substr(0, kValidBvh.size() - 1)},
+  };
+  const Motion expected = read_bvh(kValidBvh, "valid.bvh");
+  for (const auto& variant : variants) {
+    SCOPED_TRACE(variant.name);
+    const Motion motion = read_bvh(variant.text, "variant.bvh");
+    ASSERT_EQ(motion.skeleton.joint_count(), 3);
+    EXPECT_EQ(motion.skeleton.joints[1].name, "Chest");
+    EXPECT_EQ(motion.skeleton.joints[1].offset, expected.skeleton.joints[1].offset);
+    EXPECT_EQ(motion.frame_count, 2);
+    ASSERT_EQ(motion.channel_values.size(), expected.channel_values.size());
+    for (std::size_t i = 0; i < motion.channel_values.size(); ++i)
+      EXPECT_NEAR(motion.channel_values[i], expected.channel_values[i], 1e-12) << i;
+  }
+}
+
+TEST(BvhReader, KeepsJointNamesWithSpaces) {
+  const Motion motion = read_bvh(valid_with("JOINT Chest", "JOINT Upper  Chest 2"), "f.bvh");
+  EXPECT_EQ(motion.skeleton.joints[1].name, "Upper  Chest 2");
+  const Motion braced = read_bvh(valid_with("JOINT Chest\n  {", "JOINT Upper Chest{"), "f.bvh");
+  EXPECT_EQ(braced.skeleton.joints[1].name, "Upper Chest");
+}
+
+TEST(BvhReader, ReadsAnyChannelCountAndOrderOnAnyJoint) {
+  // Position channels on a child joint, rotations in another order, a joint
+  // with no channels at all.
+  const std::string text =
+      "HIERARCHY\nROOT A\n{\n OFFSET 1 2 3\n CHANNELS 3 Yrotation Xrotation Zrotation\n"
+      " JOINT B\n {\n  OFFSET 0 1 0\n  CHANNELS 6 Zrotation Xposition Yrotation Yposition Xrotation Zposition\n"
+      "  JOINT C\n  {\n   OFFSET 0 1 0\n   CHANNELS 0\n   End Site\n   {\n    OFFSET 0 1 0\n   }\n  }\n }\n}\n"
+      "MOTION\nFrames: 1\nFrame Time: 0.01\n1 2 3 4 5 6 7 8 9\n";
+  const Motion motion = read_bvh(text, "f.bvh");
+  ASSERT_EQ(motion.skeleton.joint_count(), 4);
+  EXPECT_EQ(motion.skeleton.joints[0].channels,
+            (std::vector<Channel>{Channel::kYrotation, Channel::kXrotation, Channel::kZrotation}));
+  EXPECT_EQ(motion.skeleton.joints[1].channels[1], Channel::kXposition);
+  EXPECT_EQ(motion.skeleton.joints[1].first_channel, 3);
+  EXPECT_TRUE(motion.skeleton.joints[2].channels.empty());
+  EXPECT_EQ(motion.skeleton.joints[2].first_channel, 9);
+  EXPECT_EQ(motion.skeleton.channel_count, 9);
+}
+
+TEST(BvhReader, ReadsSeveralRootsAsSeveralSubjects) {
+  const std::string hierarchy = kValidBvh.substr(0, kValidBvh.find("MOTION"));
+  const std::string second = hierarchy.substr(hierarchy.find("ROOT"));
+  const std::string text = hierarchy + replace_all(second, "Hips", "Hips2") +
+                           "MOTION\nFrames: 1\nFrame Time: 0.5\n" + std::string(35, ' ') +
+                           "0 0 0 0 0 0 0 0 0 1 1 1 1 1 1 1 1 1\n";
+  const Motion motion = read_bvh(text, "two.bvh");
+  ASSERT_EQ(motion.skeleton.joint_count(), 6);
+  EXPECT_EQ(motion.skeleton.joints[3].name, "Hips2");
+  EXPECT_EQ(motion.skeleton.joints[3].parent, -1);
+  EXPECT_EQ(motion.skeleton.joints[4].parent, 3);
+  EXPECT_EQ(motion.skeleton.joints[3].first_channel, 9);
+  EXPECT_EQ(motion.skeleton.channel_count, 18);
+}
+
+TEST(BvhReader, KeepsTheCompleteFramesOfATruncatedFileAndWarns) {
+  const std::string text = valid_with("Frames: 2", "Frames: 5");
+  std::vector<std::string> warnings;
+  const Motion motion = read_bvh(text, "short.bvh", &warnings);
+  EXPECT_EQ(motion.frame_count, 2);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0],
+            "short.bvh:20: warning: the file ends after 2 of the 5 frames declared; keeping the "
+            "complete frames");
+}
+
+TEST(BvhReader, AHugeDeclaredFrameCountAllocatesOnlyWhatIsPresent) {
+  const std::string text = valid_with("Frames: 2", "Frames: 2147483647");
+  std::vector<std::string> warnings;
+  const Motion motion = read_bvh(text, "lying.bvh", &warnings);
+  EXPECT_EQ(motion.frame_count, 2);
+  EXPECT_LE(motion.channel_values.capacity(), 64u);
+  EXPECT_EQ(warnings.size(), 1u);
+}
+
+TEST(BvhReader, ReadsDeeplyNestedJointsWithoutRecursion) {
+  // 200,000 nested joints: a stack overflow for a recursive reader.
+  constexpr int kDepth = 200000;
+  std::string text = "HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n";
+  text.reserve(static_cast<std::size_t>(kDepth) * 40);
+  for (int i = 1; i < kDepth; ++i) text += "JOINT J" + std::to_string(i) + "\n{\nOFFSET 0 1 0\n";
+  for (int i = 0; i < kDepth; ++i) text += "}\n";
+  text += "MOTION\nFrames: 1\nFrame Time: 1\n1 2 3\n";
+  const Motion motion = read_bvh(text, "deep.bvh");
+  ASSERT_EQ(motion.skeleton.joint_count(), kDepth);
+  EXPECT_EQ(motion.skeleton.joints.back().parent, kDepth - 2);
+}
+
+TEST(BvhReader, ReportsEveryMalformedCaseWithItsLineAndColumn) {
+  const auto cases = testing::malformed_cases();
+  ASSERT_GE(cases.size(), 25u);
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    try {
+      read_bvh(c.text, std::string(c.name) + ".bvh");
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.where().file, std::string(c.name) + ".bvh");
+      EXPECT_EQ(error.where().line, c.line);
+      EXPECT_EQ(error.where().column, c.column);
+      EXPECT_EQ(error.message(), c.message);
+    }
+  }
+}
+
+TEST(BvhReader, ReportsAMissingFile) {
+  try {
+    read_bvh_file("/nonexistent/walk.bvh");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_STREQ(error.what(), "/nonexistent/walk.bvh: cannot open the motion file");
+  }
+}
+
+}  // namespace
+}  // namespace dyncomic
