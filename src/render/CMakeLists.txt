@@ -13,6 +13,8 @@ dyncomic_stage(render
     background_sheet.cpp
     render_surface.cpp
     document_renderer.cpp
+    comic_renderer.cpp
+    timebar_renderer.cpp
   DEPENDS dyncomic::layout
   PRIVATE_LIBS PkgConfig::POPPLER_GLIB PkgConfig::FONTCONFIG)
 # Cairo, HarfBuzz and FreeType types appear in the stage's headers

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <string>
 
+#include <sys/stat.h>
+
 namespace dyncomic {
 
 std::optional<OutputFormat> parse_output_format(std::string_view name) {
@@ -14,6 +16,18 @@ std::optional<OutputFormat> parse_output_format(std::string_view name) {
   if (lower == "svg") return OutputFormat::kSvg;
   if (lower == "png") return OutputFormat::kPng;
   return std::nullopt;
+}
+
+std::optional<OutputFormat> choose_output_format(std::string_view path, std::string_view requested) {
+  if (!requested.empty()) return parse_output_format(requested);
+  if (path == "-") return OutputFormat::kPdf;
+  return output_format_for_path(path);
+}
+
+std::optional<std::int64_t> file_timestamp(const std::string& path) {
+  struct stat info {};
+  if (path.empty() || path == "-" || ::stat(path.c_str(), &info) != 0) return std::nullopt;
+  return static_cast<std::int64_t>(info.st_mtime);
 }
 
 std::optional<OutputFormat> output_format_for_path(std::string_view path) {

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace dyncomic {
@@ -15,6 +16,17 @@ std::optional<OutputFormat> output_format_for_path(std::string_view path);
 
 // "pdf", "svg", "png" (any case) → the format; nullopt otherwise.
 std::optional<OutputFormat> parse_output_format(std::string_view name);
+
+// The format to write: `requested` ("pdf", "svg", "png"; from a --format
+// option) when not empty, else the one `path`'s extension names, else PDF
+// for standard output ("-"). nullopt when `requested` is no format or the
+// extension is none of the three (the caller reports the usage error).
+std::optional<OutputFormat> choose_output_format(std::string_view path, std::string_view requested);
+
+// The modification time of the file at `path` (seconds since 1970), as a
+// document date that depends on the input only; nullopt for "-" or when
+// the file cannot be examined.
+std::optional<std::int64_t> file_timestamp(const std::string& path);
 
 struct RenderOptions {
   OutputFormat format = OutputFormat::kPdf;
