@@ -14,6 +14,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
+#include <cerrno>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +25,11 @@
 #include <optional>
 #include <span>
 #include <thread>
+
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <fast_float/fast_float.h>
 
@@ -420,10 +427,25 @@ struct ChunkError {
 };
 
 struct ChunkResult {
-  std::vector<double> values;
+  std::size_t value_count = 0;           // values written
   std::vector<std::size_t> frame_lines;  // offset of each frame line's start
   std::optional<ChunkError> error;
 };
+
+// White-space-separated tokens in [begin, end): the most values the chunk
+// can hold, so that every chunk can parse straight into its slice of the
+// motion's values.
+std::size_t count_tokens(std::string_view text, std::size_t begin, std::size_t end) {
+  std::size_t tokens = 0;
+  bool in_token = false;
+  for (std::size_t p = begin; p < end; ++p) {
+    const char c = text[p];
+    const bool separator = c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+    tokens += !separator && !in_token;
+    in_token = !separator;
+  }
+  return tokens;
+}
 
 // The position after the first line end at or after `p` (LF, CRLF or a lone CR).
 std::size_t next_line_start(std::string_view text, std::size_t p) {
@@ -436,15 +458,8 @@ std::size_t next_line_start(std::string_view text, std::size_t p) {
 // Parses the frame lines in [begin, end): each non-blank line must hold
 // exactly `width` finite numbers. Stops at the first error.
 ChunkResult parse_frame_lines(std::string_view text, std::size_t begin, std::size_t end,
-                              std::size_t width) {
+                              std::size_t width, double* out) {
   ChunkResult result;
-  // Reserve from the first line's length, bounded by what the bytes can
-  // hold (a value takes at least two: "0 "), so a lying count allocates nothing.
-  const std::size_t first_line = next_line_start(text, begin) - begin;
-  if (first_line > 0 && width > 0) {
-    const std::size_t estimate = (end - begin) / first_line * width + width;
-    result.values.reserve(std::min(estimate + estimate / 8, (end - begin) / 2 + 1));
-  }
   const char* const base = text.data();
   std::size_t p = begin;
   while (p < end) {
@@ -472,7 +487,7 @@ ChunkResult parse_frame_lines(std::string_view text, std::size_t begin, std::siz
         result.error = ChunkError{ChunkError::Kind::kTooManyValues, token, line_start};
         return result;
       }
-      result.values.push_back(value);
+      out[result.value_count++] = value;
       ++values;
       p = stop;
     }
@@ -517,13 +532,22 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
   for (std::size_t c = 1; c < chunks; ++c)
     bounds.push_back(std::max(bounds.back(), next_line_start(text, data_start + bytes * c / chunks)));
   bounds.push_back(text.size());
-  std::vector<ChunkResult> results(chunks);
-  {
+  // Two passes over the chunks: count the tokens, then parse each chunk
+  // into its own slice of the values (no copies, nothing over-allocated).
+  std::vector<std::size_t> first_value(chunks + 1, 0);
+  auto in_parallel = [chunks](const auto& work) {
     std::vector<std::jthread> workers;
-    for (std::size_t c = 1; c < chunks; ++c)
-      workers.emplace_back([&, c] { results[c] = parse_frame_lines(text, bounds[c], bounds[c + 1], width); });
-    results[0] = parse_frame_lines(text, bounds[0], bounds[1], width);
-  }
+    for (std::size_t c = 1; c < chunks; ++c) workers.emplace_back(work, c);
+    work(std::size_t{0});
+  };
+  in_parallel([&](std::size_t c) { first_value[c + 1] = count_tokens(text, bounds[c], bounds[c + 1]); });
+  for (std::size_t c = 0; c < chunks; ++c) first_value[c + 1] += first_value[c];
+  motion.channel_values.resize(first_value[chunks]);
+  std::vector<ChunkResult> results(chunks);
+  in_parallel([&](std::size_t c) {
+    results[c] = parse_frame_lines(text, bounds[c], bounds[c + 1], width,
+                                   motion.channel_values.data() + first_value[c]);
+  });
 
   // Report what a front-to-back reading meets first: a bad line, or a
   // frame line beyond the declared count.
@@ -576,14 +600,8 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
     }
   }
 
-  std::size_t total = 0;
-  for (const ChunkResult& chunk : results) total += chunk.values.size();
-  motion.channel_values = std::move(results[0].values);
-  motion.channel_values.reserve(total);
-  for (ChunkResult& chunk : std::span(results).subspan(1)) {
-    motion.channel_values.insert(motion.channel_values.end(), chunk.values.begin(), chunk.values.end());
-    chunk.values = {};
-  }
+  // Without errors every token was a value: the slices are full.
+  for (std::size_t c = 0; c < chunks; ++c) assert(results[c].value_count == first_value[c + 1] - first_value[c]);
   // With no channels a frame line is empty: the declared count is all there is.
   if (width == 0) frames = declared;
   if (frames < declared && warnings) {
@@ -616,25 +634,63 @@ Motion read_bvh(std::string_view text, const std::string& file_name,
   return motion;
 }
 
-Motion read_bvh_file(const std::string& path, std::vector<std::string>* warnings) {
-  std::string text;
-  std::error_code error;
-  if (path == "-") {
-    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-  } else if (std::filesystem::is_directory(path, error)) {
-    throw InputError({path, 0, 0}, "is a folder, not a motion file");
-  } else {
-    std::ifstream file(path, std::ios::binary);
-    if (!file) throw InputError({path, 0, 0}, "cannot open the motion file");
-    if (std::filesystem::is_regular_file(path, error)) {
-      text.resize(static_cast<std::size_t>(std::filesystem::file_size(path, error)));
-      if (error || !file.read(text.data(), static_cast<std::streamsize>(text.size())))
-        throw InputError({path, 0, 0}, "cannot read the motion file");
-    } else {
-      text.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+namespace {
+
+// A read-only view of a whole file: mapped where the file is a regular one
+// (no copy of a large capture), read into memory otherwise (pipes).
+class FileText {
+ public:
+  explicit FileText(const std::string& path) {
+    std::error_code error;
+    if (path == "-") {
+      owned_.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+      return;
     }
+    if (std::filesystem::is_directory(path, error))
+      throw InputError({path, 0, 0}, "is a folder, not a motion file");
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) throw InputError({path, 0, 0}, "cannot open the motion file");
+    struct stat status {};
+    if (::fstat(fd, &status) == 0 && S_ISREG(status.st_mode) && status.st_size > 0) {
+      size_ = static_cast<std::size_t>(status.st_size);
+      void* mapped = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+      if (mapped != MAP_FAILED) {
+        mapped_ = static_cast<const char*>(mapped);
+        ::close(fd);
+        return;
+      }
+    }
+    size_ = 0;
+    char buffer[1 << 16];
+    for (ssize_t n; (n = ::read(fd, buffer, sizeof buffer)) != 0;) {
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        ::close(fd);
+        throw InputError({path, 0, 0}, "cannot read the motion file");
+      }
+      owned_.append(buffer, static_cast<std::size_t>(n));
+    }
+    ::close(fd);
   }
-  return read_bvh(text, path, warnings);
+  ~FileText() {
+    if (mapped_) ::munmap(const_cast<char*>(mapped_), size_);
+  }
+  FileText(const FileText&) = delete;
+  FileText& operator=(const FileText&) = delete;
+
+  std::string_view text() const { return mapped_ ? std::string_view(mapped_, size_) : owned_; }
+
+ private:
+  const char* mapped_ = nullptr;
+  std::size_t size_ = 0;
+  std::string owned_;
+};
+
+}  // namespace
+
+Motion read_bvh_file(const std::string& path, std::vector<std::string>* warnings) {
+  const FileText file(path);
+  return read_bvh(file.text(), path, warnings);
 }
 
 }  // namespace dyncomic
