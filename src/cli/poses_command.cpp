@@ -87,6 +87,7 @@ std::string to_json(const Poses& poses, const std::vector<int>& frames, const st
   json["source"] = poses.source;
   json["space"] = space;
   json["up_axis"] = space == "file" ? std::string(to_string(poses.file_up)) : std::string("y");
+  json["frame_count"] = poses.frame_count;
   json["frame_time"] = poses.frame_time;
   json["joints"] = poses.joint_names;
   auto& frame_list = json["frames"] = nlohmann::ordered_json::array();
@@ -121,7 +122,7 @@ void add_poses_command(CLI::App& app) {
   auto* command = app.add_subcommand("poses", "Export world positions of every joint and end site");
   command->description(
       "Export the world position of every joint and end site at every frame (after forward "
-      "kinematics).\nJSON: {source, space, up_axis, frame_time, joints (file order, end sites "
+      "kinematics).\nJSON: {source, space, up_axis, frame_count, frame_time, joints (file order, end sites "
       "named 'End Site'), frames (0-based file frames), positions[i][j] = [x, y, z]}.\n"
       "CSV: one row per frame: frame,time,<joint>.x,<joint>.y,<joint>.z,... (end sites are "
       "named after their parent plus '_end').");
