@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -133,6 +135,52 @@ double ink_fraction(const std::string& pdf, int page_index, const Rect& rect, un
   cairo_surface_destroy(surface);
   g_object_unref(page);
   return static_cast<double>(inked) / (static_cast<double>(w) * h);
+}
+
+PdfRaster::PdfRaster(const std::string& pdf, double dpi) : scale_(dpi / 72.0) {
+  PopplerDoc document(pdf);
+  if (document.doc == nullptr) return;
+  for (int i = 0; i < poppler_document_get_n_pages(document.doc); ++i) {
+    PopplerPage* page = poppler_document_get_page(document.doc, i);
+    double w = 0, h = 0;
+    poppler_page_get_size(page, &w, &h);
+    cairo_surface_t* surface = cairo_image_surface_create(
+        CAIRO_FORMAT_RGB24, static_cast<int>(std::ceil(w * scale_)), static_cast<int>(std::ceil(h * scale_)));
+    cairo_t* cr = cairo_create(surface);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    cairo_scale(cr, scale_, scale_);
+    poppler_page_render_for_printing(page, cr);
+    cairo_destroy(cr);
+    cairo_surface_flush(surface);
+    images_.push_back(surface);
+    g_object_unref(page);
+  }
+}
+
+PdfRaster::~PdfRaster() {
+  for (void* image : images_) cairo_surface_destroy(static_cast<cairo_surface_t*>(image));
+}
+
+double PdfRaster::ink(int page, const Rect& rect, unsigned background) const {
+  auto* surface = static_cast<cairo_surface_t*>(images_.at(static_cast<std::size_t>(page)));
+  const int width = cairo_image_surface_get_width(surface), height = cairo_image_surface_get_height(surface);
+  const int x0 = std::clamp(static_cast<int>(std::ceil(rect.x * scale_)), 0, width);
+  const int y0 = std::clamp(static_cast<int>(std::ceil(rect.y * scale_)), 0, height);
+  const int x1 = std::clamp(static_cast<int>((rect.x + rect.w) * scale_), 0, width);
+  const int y1 = std::clamp(static_cast<int>((rect.y + rect.h) * scale_), 0, height);
+  if (x1 <= x0 || y1 <= y0) return 0;
+  const unsigned char* data = cairo_image_surface_get_data(surface);
+  const int stride = cairo_image_surface_get_stride(surface);
+  const int br = (background >> 16) & 0xFF, bg = (background >> 8) & 0xFF, bb = background & 0xFF;
+  long inked = 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const unsigned char* px = data + y * stride + 4 * x;
+      if (std::abs(px[2] - br) > 48 || std::abs(px[1] - bg) > 48 || std::abs(px[0] - bb) > 48) ++inked;
+    }
+  }
+  return static_cast<double>(inked) / (static_cast<double>(x1 - x0) * (y1 - y0));
 }
 
 std::string write_temp_file(const std::string& bytes, const std::string& suffix) {

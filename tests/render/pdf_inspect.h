@@ -36,6 +36,23 @@ PdfInfo read_pdf(const std::string& pdf);
 double ink_fraction(const std::string& pdf, int page, const Rect& rect, unsigned background,
                     double dpi = 60);
 
+// Every page of a PDF rasterised once (by Poppler), for many ink checks.
+class PdfRaster {
+ public:
+  PdfRaster(const std::string& pdf, double dpi);
+  ~PdfRaster();
+  PdfRaster(const PdfRaster&) = delete;
+  PdfRaster& operator=(const PdfRaster&) = delete;
+
+  int pages() const { return static_cast<int>(images_.size()); }
+  // As ink_fraction(), on page `page`.
+  double ink(int page, const Rect& rect, unsigned background) const;
+
+ private:
+  double scale_;
+  std::vector<void*> images_;  // cairo_surface_t*
+};
+
 // Writes `bytes` to a fresh file in the temporary folder; returns its path.
 std::string write_temp_file(const std::string& bytes, const std::string& suffix);
 

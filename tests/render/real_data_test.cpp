@@ -1,0 +1,109 @@
+// Issue 5, "What must hold", on real motion capture: every motion of
+// ../shared/data/cmu-* and a sample of bandai-1, with every shipped layout ×
+// template, read back as a user's tools would.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "compose/page_planner.h"
+#include "layout/resources.h"
+#include "motion/bvh_reader.h"
+#include "motion/forward_kinematics.h"
+#include "motion/normalize.h"
+#include "pdf_inspect.h"
+#include "render/comic_renderer.h"
+#include "support/shared_data.h"
+#include "tree/tree_builder.h"
+
+namespace dyncomic {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Every 29th of the 174 bandai-1 files: six, spread over the contents
+// (bow, bye, dance, ..., walk) and styles.
+constexpr std::size_t kBandaiStride = 29;
+
+std::vector<fs::path> motions() {
+  std::vector<fs::path> files = testing::shared_bvh_files("cmu-131");
+  for (const fs::path& f : testing::shared_bvh_files("cmu-cc")) files.push_back(f);
+  const std::vector<fs::path> bandai = testing::shared_bvh_files("bandai-1");
+  for (std::size_t i = 0; i < bandai.size(); i += kBandaiStride) files.push_back(bandai[i]);
+  return files;
+}
+
+Poses read_poses(const fs::path& file) {
+  return normalize_poses(compute_world_positions(read_bvh_file(file.string())));
+}
+
+unsigned rgb(const Color& c) {
+  const auto byte = [](double v) { return static_cast<unsigned>(std::lround(v * 255)); };
+  return (byte(c.r) << 16) | (byte(c.g) << 8) | byte(c.b);
+}
+
+std::string squeeze(const std::string& s) {
+  std::string out;
+  for (const char c : s)
+    if (c != ' ' && c != '\n' && c != '\t') out += c;
+  return out;
+}
+
+TEST(RealData, EveryMotionEveryLayoutEveryTemplate) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
+  const bool tools = testing::have_tool("qpdf") && testing::have_tool("pdffonts");
+  if (!tools) std::cerr << "qpdf or pdffonts missing: those two checks are skipped\n";
+  const std::vector<fs::path> files = motions();
+  ASSERT_GE(files.size(), 14u);
+  int documents = 0;
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const Poses poses = read_poses(file);
+    const SnapshotTree tree = build_snapshot_tree(poses);
+    for (const std::string& layout_name : shipped_names("layouts")) {
+      const Layout layout = load_layout(layout_name);
+      const PageLayout plan = plan_pages(tree, layout.geometry, PlanRequest{});
+      for (const std::string& template_name : shipped_names("templates")) {
+        SCOPED_TRACE(layout_name + " x " + template_name);
+        const ComicTemplate look = load_template(template_name);
+        RenderOptions options;
+        const std::string pdf = render_comic(poses, tree, plan, layout, look, "", options);
+        ++documents;
+        if (tools) {
+          const std::string path = testing::write_temp_file(pdf, ".pdf");
+          const testing::ToolResult check = testing::run_tool("qpdf --check '" + path + "'");
+          EXPECT_EQ(check.exit_code, 0) << check.output;
+          for (const testing::PdfFont& font : testing::pdf_fonts(path)) {
+            EXPECT_TRUE(font.embedded) << font.name;
+            EXPECT_EQ(font.type.find("Type 3"), std::string::npos) << font.name << ": " << font.type;
+          }
+          fs::remove(path);
+        }
+        const testing::PdfInfo info = testing::read_pdf(pdf);
+        ASSERT_EQ(info.pages.size(), plan.pages.size());
+        const testing::PdfRaster raster(pdf, 36);
+        int panel_number = 0;
+        for (std::size_t p = 0; p < plan.pages.size(); ++p) {
+          EXPECT_NEAR(info.pages[p].width, layout.media_width(), 0.01);
+          EXPECT_NEAR(info.pages[p].height, layout.media_height(), 0.01);
+          const std::string text = squeeze(info.pages[p].text);
+          for (const RowLayout& row : plan.pages[p].rows) {
+            for (const PanelPlacement& panel : row.panels) {
+              const std::string caption = caption_text(layout.caption, poses, panel.frames, ++panel_number);
+              EXPECT_NE(text.find(squeeze(caption)), std::string::npos) << caption;
+              // Ink inside the panel, away from its frame: the picture is drawn.
+              const Rect inner{panel.panel.x + layout.bleed + 5, panel.panel.y + layout.bleed + 5,
+                               panel.panel.w - 10, panel.panel.h - 10};
+              EXPECT_GT(raster.ink(static_cast<int>(p), inner, rgb(look.panel.fill)), 0.005)
+                  << "panel " << panel_number << " (frames " << panel.frames.first << "-" << panel.frames.last << ")";
+            }
+          }
+        }
+      }
+    }
+  }
+  std::cerr << documents << " PDFs checked\n";
+}
+
+}  // namespace
+}  // namespace dyncomic
