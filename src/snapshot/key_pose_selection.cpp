@@ -26,8 +26,8 @@ std::vector<int> select_key_frames(const Poses& poses, const BodyModel& body, Fr
   std::vector<std::uint8_t> chosen(static_cast<std::size_t>(count), 0);
   std::vector<int> keys;
   int next = count - 1;  // the range's last pool frame
-  const double min_squared =
-      std::pow(kKeyPoseMinDistance / kPoseDistanceUnitsPerBodyHeight, 2.0);
+  // Squared distances are in squared body heights (pose_distance.h).
+  const double min_squared = kKeyPoseMinDistanceFraction * kKeyPoseMinDistanceFraction;
   while (true) {
     chosen[next] = 1;
     keys.push_back(candidates[next]);

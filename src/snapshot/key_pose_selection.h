@@ -14,13 +14,13 @@ namespace dyncomic {
 // Few poses (§4.2: the trajectories already show the continuity, finer key
 // poses are one level down the tree): at most this many per snapshot.
 inline constexpr int kMaxKeyPoses = 4;
-// A further pose is shown only if it differs from every pose already chosen
-// by at least this much (pose distance units, hundredths of body height RMS).
-// Calibrated on bandai-1 and cmu-131 (docs/method.md): the two halves of a
-// walking cycle (left foot forward, right foot forward) are 10–20 units apart
-// and both shown; poses of one gait phase in successive steps are 2–5 apart
-// and shown once.
-inline constexpr double kKeyPoseMinDistance = 8.0;
+// A further pose is shown only if its aligned distance (pose_distance.h, RMS
+// over the body) to every pose already chosen is at least this fraction of
+// the body height. Calibrated on bandai-1 (docs/method.md): neighbouring pool
+// poses (a walk's left and right stride) are a median 13% apart and both
+// shown; every second pool pose of a walk (the same stride a step later) is
+// 1–3% away and shown once.
+inline constexpr double kKeyPoseMinDistanceFraction = 0.08;
 
 // Key frames of `range`, ascending, at least one, all from `pool` (ascending
 // candidate frames: the last frames of the leaf segments and frame 0).
@@ -31,7 +31,8 @@ inline constexpr double kKeyPoseMinDistance = 8.0;
 // range's last pool frame (the pose the duration ends in, which every
 // ancestor's range also contains, so the same instant recurs the same way up
 // the tree), then repeatedly add the candidate farthest from all chosen ones
-// (earlier frame on ties) while it is at least kKeyPoseMinDistance away and
+// (earlier frame on ties) while it is at least kKeyPoseMinDistanceFraction of
+// the body height away and
 // fewer than kMaxKeyPoses are chosen. Should the range hold no pool frame
 // (not the case for tree nodes), its last frame stands in.
 //

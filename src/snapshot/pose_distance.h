@@ -6,8 +6,8 @@
 // it with the first among rotations about the vertical axis and translations
 // on the floor (KGP02's closed form), since where a body stands and which way
 // it faces says nothing about its pose. The distance is the weighted RMS of
-// the remaining point offsets, in *pose distance units*: hundredths of the
-// body height (so 1 unit is 1.7 cm on a 1.7 m person, whatever the file's
+// the remaining point offsets, in *pose distance units* of 1/400 of the body
+// height (so 1 unit is about 4 mm on a 1.7 m person, whatever the file's
 // unit). KGP02 compare windows of frames; we compare single frames (a window
 // of one): the trajectories of a snapshot already show the motion around a
 // pose, and Eq. 4 compares every frame anyway.
@@ -22,9 +22,12 @@
 namespace dyncomic {
 
 // Pose distance units per body height (see above): the scale at which
-// σ1 = 0.03 of Eq. 7 spreads C'pose over [0, 1] on real data (docs/method.md,
-// "Calibration").
-inline constexpr double kPoseDistanceUnitsPerBodyHeight = 100.0;
+// σ1 = 0.03 of Eq. 7 spreads C'pose over [0, 1] on real data. Calibrated on
+// the 1,523 merges of the 174 bandai-1 trees (docs/method.md, "Calibration"):
+// their median C_pose is 5.6% of the body height, which at 400 units per body
+// height is 22.5 units and C'pose = 1 − exp(−0.03 · 22.5) = 0.49, the middle
+// of [0, 1]; the 10% and 90% quantiles then fall at about 0.3 and 0.8.
+inline constexpr double kPoseDistanceUnitsPerBodyHeight = 400.0;
 
 // Body-point clouds of some frames, prepared so that the aligned distance of
 // two of them costs three dot products (KGP02's closed form).

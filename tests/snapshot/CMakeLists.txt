@@ -1,1 +1,11 @@
-# snapshot stage tests are added here as they land.
+# Tests of the snapshot stage (§4, §5.1). test_poses.h builds hand-made,
+# procedural and real motions for them and for the tree tests.
+dyncomic_test_suite(dyncomic_snapshot_tests
+  SOURCES
+    key_pose_selection_test.cpp
+    pose_distance_test.cpp
+    segmentation_test.cpp
+    snapshot_builder_test.cpp
+    trajectory_selection_test.cpp
+    view_selection_test.cpp
+  LIBS dyncomic::snapshot dyncomic_examples)

@@ -1,0 +1,225 @@
+#include "snapshot/snapshot_builder.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "snapshot/segmentation.h"
+#include "snapshot/test_poses.h"
+#include "support/shared_data.h"
+
+namespace dyncomic {
+namespace {
+
+using testing::blank_poses;
+using testing::figure_names;
+using testing::figure_parents;
+using testing::set_figure;
+
+std::vector<int> pool_of(const Poses& poses) {
+  std::vector<int> pool{0};
+  for (const FrameRange& s : segment_monotonic(poses))
+    if (s.last != 0) pool.push_back(s.last);
+  return pool;
+}
+
+bool inside(const Scene2D& scene, const Eigen::Vector2d& p) {
+  return p.x() >= scene.min.x() && p.x() <= scene.max.x() && p.y() >= scene.min.y() &&
+         p.y() <= scene.max.y();
+}
+
+void expect_valid_scene(const Poses& poses, const BodyModel& body, const Snapshot& snapshot,
+                        const Scene2D& scene) {
+  for (int t = 0; t < 2; ++t) {
+    const auto& trajectory = scene.trajectories[t];
+    EXPECT_EQ(trajectory.joint, snapshot.trajectory_joints[t]);
+    ASSERT_EQ(trajectory.points.size(), trajectory.frames.size());
+    ASSERT_GE(trajectory.points.size(), 1u);
+    EXPECT_EQ(trajectory.frames.front(), snapshot.range.first);
+    EXPECT_EQ(trajectory.frames.back(), snapshot.range.last);
+    EXPECT_TRUE(std::is_sorted(trajectory.frames.begin(), trajectory.frames.end()));
+    for (const auto& p : trajectory.points) EXPECT_TRUE(inside(scene, p));
+  }
+  ASSERT_EQ(scene.key_poses.size(), snapshot.key_frames.size());
+  for (std::size_t k = 0; k < scene.key_poses.size(); ++k) {
+    const auto& pose = scene.key_poses[k];
+    EXPECT_EQ(pose.frame, snapshot.key_frames[k]);
+    EXPECT_EQ(pose.bones.size(), body.bones.size());
+    for (const auto& bone : pose.bones) {
+      EXPECT_TRUE(inside(scene, bone.from));
+      EXPECT_TRUE(inside(scene, bone.to));
+    }
+    if (body.head >= 0) {
+      ASSERT_TRUE(pose.head.has_value());
+      EXPECT_NEAR(pose.head_radius, poses.body_height / 16, 1e-9);
+      EXPECT_TRUE(inside(scene, *pose.head + Eigen::Vector2d::Constant(pose.head_radius)));
+    }
+  }
+  EXPECT_GT(scene.aspect(), 0.0);
+  EXPECT_TRUE(std::isfinite(scene.aspect()));
+}
+
+TEST(MakeScene, ProjectsOrthographicallyWithWorldUpAndDepthTowardsTheEye) {
+  // One pose, seen from +z: screen x is world x, screen y world y; of two
+  // bones the one at larger z is nearer the eye.
+  Poses poses = blank_poses({"a", "b", "c"}, {-1, 0, 0}, 1);
+  testing::position(poses, 0, 0) = {0, 1, 0};
+  testing::position(poses, 0, 1) = {1, 1, 0.5};
+  testing::position(poses, 0, 2) = {0, 2, -0.5};
+  Snapshot snapshot;
+  snapshot.range = {0, 0};
+  snapshot.view_direction = Eigen::Vector3d::UnitZ();
+  snapshot.screen_up = Eigen::Vector3d::UnitY();
+  snapshot.trajectory_joints = {1, 2};
+  snapshot.key_frames = {0};
+  const Scene2D scene = make_scene(poses, snapshot);
+  ASSERT_EQ(scene.key_poses.size(), 1u);
+  const auto& bones = scene.key_poses[0].bones;
+  ASSERT_EQ(bones.size(), 2u);
+  // Centre: middle of the bounding box, (0.5, 1.5, 0).
+  EXPECT_TRUE(bones[0].from.isApprox(Eigen::Vector2d(-0.5, -0.5)));
+  EXPECT_TRUE(bones[0].to.isApprox(Eigen::Vector2d(0.5, -0.5)));
+  EXPECT_TRUE(bones[1].to.isApprox(Eigen::Vector2d(-0.5, 0.5)));
+  EXPECT_GT(bones[0].depth, bones[1].depth);
+  // A side view has a ground line, at the floor (the lowest point, y = 1).
+  ASSERT_TRUE(scene.ground_y.has_value());
+  EXPECT_NEAR(*scene.ground_y, -0.5, 1e-12);
+  // From straight above: no ground line; x and y follow the snapshot's screen up.
+  snapshot.view_direction = Eigen::Vector3d::UnitY();
+  snapshot.screen_up = -Eigen::Vector3d::UnitZ();
+  const Scene2D top = make_scene(poses, snapshot);
+  EXPECT_FALSE(top.ground_y.has_value());
+  EXPECT_TRUE(top.key_poses[0].bones[1].to.isApprox(Eigen::Vector2d(-0.5, 0.5)));
+}
+
+TEST(MakeScene, SimplifiesTrajectoriesWithinTolerance) {
+  // A figure walking a circle at 60 fps for 4 s: 240 frames, far fewer
+  // vertices, none dropped farther than the tolerance from the polyline.
+  Poses poses = blank_poses(figure_names(), figure_parents(), 240);
+  for (int f = 0; f < 240; ++f) {
+    const double a = f / 240.0 * 2 * std::numbers::pi;
+    set_figure(poses, f, Eigen::Vector3d(2 * std::cos(a), 0.95, 2 * std::sin(a)), 0.3 + 0.2 * std::sin(8 * a));
+  }
+  Snapshot snapshot;
+  snapshot.range = {0, 239};
+  snapshot.view_direction = Eigen::Vector3d(0, 1, 1).normalized();
+  snapshot.screen_up = Eigen::Vector3d(0, 1, -1).normalized();
+  snapshot.trajectory_joints = {0, 4};
+  snapshot.key_frames = {239};
+  const Scene2D scene = make_scene(poses, snapshot);
+  const BodyModel body = make_body_model(poses);
+  expect_valid_scene(poses, body, snapshot, scene);
+  // The unsimplified projection, as make_scene documents it.
+  Eigen::Vector3d low = Eigen::Vector3d::Constant(1e9), high = -low;
+  for (int j : {0, 4})
+    for (int f = 0; f < 240; ++f) low = low.cwiseMin(poses.at(f, j)), high = high.cwiseMax(poses.at(f, j));
+  for (int j : body.points) low = low.cwiseMin(poses.at(239, j)), high = high.cwiseMax(poses.at(239, j));
+  const Eigen::Vector3d centre = 0.5 * (low + high);
+  const Eigen::Vector3d right = snapshot.screen_up.cross(snapshot.view_direction);
+  const double tolerance = kSceneToleranceFraction * poses.body_height;
+  for (int t = 0; t < 2; ++t) {
+    const auto& line = scene.trajectories[t];
+    EXPECT_LT(line.points.size(), 240u);
+    EXPECT_GT(line.points.size(), 16u);
+    for (int f = 0; f < 240; ++f) {
+      const Eigen::Vector3d d = poses.at(f, snapshot.trajectory_joints[t]) - centre;
+      const Eigen::Vector2d p(d.dot(right), d.dot(snapshot.screen_up));
+      // The kept vertices around f.
+      const auto after = std::lower_bound(line.frames.begin(), line.frames.end(), double(f));
+      const auto i = static_cast<std::size_t>(after - line.frames.begin());
+      if (line.frames[i] == f) {
+        EXPECT_LT((line.points[i] - p).norm(), 1e-9);
+        continue;
+      }
+      const Eigen::Vector2d a = line.points[i - 1], b = line.points[i];
+      const double u = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      EXPECT_LE((a + u * (b - a) - p).norm(), tolerance + 1e-12) << f;
+    }
+  }
+}
+
+TEST(MakeSnapshot, RealMotionsGiveValidSnapshotsAndScenes) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
+  for (const char* name : {"cmu-131/131_03.bvh", "cmu-cc/005_02.bvh", "zup/131_02_zup.bvh",
+                           "bandai-1/data/dataset-1_kick_normal_001.bvh"}) {
+    SCOPED_TRACE(name);
+    const Poses poses = testing::normalized_from_file(::dyncomic::testing::shared_data_dir() / name);
+    const BodyModel body = make_body_model(poses);
+    const std::vector<int> pool = pool_of(poses);
+    SnapshotContext context;
+    context.key_frame_pool = pool;
+    const EntireView entire = find_entire_view(poses, context);
+    context.entire_view = entire.direction;
+    context.top_view_up = entire.top_view_up;
+    const int third = poses.frame_count / 3;
+    for (FrameRange range : {FrameRange{0, poses.frame_count - 1}, FrameRange{third, 2 * third},
+                             FrameRange{0, third}}) {
+      const Snapshot s = make_snapshot(poses, range, context);
+      EXPECT_EQ(s.range, range);
+      EXPECT_NEAR(s.view_direction.norm(), 1.0, 1e-12);
+      EXPECT_GE(s.view_direction.dot(entire.direction), -1e-9);
+      EXPECT_NEAR(s.screen_up.norm(), 1.0, 1e-12);
+      EXPECT_NEAR(s.screen_up.dot(s.view_direction), 0.0, 1e-12);
+      ASSERT_FALSE(s.key_frames.empty());
+      for (int k : s.key_frames) {
+        EXPECT_TRUE(range.contains(k));
+        EXPECT_TRUE(std::binary_search(pool.begin(), pool.end(), k));
+      }
+      for (int j : s.trajectory_joints)
+        EXPECT_EQ(std::count(body.points.begin(), body.points.end(), j), 1);
+      expect_valid_scene(poses, body, s, make_scene(poses, s));
+    }
+    // The whole motion's snapshot has the whole motion's view.
+    const Snapshot all = make_snapshot(poses, {0, poses.frame_count - 1}, context);
+    EXPECT_TRUE(all.view_direction.isApprox(entire.direction));
+  }
+}
+
+TEST(MakeScene, DrawsNoHelperJointsAndNoFaceRig) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
+  // bandai-1: joint_Root (index 0) stays at the origin; no bone may reach it.
+  {
+    const Poses poses = testing::normalized_from_file(
+        ::dyncomic::testing::shared_data_dir() / "bandai-1/data/dataset-1_walk_normal_001.bvh");
+    const BodyModel body = make_body_model(poses);
+    for (const auto& [parent, child] : body.bones) {
+      EXPECT_NE(parent, 0);
+      EXPECT_NE(child, 0);
+    }
+    EXPECT_GE(body.head, 0);
+  }
+  // cmu-cc: the Character Creator head carries jaw, eyes, teeth and tongue
+  // joints; the head disc stands for them all.
+  {
+    const Poses poses = testing::normalized_from_file(::dyncomic::testing::shared_data_dir() /
+                                                      "cmu-cc/002_01.bvh");
+    const BodyModel body = make_body_model(poses);
+    ASSERT_GE(body.head, 0);
+    EXPECT_EQ(poses.joint_names[body.head], "CC_Base_Head");
+    for (const auto& [parent, child] : body.bones) {
+      for (int j = child; j >= 0; j = poses.parents[j])
+        EXPECT_NE(poses.parents[j], body.head) << poses.joint_names[child];
+    }
+  }
+}
+
+TEST(MakeScene, AspectDoesNotDependOnTheLengthUnit) {
+  Poses metres = blank_poses(figure_names(), figure_parents(), 60);
+  for (int f = 0; f < 60; ++f) set_figure(metres, f, Eigen::Vector3d(0.02 * f, 0.95, 0), 0.02 * f);
+  Poses centimetres = metres;
+  for (auto& p : centimetres.positions) p *= 100;
+  centimetres.body_height *= 100;
+  Snapshot snapshot;
+  snapshot.range = {0, 59};
+  snapshot.trajectory_joints = {2, 4};
+  snapshot.key_frames = {0, 59};
+  EXPECT_NEAR(make_scene(metres, snapshot).aspect(), make_scene(centimetres, snapshot).aspect(),
+              1e-9);
+}
+
+}  // namespace
+}  // namespace dyncomic
