@@ -59,10 +59,12 @@ std::string caption_text(const std::string& format, const Poses& poses, FrameRan
                                  str_cat("frames ", std::to_string(first), kEnDash, std::to_string(last)));
   text = replace_all(text, "{first}", std::to_string(first));
   text = replace_all(text, "{last}", std::to_string(last));
-  text = replace_all(text, "{time}", str_cat(start_text, kEnDash, end_text, " s"));
+  // "1.00–2.00 s", or "1:02.50–1:04.00" once minutes show (no unit needed).
+  text = replace_all(text, "{time}", str_cat(start_text, kEnDash, end_text, end < 60 ? " s" : ""));
   text = replace_all(text, "{start}", start_text);
   text = replace_all(text, "{end}", end_text);
-  text = replace_all(text, "{duration}", str_cat(format_seconds(end - start), " s"));
+  text = replace_all(text, "{duration}",
+                     str_cat(format_seconds(end - start), end - start < 60 ? " s" : ""));
   text = replace_all(text, "{panel}", std::to_string(panel_number));
   return replace_all(text, "{motion}", motion_name(poses));
 }

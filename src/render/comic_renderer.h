@@ -54,9 +54,9 @@ std::string motion_name(const Poses& poses);
 
 // `format` with the placeholders of one panel replaced: {frames} "frames A–B",
 // {first}, {last} (frames as numbered in the file), {time} "S–E s" (or
-// "m:ss.s–m:ss.s" from a minute on), {start}, {end} (seconds from the file's
-// start, the end being that of the panel's last frame), {duration}, {panel}
-// (1-based), {motion}.
+// "m:ss.ss–m:ss.ss" once the end is a minute or more), {start}, {end}
+// (seconds from the file's start, the end being that of the panel's last
+// frame), {duration}, {panel} (1-based), {motion}.
 std::string caption_text(const std::string& format, const Poses& poses, FrameRange frames,
                          int panel_number);
 
