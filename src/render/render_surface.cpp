@@ -144,6 +144,9 @@ std::string render_svg(const SurfaceRequest& request,
     for (int page = 0; page < request.pages; ++page) {
       cairo_save(cr);
       cairo_translate(cr, 0, page * request.page_height);
+      // Pages share one canvas: each paints only its own band.
+      cairo_rectangle(cr, 0, 0, request.page_width, request.page_height);
+      cairo_clip(cr);
       paint(cr, page);
       cairo_restore(cr);
     }
@@ -185,6 +188,9 @@ std::string render_png(const SurfaceRequest& request, const RenderOptions& optio
       cairo_save(cr);
       cairo_scale(cr, scale, scale);
       cairo_translate(cr, 0, page * request.page_height);
+      // Pages share one canvas: each paints only its own band.
+      cairo_rectangle(cr, 0, 0, request.page_width, request.page_height);
+      cairo_clip(cr);
       paint(cr, page);
       cairo_restore(cr);
     }
