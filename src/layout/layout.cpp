@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "compose/length.h"
+#include "compose/page_planner.h"
 #include "layout/str_cat.h"
 #include "layout/xml_reader.h"
 
@@ -95,6 +96,8 @@ void check_room(const ElementReader& root, const Layout& layout) {
                           std::to_string(static_cast<int>(g.content_height())),
                           " pt left between margins, header and footer"));
   }
+  // Whatever else the planner would refuse (rows="N" that do not fit, ...).
+  if (const std::string problem = page_geometry_problem(g); !problem.empty()) root.fail("", problem);
 }
 
 }  // namespace

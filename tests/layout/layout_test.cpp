@@ -108,6 +108,8 @@ TEST(ParseLayout, ErrorsAreLocated) {
       {"<layout><panels height=\"300mm\"/></layout>",
        "t.xml:1:1: one row (panel height + caption band = 864 pt) does not fit the 769 pt left "
        "between margins, header and footer"},
+      {"<layout><panels height=\"60mm\" rows=\"5\"/></layout>",
+       "t.xml:1:1: 5 rows per page need 960.394 pt but the page has 769.89 pt inside its margins"},
       {"<template/>", "t.xml:1:1: expected <layout> as the root element, found <template>"},
       {"<layout><page/><page/></layout>", "t.xml:1:16: <page> given twice"},
       {"<layout><page>A4</page></layout>", "t.xml:1:9: unexpected text 'A4' in <page>"},
