@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -126,9 +127,12 @@ std::vector<int> spread_rows(int rows, int per_page) {
 // gutter between each two; broken into `rows` rows it loses rows − 1 gutters,
 // so the target is rows × width + (rows − 1) × gutter. The choice is the
 // longest comic not longer than the target, or the next one when that
-// overshoots by less than the former falls short. Both candidates only move
-// to longer comics as the target grows, so a larger page never gets fewer
-// panels.
+// overshoots by less than the former falls short. As the target grows, the
+// longest comic within it can only get longer (with widths capped at the row
+// width, a comic within the target has at most as many capped panels as rows,
+// so its length grows with a wider page by no more than the target does), and
+// the overshooting one only gets closer: a larger page does not get fewer
+// panels (checked on real and random trees over grids of page sizes).
 Cut fit_window(const SnapshotTree& tree, const PageGeometry& g, int rows) {
   const std::vector<int> order = expansion_order(tree);
   const double target = rows * g.content_width() + (rows - 1) * g.gutter;
@@ -146,9 +150,7 @@ Cut fit_window(const SnapshotTree& tree, const PageGeometry& g, int rows) {
   for (std::size_t k = 1; k <= length.size(); ++k)
     if (length[k - 1] <= target) fitting = static_cast<int>(k);
   int panels = std::max(fitting, 1);
-  if (fitting == 0) {
-    panels = 1;
-  } else if (fitting < static_cast<int>(length.size())) {
+  if (fitting > 0 && fitting < static_cast<int>(length.size())) {
     const double short_by = target - length[fitting - 1];
     const double over_by = length[fitting] - target;
     if (over_by < short_by) panels = fitting + 1;
@@ -270,11 +272,21 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
   RowBreaks breaks;
   std::vector<int> rows_on_page;
   if (request.mode == Mode::kFit) {
+    // §6.3: exactly the page's rows. Only when even the comic of every leaf is
+    // too short to fill them (a short motion on a large page) would that
+    // leave rows of one panel each; it then takes the best count of at most R.
     const int rows = std::min(per_page, panels);
-    breaks = wrap_rows(natural, g.gutter, g.content_width(), rows);
-    rows_on_page = {rows};
+    const double length = std::accumulate(natural.begin(), natural.end(), 0.0) +
+                          g.gutter * (panels - rows);
+    if (panels == tree.leaf_count() && length < rows * g.content_width())
+      breaks = wrap_rows_any_count(natural, g.gutter, g.content_width(), rows, kMinRowScale);
+    if (breaks.row_starts.empty() || !std::isfinite(breaks.cost))
+      breaks = wrap_rows(natural, g.gutter, g.content_width(), rows);
+    rows_on_page = {static_cast<int>(breaks.row_starts.size())};
   } else {
-    breaks = wrap_rows_any_count(natural, g.gutter, g.content_width(), panels);
+    // Every panel fits a row alone (natural_panel_width), so rows within the
+    // shrink bound always exist.
+    breaks = wrap_rows_any_count(natural, g.gutter, g.content_width(), panels, kMinRowScale);
     rows_on_page = spread_rows(static_cast<int>(breaks.row_starts.size()), per_page);
   }
   layout.row_cost = breaks.cost;

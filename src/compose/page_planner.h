@@ -3,14 +3,17 @@
 // How the modes fill pages (docs/composition.md says more):
 // - kPanels, kThreshold, kDefault: the cut is given (cut_with_panels,
 //   cut_by_threshold); its panels are wrapped into the number of rows of least
-//   §6.3 cost (wrap_rows_any_count), and the rows are spread as evenly as
+//   §6.3 cost (wrap_rows_any_count) among rows that justification need not
+//   shrink below kMinRowScale, and the rows are spread as evenly as
 //   possible over as few pages as hold them, so no page is left nearly empty.
 //   The row breaks are one optimum over all rows, so each page's breaks are
 //   optimal for that page's panels too.
 // - kFit (§6.3, "by window area"): one page of R rows (rows_per_page()); the
 //   target length is R × row width (plus the gutters the R − 1 breaks remove);
-//   the comic of the §6.1 sequence that fits it best; then exactly min(R, k)
-//   rows by wrap_rows, whose cost is PageLayout::row_cost.
+//   the comic of the §6.1 sequence that fits it best; then its k panels in
+//   exactly min(R, k) rows by wrap_rows, whose cost is PageLayout::row_cost.
+//   Only when even the comic of all leaves is shorter than those rows (a
+//   short motion on a large page) the row count is the best one up to min(R, k).
 // - kTimebar (§6.2): one page, one row as wide as the bar (fit_timebar).
 #pragma once
 
@@ -30,10 +33,12 @@ struct PlanRequest {
 };
 
 // The combining complexity below which kDefault collapses a node (§6.1's
-// default comic). Complexities are Eq. 9's weighted sum of terms normalised to
-// [0, 1] (w1 = 0.5, w2 = 1, w3 = 0.01), so a node above 0.5 differs from its
-// children clearly in pose or in view.
-inline constexpr double kDefaultComplexityThreshold = 0.5;
+// default comic). Our calibration on the 184 motions of ../shared/data: the
+// median merge has C = 0.22 (10 % below 0.11, 10 % above 0.47); at 0.2 the
+// default comic shows half the leaves of the median motion (3 panels; 1 to 9
+// for four motions in five), a compact comic that still splits where pose or
+// view change. At 0.5 nearly every motion (157 of 184) would be one panel.
+inline constexpr double kDefaultComplexityThreshold = 0.2;
 
 // The number of rows on a page: geometry.rows_per_page when set, else as many
 // panel + caption bands (with the row gutter between them) as fit the content

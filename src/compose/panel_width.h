@@ -16,7 +16,7 @@ inline constexpr double kMaxPanelAspect = 4.0;
 // A panel is never narrower than this many times its height: the caption band
 // under it holds the frame range and the time span (about 50 pt of 7 pt text),
 // which a jump seen from the front (aspect ~0.3) would not leave room for.
-inline constexpr double kMinPanelAspect = 0.5;
+inline constexpr double kMinPanelAspect = 0.75;
 
 // Natural panel width in points of a picture of `aspect` (width / height) at
 // `panel_height` points: panel_height × aspect limited to

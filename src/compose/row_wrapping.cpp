@@ -11,46 +11,65 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// The dynamic programme of §6.3 over panels 0..n−1. Position j (0..n) is the
-// break before panel j; a row (i, j] holds panels i..j−1.
-class RowProgramme {
+// The §6.3 cost of rows of panels 0..n−1. Position j (0..n) is the break
+// before panel j; the row (i, j] holds panels i..j−1. A row whose panels
+// would have to shrink below `min_scale` to fit is not allowed (infinite
+// cost). Both the cost, (row_width − L)², and the wall are convex functions
+// of sums over the row's panels (its length L; its length with the panels
+// shrunk), so the costs stay Monge.
+class RowCosts {
  public:
-  RowProgramme(std::span<const double> widths, double gutter, double row_width)
-      : n_(static_cast<int>(widths.size())), row_width_(row_width), gutter_(gutter) {
-    // reach_[j] = Σ_{m<j} (w_m + gutter): a row (i, j] is reach_[j] − reach_[i] − gutter long.
+  RowCosts(std::span<const double> widths, double gutter, double row_width, double min_scale)
+      : row_width_(row_width), gutter_(gutter) {
+    // reach_[j] = Σ_{m<j} (w_m + gutter): the row (i, j] is reach_[j] − reach_[i] − gutter
+    // long; shrunk_ the same with every panel shrunk by min_scale.
     reach_.resize(widths.size() + 1, 0.0);
-    for (int m = 0; m < n_; ++m) reach_[m + 1] = reach_[m] + widths[m] + gutter;
-    current_.assign(widths.size() + 1, kInfinity);
+    shrunk_.resize(widths.size() + 1, 0.0);
+    for (std::size_t m = 0; m < widths.size(); ++m) {
+      reach_[m + 1] = reach_[m] + widths[m] + gutter;
+      shrunk_[m + 1] = shrunk_[m] + widths[m] * min_scale + gutter;
+    }
+    limited_ = min_scale > 0;
+  }
+
+  int panel_count() const { return static_cast<int>(reach_.size()) - 1; }
+
+  double operator()(int i, int j) const {
+    if (limited_ && shrunk_[j] - shrunk_[i] - gutter_ > row_width_) return kInfinity;
+    const double length = reach_[j] - reach_[i] - gutter_;
+    return (row_width_ - length) * (row_width_ - length);
+  }
+
+ private:
+  double row_width_, gutter_;
+  bool limited_ = false;
+  std::vector<double> reach_, shrunk_;
+};
+
+// The layered programme for a fixed number of rows: layer r holds the least
+// cost of the first j panels in r rows.
+class RowLayers {
+ public:
+  explicit RowLayers(const RowCosts& costs) : costs_(costs), n_(costs.panel_count()) {
+    current_.assign(static_cast<std::size_t>(n_) + 1, kInfinity);
     current_[0] = 0;  // zero rows hold zero panels
-    all_panels_.push_back(n_ == 0 ? 0.0 : kInfinity);
   }
-
-  int panel_count() const { return n_; }
-  int layers() const { return static_cast<int>(all_panels_.size()) - 1; }
-
-  double row_cost(int i, int j) const {
-    const double slack = row_width_ - (reach_[j] - reach_[i] - gutter_);
-    return slack * slack;
-  }
-
-  // Least cost of all panels in `rows` rows, rows <= layers().
-  double best_of_all(int rows) const { return all_panels_[rows]; }
 
   // Adds the layer of one more row r: best_r[j] = min_i best_{r−1}[i] + cost(i, j).
   // Only the last layer's costs are kept; the splits of every layer are.
   void add_layer() {
-    const int r = layers() + 1;
+    const int r = static_cast<int>(split_.size()) + 1;
     previous_.swap(current_);
     current_.assign(static_cast<std::size_t>(n_) + 1, kInfinity);
     split_.push_back(std::vector<int>(static_cast<std::size_t>(n_) + 1, -1));
     if (r <= n_) fill(r, r, n_, r - 1, n_ - 1);
-    all_panels_.push_back(current_[n_]);
   }
 
-  // The breaks of the best wrapping of all panels in `rows` rows.
-  RowBreaks breaks(int rows) const {
+  // The breaks of the best wrapping of all panels in the rows added so far.
+  RowBreaks breaks() const {
+    const int rows = static_cast<int>(split_.size());
     RowBreaks result;
-    result.cost = all_panels_[rows];
+    result.cost = current_[n_];
     result.row_starts.resize(rows);
     int j = n_;
     for (int r = rows; r >= 1; --r) {
@@ -62,67 +81,56 @@ class RowProgramme {
   }
 
  private:
-  // Fills current_[j] (layer r) for j in [j_lo, j_hi], knowing that the best split of
-  // each lies in [i_lo, i_hi] (monotone splits of Monge costs). Leftmost
-  // minima, so the result does not depend on the order of evaluation.
+  // Fills current_[j] of layer r for j in [j_lo, j_hi], knowing that the best
+  // split of each lies in [i_lo, i_hi] (splits of Monge costs never move left
+  // as j grows). Leftmost minima, so the result does not depend on the order of
+  // evaluation. Where no split is allowed (too many panels for r rows within
+  // the shrink limit, and so for every later j) the split bound is left open.
   void fill(int r, int j_lo, int j_hi, int i_lo, int i_hi) {
     if (j_lo > j_hi) return;
     const int j = j_lo + (j_hi - j_lo) / 2;
     double least = kInfinity;
-    int split = i_lo;
+    int split = -1;
     for (int i = i_lo; i <= std::min(i_hi, j - 1); ++i) {
-      const double cost = previous_[i] + row_cost(i, j);
+      const double cost = previous_[i] + costs_(i, j);
       if (cost < least) {
         least = cost;
         split = i;
       }
     }
+    if (split < 0) split = std::min(i_hi, j - 1);
     current_[j] = least;
     split_[r - 1][j] = split;
     fill(r, j_lo, j - 1, i_lo, split);
     fill(r, j + 1, j_hi, split, i_hi);
   }
 
+  const RowCosts& costs_;
   int n_;
-  double row_width_, gutter_;
-  std::vector<double> reach_;
   std::vector<double> previous_, current_;  // best of the first j panels in r − 1, r rows
-  std::vector<double> all_panels_;          // [r]: best of all n panels in r rows
-  std::vector<std::vector<int>> split_;    // split_[r − 1][j]: start of row r ending at j
+  std::vector<std::vector<int>> split_;     // split_[r − 1][j]: start of row r ending at j
 };
 
-}  // namespace
-
-RowBreaks wrap_rows(std::span<const double> natural_widths, double gutter, double row_width,
-                    int rows) {
-  assert(1 <= rows && rows <= static_cast<int>(natural_widths.size()));
-  RowProgramme programme(natural_widths, gutter, row_width);
-  for (int r = 1; r <= rows; ++r) programme.add_layer();
-  return programme.breaks(rows);
-}
-
-RowBreaks wrap_rows_any_count(std::span<const double> natural_widths, double gutter,
-                              double row_width, int max_rows) {
-  const int n = static_cast<int>(natural_widths.size());
-  assert(1 <= max_rows && max_rows <= n);
-  // With the row count free the layers collapse into one: best[j] = min_i
-  // best[i] + cost(i, j). A later break i' that beats an earlier one at some j
-  // beats it at every later j too (Monge costs), so the candidates that can
-  // still win form a queue, each winning an interval of j found by binary
-  // search: O(n log n) in all (Galil & Park 1992).
-  std::vector<double> reach(natural_widths.size() + 1, 0.0);
-  for (int m = 0; m < n; ++m) reach[m + 1] = reach[m] + natural_widths[m] + gutter;
-  const auto row_cost = [&](int i, int j) {
-    const double slack = row_width - (reach[j] - reach[i] - gutter);
-    return slack * slack;
-  };
-  std::vector<double> best(natural_widths.size() + 1, kInfinity);
-  std::vector<int> split(natural_widths.size() + 1, 0);
+// The programme with the row count free: best[j] = min_i best[i] + cost(i, j),
+// one layer for all row counts. A later break i' that beats an earlier one i
+// at some row end j beats it at every later j too (Monge costs; and once i's
+// row is too long to shrink into the width, at every later j as well), so the breaks that can still
+// win form a queue, each winning an interval of row ends found by binary
+// search: O(n log n) (Galil & Park 1992).
+RowBreaks wrap_free(const RowCosts& cost) {
+  const int n = cost.panel_count();
+  std::vector<double> best(static_cast<std::size_t>(n) + 1, kInfinity);
+  std::vector<int> split(static_cast<std::size_t>(n) + 1, 0);
   best[0] = 0;
-  const auto via = [&](int i, int j) { return best[i] + row_cost(i, j); };
+  const auto via = [&](int i, int j) { return best[i] + cost(i, j); };
+  // Whether break `later` wins row end j over break `earlier`.
+  const auto wins = [&](int later, int earlier, int j) {
+    const double earlier_cost = via(earlier, j);
+    return via(later, j) < earlier_cost || earlier_cost == kInfinity;
+  };
   struct Candidate {
     int split;  // the break before the row
-    int from;   // the first row end j it wins
+    int from;   // the first row end it wins
   };
   std::vector<Candidate> queue{{0, 1}};
   std::size_t head = 0;
@@ -135,8 +143,7 @@ RowBreaks wrap_rows_any_count(std::span<const double> natural_widths, double gut
     // queue's back that it beats where they would start winning never win.
     while (queue.size() > head) {
       const Candidate& back = queue.back();
-      const int at = std::max(back.from, j + 1);
-      if (!(via(j, at) < via(back.split, at))) break;
+      if (!wins(j, back.split, std::max(back.from, j + 1))) break;
       queue.pop_back();
     }
     if (queue.size() == head) {
@@ -144,11 +151,11 @@ RowBreaks wrap_rows_any_count(std::span<const double> natural_widths, double gut
       continue;
     }
     // Else j takes over from the back candidate where it first beats it, if anywhere.
-    const Candidate& back = queue.back();
-    int low = std::max(back.from, j + 1) + 1, high = n + 1;
+    const int earlier = queue.back().split;
+    int low = std::max(queue.back().from, j + 1) + 1, high = n + 1;
     while (low < high) {
       const int mid = low + (high - low) / 2;
-      if (via(j, mid) < via(back.split, mid)) {
+      if (wins(j, earlier, mid)) {
         high = mid;
       } else {
         low = mid + 1;
@@ -160,10 +167,29 @@ RowBreaks wrap_rows_any_count(std::span<const double> natural_widths, double gut
   for (int j = n; j > 0; j = split[j]) result.row_starts.push_back(split[j]);
   std::reverse(result.row_starts.begin(), result.row_starts.end());
   result.cost = best[n];
+  return result;
+}
+
+}  // namespace
+
+RowBreaks wrap_rows(std::span<const double> natural_widths, double gutter, double row_width,
+                    int rows, double min_row_scale) {
+  assert(1 <= rows && rows <= static_cast<int>(natural_widths.size()));
+  const RowCosts costs(natural_widths, gutter, row_width, min_row_scale);
+  RowLayers layers(costs);
+  for (int r = 1; r <= rows; ++r) layers.add_layer();
+  return layers.breaks();
+}
+
+RowBreaks wrap_rows_any_count(std::span<const double> natural_widths, double gutter,
+                              double row_width, int max_rows, double min_row_scale) {
+  assert(1 <= max_rows && max_rows <= static_cast<int>(natural_widths.size()));
+  const RowCosts costs(natural_widths, gutter, row_width, min_row_scale);
+  RowBreaks result = wrap_free(costs);
   // The least cost of k rows is convex in k: when the best wrapping needs
   // more rows than allowed, the best within the limit uses all of them.
   if (static_cast<int>(result.row_starts.size()) > max_rows)
-    return wrap_rows(natural_widths, gutter, row_width, max_rows);
+    return wrap_rows(natural_widths, gutter, row_width, max_rows, min_row_scale);
   return result;
 }
 

@@ -11,3 +11,14 @@ dyncomic_test_suite(dyncomic_compose_tests
     row_wrapping_test.cpp
     timebar_test.cpp
   LIBS dyncomic::compose dyncomic_compose_test_support)
+
+# The same on the snapshot trees of every motion under ../shared/data.
+dyncomic_test_suite(dyncomic_compose_real_tests
+  SOURCES real_motion_test.cpp
+  LIBS dyncomic::pipeline dyncomic_compose_test_support)
+
+# `dyncomic comic --plan` run as a user runs it.
+dyncomic_test_suite(dyncomic_compose_cli_tests
+  SOURCES comic_command_test.cpp
+  LIBS dyncomic::compose dyncomic_test_cli)
+target_include_directories(dyncomic_compose_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

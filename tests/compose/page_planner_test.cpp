@@ -141,14 +141,15 @@ TEST(PagePlanner, LongComicsSpreadOverPagesWithOptimalRowsOnEach) {
     // optimum for its own panels in its number of rows.
     std::vector<double> natural;
     for (const PanelPlacement& p : panels_in_order(layout)) natural.push_back(p.natural_width);
-    EXPECT_EQ(wrap_rows_any_count(natural, g.gutter, g.content_width(), tree.leaf_count())
+    EXPECT_EQ(wrap_rows_any_count(natural, g.gutter, g.content_width(), tree.leaf_count(),
+                                  kMinRowScale)
                   .row_starts.size(),
               rows);
     double total = 0;
     for (const PageLayoutPage& page : layout.pages) {
       const PageRows planned = page_rows(page, g.content_width(), g.gutter);
       const RowBreaks best = wrap_rows(planned.natural, g.gutter, g.content_width(),
-                                       static_cast<int>(page.rows.size()));
+                                       static_cast<int>(page.rows.size()), kMinRowScale);
       EXPECT_NEAR(planned.cost, best.cost, 1e-9 * std::max(1.0, best.cost));
       total += planned.cost;
     }
@@ -173,7 +174,7 @@ TEST(PagePlanner, RowsArePlacedDownThePageBelowTheHeader) {
 
 TEST(PagePlanner, FitFillsOnePageAndItsRowCostIsTheBruteForceOptimum) {
   std::mt19937 rng(71);
-  int brute_forced = 0;
+  int brute_forced = 0, short_motions = 0;
   for (int trial = 0; trial < 100; ++trial) {
     const SnapshotTree tree = random_tree(rng, {.leaves = 2 + trial});
     const PageGeometry g = page_of_rows(1 + trial % 6, 300 + 5 * trial);
@@ -183,8 +184,14 @@ TEST(PagePlanner, FitFillsOnePageAndItsRowCostIsTheBruteForceOptimum) {
     expect_valid_layout(tree, layout);
     ASSERT_EQ(layout.pages.size(), 1u);
     const int panels_shown = panel_count(layout);
-    EXPECT_EQ(static_cast<int>(layout.pages[0].rows.size()),
-              std::min(rows_per_page(g), panels_shown));
+    const int rows = static_cast<int>(layout.pages[0].rows.size());
+    EXPECT_LE(rows, std::min(rows_per_page(g), panels_shown));
+    // Every row of the page is used unless even the comic of all leaves is too short.
+    if (panels_shown < tree.leaf_count()) {
+      EXPECT_EQ(rows, std::min(rows_per_page(g), panels_shown));
+    } else if (rows < std::min(rows_per_page(g), panels_shown)) {
+      ++short_motions;
+    }
     // The comic is one of the §6.1 sequence.
     std::vector<int> nodes;
     for (const PanelPlacement& p : panels_in_order(layout)) nodes.push_back(p.node);
@@ -192,7 +199,6 @@ TEST(PagePlanner, FitFillsOnePageAndItsRowCostIsTheBruteForceOptimum) {
     // row_cost is the optimum of exactly these rows over the plan's natural widths.
     const PageRows planned = page_rows(layout.pages[0], g.content_width(), g.gutter);
     EXPECT_NEAR(layout.row_cost, planned.cost, 1e-9 * std::max(1.0, planned.cost));
-    const int rows = static_cast<int>(layout.pages[0].rows.size());
     EXPECT_NEAR(layout.row_cost, wrap_rows(planned.natural, g.gutter, g.content_width(), rows).cost,
                 1e-9 * std::max(1.0, layout.row_cost));
     if (planned.natural.size() <= 14) {
@@ -203,6 +209,7 @@ TEST(PagePlanner, FitFillsOnePageAndItsRowCostIsTheBruteForceOptimum) {
     }
   }
   EXPECT_GT(brute_forced, 50);
+  EXPECT_LT(short_motions, 10);
 }
 
 TEST(PagePlanner, FitOnALargerPageNeverGivesFewerPanels) {
