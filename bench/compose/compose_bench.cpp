@@ -1,10 +1,19 @@
 // Planning pages from a built snapshot tree (issue 4: a 10-minute 120 fps
 // motion's pages in under 1 s). The tree is built before timing starts.
 //
+// The real long motion is read from $DYNCOMIC_LONG_MOTION, default
+// /tmp/long.bvh, made with
+//   python3 ../shared/tools/concat_bvh.py /tmp/long.bvh ../shared/data/cmu-131/*.bvh --repeat 25
+// (83,575 frames at 120 fps, 11.6 minutes); its benchmarks are skipped, saying
+// so, where the file is absent.
+//
 // Synthetic trees stand for a 10-minute motion at 120 fps: 72,000 frames in
 // 3,000 leaves of 24 frames (0.2 s, a short monotonic segment), merged at
 // random adjacent pairs, with complexities growing upwards and every tenth
 // internal picture very wide (a long walk from the side).
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -14,6 +23,10 @@
 #include "compose/page_planner.h"
 #include "compose/row_wrapping.h"
 #include "compose/timebar.h"
+#include "motion/bvh_reader.h"
+#include "motion/forward_kinematics.h"
+#include "motion/normalize.h"
+#include "tree/tree_builder.h"
 
 namespace dyncomic {
 namespace {
@@ -98,6 +111,47 @@ BENCHMARK(BM_SyntheticDefault)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SyntheticThreshold)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SyntheticFit)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SyntheticTimebar)->Unit(benchmark::kMillisecond);
+
+std::string long_motion_path() {
+  const char* path = std::getenv("DYNCOMIC_LONG_MOTION");
+  return path ? path : "/tmp/long.bvh";
+}
+
+// The long motion's tree, built once (a few seconds, not timed); nullopt without the file.
+const std::optional<SnapshotTree>& long_tree() {
+  static const std::optional<SnapshotTree> tree = []() -> std::optional<SnapshotTree> {
+    if (!std::filesystem::exists(long_motion_path())) return std::nullopt;
+    const Poses poses = normalize_poses(compute_world_positions(read_bvh_file(long_motion_path())));
+    return build_snapshot_tree(poses);
+  }();
+  return tree;
+}
+
+void plan_long(benchmark::State& state, PlanRequest request) {
+  if (!long_tree()) {
+    state.SkipWithError(("no long motion at " + long_motion_path() +
+                         " (see the comment at the top of compose_bench.cpp)").c_str());
+    return;
+  }
+  if (request.mode == Mode::kPanels && request.panels == 0) request.panels = long_tree()->leaf_count();
+  plan(state, *long_tree(), request);
+  state.counters["frames"] = long_tree()->frame_count;
+}
+
+void BM_LongMotionAllLeaves(benchmark::State& state) { plan_long(state, {.mode = Mode::kPanels}); }
+void BM_LongMotionDefault(benchmark::State& state) { plan_long(state, {}); }
+void BM_LongMotionThreshold(benchmark::State& state) {
+  plan_long(state, {.mode = Mode::kThreshold, .threshold = 0.3});
+}
+void BM_LongMotionFit(benchmark::State& state) { plan_long(state, {.mode = Mode::kFit}); }
+void BM_LongMotionTimebar(benchmark::State& state) {
+  plan_long(state, {.mode = Mode::kTimebar, .timebar_width = 500});
+}
+BENCHMARK(BM_LongMotionAllLeaves)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LongMotionDefault)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LongMotionThreshold)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LongMotionFit)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LongMotionTimebar)->Unit(benchmark::kMillisecond);
 
 // The parts: the §6.1 sequence (every comic from 1 panel to all leaves) and
 // the row wrapping of all leaves in a free number of rows.
