@@ -6,3 +6,7 @@
 #   motion and its eighth (issue 3's speed, memory and growth targets).
 add_executable(dyncomic_tree_calibration tree_calibration.cpp)
 target_link_libraries(dyncomic_tree_calibration PRIVATE dyncomic::tree)
+
+add_executable(dyncomic_tree_bench tree_bench.cpp)
+target_link_libraries(dyncomic_tree_bench PRIVATE dyncomic::tree benchmark::benchmark)
+target_compile_definitions(dyncomic_tree_bench PRIVATE DYNCOMIC_SHARED_DATA="${DYNCOMIC_SHARED_DATA}")

@@ -196,9 +196,23 @@ Scene2D make_scene(const Poses& poses, const Snapshot& snapshot) {
   return make_scene(poses, make_body_model(poses), snapshot);
 }
 
-Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& snapshot) {
+namespace {
+
+// Where a snapshot's picture lies on the screen: its screen frame (centred on
+// the selected components) and the bounds of everything make_scene draws.
+// Both make_scene and scene_aspect use it, so a node's aspect is exactly
+// that of its picture.
+struct Framing {
+  ScreenBasis basis;
+  Bounds bounds;
+  std::optional<double> ground_y;
+};
+
+Framing frame_scene(const Poses& poses, const BodyModel& body, const Snapshot& snapshot) {
   const FrameRange range = snapshot.range;
-  ScreenBasis basis = screen_basis(snapshot);
+  Framing framing;
+  ScreenBasis& basis = framing.basis;
+  basis = screen_basis(snapshot);
 
   // Centre: middle of the 3D bounding box of the selected components.
   Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
@@ -217,17 +231,42 @@ Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& sn
   }
   basis.centre = 0.5 * (low + high);
 
+  Bounds& bounds = framing.bounds;
+  for (int joint : snapshot.trajectory_joints)
+    for (int f = range.first; f <= range.last; ++f) bounds.add(basis.project(poses.at(f, joint)));
+  for (int f : snapshot.key_frames) {
+    for (const auto& [parent, child] : body.bones) {
+      bounds.add(basis.project(poses.at(f, parent)));
+      bounds.add(basis.project(poses.at(f, child)));
+    }
+    if (body.head >= 0) bounds.add(basis.project(head_centre(poses, body, f)), body.head_radius);
+  }
+  const double elevation =
+      std::asin(std::clamp(basis.toward_eye.y(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  if (elevation <= kGroundLineMaxElevationDegrees) {
+    framing.ground_y = (body.floor_height - basis.centre.y()) * basis.up.y();
+    bounds.add(Eigen::Vector2d(bounds.min.x(), *framing.ground_y));
+  }
+  const double margin = kSceneMarginFraction * poses.body_height;
+  bounds.min -= Eigen::Vector2d::Constant(margin);
+  bounds.max += Eigen::Vector2d::Constant(margin);
+  return framing;
+}
+
+}  // namespace
+
+Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& snapshot) {
+  const FrameRange range = snapshot.range;
+  const Framing framing = frame_scene(poses, body, snapshot);
+  const ScreenBasis& basis = framing.basis;
+
   Scene2D scene;
-  Bounds bounds;
   const double tolerance = kSceneToleranceFraction * poses.body_height;
   for (int t = 0; t < 2; ++t) {
     const int joint = snapshot.trajectory_joints[t];
     std::vector<Eigen::Vector2d> points;
     points.reserve(static_cast<std::size_t>(range.size()));
-    for (int f = range.first; f <= range.last; ++f) {
-      points.push_back(basis.project(poses.at(f, joint)));
-      bounds.add(points.back());
-    }
+    for (int f = range.first; f <= range.last; ++f) points.push_back(basis.project(poses.at(f, joint)));
     Scene2D::Trajectory& trajectory = scene.trajectories[t];
     trajectory.joint = joint;
     for (std::size_t i : simplify(points, tolerance)) {
@@ -235,37 +274,32 @@ Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& sn
       trajectory.frames.push_back(static_cast<double>(range.first + static_cast<int>(i)));
     }
   }
-
   for (int f : snapshot.key_frames) {
     Scene2D::KeyPose pose;
     pose.frame = f;
     for (const auto& [parent, child] : body.bones) {
       const Eigen::Vector3d& a = poses.at(f, parent);
       const Eigen::Vector3d& b = poses.at(f, child);
-      Scene2D::Bone bone{basis.project(a), basis.project(b), basis.depth(0.5 * (a + b))};
-      bounds.add(bone.from);
-      bounds.add(bone.to);
-      pose.bones.push_back(bone);
+      pose.bones.push_back({basis.project(a), basis.project(b), basis.depth(0.5 * (a + b))});
     }
     if (body.head >= 0) {
       pose.head = basis.project(head_centre(poses, body, f));
       pose.head_radius = body.head_radius;
-      bounds.add(*pose.head, pose.head_radius);
     }
     scene.key_poses.push_back(std::move(pose));
   }
-
-  const double elevation =
-      std::asin(std::clamp(basis.toward_eye.y(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
-  if (elevation <= kGroundLineMaxElevationDegrees) {
-    scene.ground_y = (body.floor_height - basis.centre.y()) * basis.up.y();
-    bounds.add(Eigen::Vector2d(bounds.min.x(), *scene.ground_y));
-  }
-
-  const double margin = kSceneMarginFraction * poses.body_height;
-  scene.min = bounds.min - Eigen::Vector2d::Constant(margin);
-  scene.max = bounds.max + Eigen::Vector2d::Constant(margin);
+  scene.ground_y = framing.ground_y;
+  scene.min = framing.bounds.min;
+  scene.max = framing.bounds.max;
   return scene;
+}
+
+double scene_aspect(const Poses& poses, const BodyModel& body, const Snapshot& snapshot) {
+  const Framing framing = frame_scene(poses, body, snapshot);
+  Scene2D bounds_only;
+  bounds_only.min = framing.bounds.min;
+  bounds_only.max = framing.bounds.max;
+  return bounds_only.aspect();
 }
 
 }  // namespace dyncomic

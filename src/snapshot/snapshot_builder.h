@@ -61,6 +61,10 @@ Scene2D make_scene(const Poses& poses, const Snapshot& snapshot);
 // The same with a precomputed body model of `poses`.
 Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& snapshot);
 
+// make_scene(...).aspect(), without building the picture: one pass over the
+// frames instead of simplifying trajectories (the tree needs it for every node).
+double scene_aspect(const Poses& poses, const BodyModel& body, const Snapshot& snapshot);
+
 // Trajectory simplification tolerance: 0.2% of the body height, a fraction of
 // a line width at any panel size (a panel is at least a body height tall).
 inline constexpr double kSceneToleranceFraction = 0.002;

@@ -112,8 +112,13 @@ double mean_distance(const std::vector<double>& squared) {
   return squared.empty() ? 0.0 : sum / static_cast<double>(squared.size());
 }
 
-// Refines nearest squared distances found among `samples` of `range`: for
-// each query, every frame between the neighbours of its best sample.
+// Refines nearest squared distances found among `samples` of `range`: from
+// each query's best sample, a pattern search over the frames between that
+// sample's neighbours, with steps halving from half the sample spacing down
+// to one frame (poses change smoothly with time, so the distance to the
+// query is smooth around its minimum). O(log spacing) distances per query,
+// where looking at every frame between the neighbours would cost O(spacing)
+// and make the tree's cost grow with its depth.
 void refine(const PoseClouds& clouds, std::span<const int> queries, std::span<const int> samples,
             FrameRange range, std::vector<double>& best, const std::vector<int>& best_sample) {
   if (static_cast<int>(samples.size()) == range.size()) return;  // all frames seen already
@@ -122,8 +127,18 @@ void refine(const PoseClouds& clouds, std::span<const int> queries, std::span<co
     const int s = best_sample[q];
     const int from = samples[static_cast<std::size_t>(std::max(s - 1, 0))];
     const int to = samples[static_cast<std::size_t>(std::min(s + 1, last))];
-    for (int f = from; f <= to; ++f)
-      best[q] = std::min(best[q], aligned_squared_distance(clouds, queries[q], clouds, f));
+    int at = samples[static_cast<std::size_t>(s)];
+    for (int step = std::max(1, (to - from) / 4); step >= 1; step /= 2) {
+      bool moved = true;
+      while (moved) {
+        moved = false;
+        for (int g : {at - step, at + step}) {
+          if (g < from || g > to) continue;
+          const double d = aligned_squared_distance(clouds, queries[q], clouds, g);
+          if (d < best[q]) best[q] = d, at = g, moved = true;
+        }
+      }
+    }
   }
 }
 

@@ -39,9 +39,9 @@ enum class PoseComplexityMethod {
   // At most kPoseQueryFrames evenly spaced frames of each duration are
   // compared (Eq. 4 averages over frames, so they estimate the mean), each
   // against at most kPoseReferenceFrames evenly spaced frames of the other,
-  // after which the search is refined frame by frame between the neighbours
-  // of the best of those (poses change smoothly from frame to frame, so the
-  // nearest frame lies next to the nearest sample). Exact for durations of up
+  // after which a local search (steps halving down to one frame) between the
+  // neighbours of the best of those refines it (poses change smoothly from
+  // frame to frame, so the nearest frame lies next to the nearest sample). Exact for durations of up
   // to that many frames; near-linear in the length of the motion overall.
   kSampled,
 };

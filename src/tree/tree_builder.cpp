@@ -62,7 +62,7 @@ SnapshotTree build_snapshot_tree(const Poses& poses, const TreeOptions& options)
   auto add_node = [&](FrameRange range) {
     SnapshotNode node;
     node.snapshot = make_snapshot(poses, range, context);
-    node.aspect = make_scene(poses, body, node.snapshot).aspect();
+    node.aspect = scene_aspect(poses, body, node.snapshot);
     tree.nodes.push_back(std::move(node));
     return static_cast<int>(tree.nodes.size()) - 1;
   };
