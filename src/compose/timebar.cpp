@@ -6,7 +6,6 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "compose/complexity_cuts.h"
 #include "compose/panel_width.h"
 
 namespace dyncomic {
@@ -84,34 +83,49 @@ double timebar_mismatch(const SnapshotTree& tree, const Cut& cut, double bar_wid
   return mismatch;
 }
 
-TimebarComic fit_timebar(const SnapshotTree& tree, double bar_width, double panel_height) {
-  if (!(bar_width > 0) || !(panel_height > 0))
-    throw std::invalid_argument("fit_timebar: bar width and panel height must be positive");
+Cut least_mismatch_cut(const SnapshotTree& tree, double bar_width, double panel_height) {
   const std::vector<double> terms = mismatch_terms(tree, bar_width, panel_height);
-  const std::vector<int> order = expansion_order(tree);
-
-  // The start: the comic of the §6.1 sequence of least mismatch. Expanding a
-  // node swaps its term for its children's.
-  double mismatch = terms[tree.root];
-  double least = mismatch;
-  int best_expansions = 0;
-  for (std::size_t k = 0; k < order.size(); ++k) {
-    const SnapshotNode& node = tree.nodes[order[k]];
-    mismatch += terms[node.children[0]] + terms[node.children[1]] - terms[order[k]];
-    if (mismatch < least) {
-      least = mismatch;
-      best_expansions = static_cast<int>(k) + 1;
+  // Children come before their parents in the node array (snapshot_tree.h).
+  std::vector<double> best(tree.nodes.size());
+  std::vector<char> split(tree.nodes.size(), 0);  // 1: the best below shows the children
+  for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
+    const SnapshotNode& node = tree.nodes[i];
+    best[i] = terms[i];
+    if (node.is_leaf()) continue;
+    assert(node.children[0] < static_cast<int>(i) && node.children[1] < static_cast<int>(i));
+    const double below = best[node.children[0]] + best[node.children[1]];
+    if (below < terms[i]) {
+      best[i] = below;
+      split[i] = 1;
     }
   }
-  std::vector<char> shown(tree.nodes.size(), 0);
-  for (const int node : cut_after_expansions(tree, order, best_expansions).nodes) shown[node] = 1;
+  Cut cut;
+  std::vector<int> stack{tree.root};
+  while (!stack.empty()) {
+    const int index = stack.back();
+    stack.pop_back();
+    if (split[index]) {
+      stack.push_back(tree.nodes[index].children[1]);
+      stack.push_back(tree.nodes[index].children[0]);
+    } else {
+      cut.nodes.push_back(index);
+    }
+  }
+  return cut;
+}
 
-  // The one-step search (§6.2, Eq. 11 as argmin): among the comics one
-  // expansion (a shown internal node) or one collapse (a node whose two
-  // children are shown) away, move to the one of least mismatch while it is
-  // lower. Each move lowers Eq. 10, so the search ends.
+Cut timebar_search(const SnapshotTree& tree, const Cut& start, double bar_width,
+                   double panel_height) {
+  const std::vector<double> terms = mismatch_terms(tree, bar_width, panel_height);
+  std::vector<char> shown(tree.nodes.size(), 0);
+  double mismatch = 0;
+  for (const int node : start.nodes) {
+    shown[node] = 1;
+    mismatch += terms[node];
+  }
+  // Each move lowers Eq. 10, so the search ends.
   for (;;) {
-    double best_change = -kLeastImprovement * std::max(1.0, least);
+    double best_change = -kLeastImprovement * std::max(1.0, mismatch);
     int best_node = -1;
     for (std::size_t i = 0; i < tree.nodes.size(); ++i) {
       const SnapshotNode& node = tree.nodes[i];
@@ -136,24 +150,32 @@ TimebarComic fit_timebar(const SnapshotTree& tree, double bar_width, double pane
     shown[best_node] = !expand;
     shown[node.children[0]] = expand;
     shown[node.children[1]] = expand;
-    least += best_change;
+    mismatch += best_change;
   }
-
-  TimebarComic comic;
   // Depth first through the shown nodes: a node above them shows its children.
+  Cut cut;
   std::vector<int> stack{tree.root};
   while (!stack.empty()) {
     const int index = stack.back();
     stack.pop_back();
     if (shown[index]) {
-      comic.cut.nodes.push_back(index);
+      cut.nodes.push_back(index);
     } else {
       assert(!tree.nodes[index].is_leaf());
       stack.push_back(tree.nodes[index].children[1]);
       stack.push_back(tree.nodes[index].children[0]);
     }
   }
+  return cut;
+}
 
+TimebarComic fit_timebar(const SnapshotTree& tree, double bar_width, double panel_height) {
+  if (!(bar_width > 0) || !(panel_height > 0))
+    throw std::invalid_argument("fit_timebar: bar width and panel height must be positive");
+  TimebarComic comic;
+  comic.cut = timebar_search(tree, least_mismatch_cut(tree, bar_width, panel_height), bar_width,
+                             panel_height);
+  const std::vector<double> terms = mismatch_terms(tree, bar_width, panel_height);
   const double frames = tree.nodes[tree.root].snapshot.range.size();
   std::vector<double> target;
   for (const int index : comic.cut.nodes) {

@@ -33,14 +33,30 @@ inline constexpr double kTimebarMaxStretch = 1.25;
 // their shares of the frames (Eq. 10), by the paper's one-step
 // collapse/expand search (Eq. 11, read as argmin).
 //
-// The search starts from the comic of the §6.1 sequence (cut_sequence) of
-// least mismatch and then, as the paper does on every change of bar width,
-// tries every comic one collapse or one expansion away and moves to the best of
-// them while that lowers the mismatch; it stops where none does. The final
-// widths fill the bar exactly (Σ widths == bar_width) and move each panel
-// towards its frames within kTimebarMaxStretch. Natural widths are
-// natural_panel_width() limited to the bar. Requires bar_width > 0.
+// Where the search starts decides where it stops: from the comic of all
+// leaves, or the best one of the §6.1 sequence, it can stop far from the best
+// comic (on an 11.6-minute motion and a 3,000 pt bar: 156 panels of mismatch
+// 0.35 where 93 panels reach 0.18). Eq. 10 is a sum over the shown panels, so
+// the best comic of all is found exactly in one pass over the tree
+// (least_mismatch_cut); the search starts there and confirms that no comic
+// one collapse or expansion away matches better. The final widths fill the
+// bar exactly (Σ widths == bar_width) and move each panel towards its frames
+// within kTimebarMaxStretch. Natural widths are natural_panel_width() limited
+// to the bar. Requires bar_width > 0 and panel_height > 0.
 TimebarComic fit_timebar(const SnapshotTree& tree, double bar_width, double panel_height);
+
+// The cut of least Eq. 10 mismatch among all cuts of the tree, exactly:
+// best(v) = min(term(v), best(left) + best(right)), one pass from the leaves
+// up (ties: the node itself, so fewer panels). O(n).
+Cut least_mismatch_cut(const SnapshotTree& tree, double bar_width, double panel_height);
+
+// The paper's search (§6.2) from `start`: among the comics one expansion (a
+// shown internal node) or one collapse (a node whose two children are shown)
+// away, move to the one of least mismatch while it is lower (Eq. 11 as
+// argmin); stop where none is. What an interactive time bar does on each
+// change of its width, starting from the comic it showed.
+Cut timebar_search(const SnapshotTree& tree, const Cut& start, double bar_width,
+                   double panel_height);
 
 // Eq. 10 for `cut`: Σ_i (|r_i| / |r_entire| − width(s_i) / b)², with width(s_i)
 // the natural width at `panel_height` limited to the bar.

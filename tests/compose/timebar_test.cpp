@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "compose/complexity_cuts.h"
 #include "compose/panel_width.h"
 #include "synthetic_tree.h"
 
@@ -125,8 +126,8 @@ TEST(Timebar, NoCutOneStepAwayMatchesBetter) {
 }
 
 // Eq. 10 does not make the panel count fall with every shortening of the bar
-// (a bar 3 % shorter has more panels in about 1 % of random cases, whichever
-// cut of least mismatch is taken), but it does at the ends: a bar no wider
+// (on random trees a bar 3 % shorter has more panels in about 1 % of cases,
+// for the exact optimum as for the paper's search), but it does at the ends: a bar no wider
 // than any panel shows the root (every panel fills it, and only the root's
 // share of the frames is the whole), and a bar far longer than every panel
 // shows every leaf (Σ shares² falls with each expansion).
@@ -138,6 +139,60 @@ TEST(Timebar, ShortestBarShowsTheRootLongestEveryLeaf) {
     const double narrowest = 100 * kMinPanelAspect;
     EXPECT_EQ(fit_timebar(tree, narrowest, 100).cut.nodes, (std::vector<int>{tree.root}));
     EXPECT_EQ(fit_timebar(tree, 1e7, 100).cut.panel_count(), tree.leaf_count());
+  }
+}
+
+// Every cut of the subtree at `node` (its full-frame comics).
+std::vector<Cut> all_cuts(const SnapshotTree& tree, int node) {
+  std::vector<Cut> cuts{Cut{{node}}};
+  const SnapshotNode& n = tree.nodes[node];
+  if (n.is_leaf()) return cuts;
+  for (const Cut& left : all_cuts(tree, n.children[0])) {
+    for (const Cut& right : all_cuts(tree, n.children[1])) {
+      Cut both = left;
+      both.nodes.insert(both.nodes.end(), right.nodes.begin(), right.nodes.end());
+      cuts.push_back(both);
+    }
+  }
+  return cuts;
+}
+
+TEST(Timebar, ChosenComicIsTheBestOfAllCuts) {
+  std::mt19937 rng(76);
+  std::uniform_real_distribution<double> bar(60, 2500);
+  for (int trial = 0; trial < 300; ++trial) {
+    const SnapshotTree tree = random_tree(rng, {.leaves = 1 + trial % 12});
+    const double width = bar(rng);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ", bar " + std::to_string(width));
+    double best = 1e300;
+    for (const Cut& cut : all_cuts(tree, tree.root))
+      best = std::min(best, timebar_mismatch(tree, cut, width, 100));
+    EXPECT_NEAR(timebar_mismatch(tree, least_mismatch_cut(tree, width, 100), width, 100), best,
+                1e-12);
+    EXPECT_NEAR(fit_timebar(tree, width, 100).mismatch, best, 1e-12);
+  }
+}
+
+TEST(Timebar, PaperSearchStopsWhereNoStepHelps) {
+  // From the comic of all leaves (the paper's long bar), and from the comic
+  // the previous bar width showed (an interactive time bar being shortened).
+  std::mt19937 rng(77);
+  for (int trial = 0; trial < 100; ++trial) {
+    const SnapshotTree tree = random_tree(rng, {.leaves = 5 + trial % 40});
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    Cut shown = cut_sequence(tree).back();
+    for (double width = 4000; width >= 100; width *= 0.8) {
+      const Cut from_leaves = timebar_search(tree, cut_sequence(tree).back(), width, 100);
+      shown = timebar_search(tree, shown, width, 100);
+      for (const Cut* cut : std::initializer_list<const Cut*>{&from_leaves, &shown}) {
+        ASSERT_TRUE(tiles_all_frames(tree, *cut));
+        const double mismatch = timebar_mismatch(tree, *cut, width, 100);
+        for (const Cut& other : neighbours(tree, *cut))
+          EXPECT_GE(timebar_mismatch(tree, other, width, 100), mismatch - 1e-9);
+        // The exact optimum is never worse than where the search stops.
+        EXPECT_LE(fit_timebar(tree, width, 100).mismatch, mismatch + 1e-12);
+      }
+    }
   }
 }
 
