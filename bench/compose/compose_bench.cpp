@@ -95,13 +95,16 @@ void BM_SyntheticAllLeaves(benchmark::State& state) {
   plan(state, ten_minute_tree(), {.mode = Mode::kPanels, .panels = ten_minute_tree().leaf_count()});
 }
 void BM_SyntheticHalfTheLeaves(benchmark::State& state) {
-  plan(state, ten_minute_tree(), {.mode = Mode::kPanels, .panels = ten_minute_tree().leaf_count() / 2});
+  plan(state, ten_minute_tree(),
+       {.mode = Mode::kPanels, .panels = ten_minute_tree().leaf_count() / 2});
 }
 void BM_SyntheticDefault(benchmark::State& state) { plan(state, ten_minute_tree(), {}); }
 void BM_SyntheticThreshold(benchmark::State& state) {
   plan(state, ten_minute_tree(), {.mode = Mode::kThreshold, .threshold = 0.0});
 }
-void BM_SyntheticFit(benchmark::State& state) { plan(state, ten_minute_tree(), {.mode = Mode::kFit}); }
+void BM_SyntheticFit(benchmark::State& state) {
+  plan(state, ten_minute_tree(), {.mode = Mode::kFit});
+}
 void BM_SyntheticTimebar(benchmark::State& state) {
   plan(state, ten_minute_tree(), {.mode = Mode::kTimebar, .timebar_width = 500});
 }
@@ -130,10 +133,12 @@ const std::optional<SnapshotTree>& long_tree() {
 void plan_long(benchmark::State& state, PlanRequest request) {
   if (!long_tree()) {
     state.SkipWithError(("no long motion at " + long_motion_path() +
-                         " (see the comment at the top of compose_bench.cpp)").c_str());
+                         " (see the comment at the top of compose_bench.cpp)")
+                            .c_str());
     return;
   }
-  if (request.mode == Mode::kPanels && request.panels == 0) request.panels = long_tree()->leaf_count();
+  if (request.mode == Mode::kPanels && request.panels == 0)
+    request.panels = long_tree()->leaf_count();
   plan(state, *long_tree(), request);
   state.counters["frames"] = long_tree()->frame_count;
 }
@@ -173,7 +178,12 @@ void BM_WrapRowsAnyCount(benchmark::State& state) {
   }
   state.counters["rows"] = rows;
 }
-BENCHMARK(BM_WrapRowsAnyCount)->Arg(100)->Arg(1000)->Arg(3000)->Arg(12000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WrapRowsAnyCount)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(3000)
+    ->Arg(12000)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace dyncomic

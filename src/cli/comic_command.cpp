@@ -22,17 +22,17 @@ namespace {
 
 struct ComicOptions {
   MotionInput input;
-  std::string plan_path;                 // --plan: "" = none, "-" = standard output
-  std::optional<int> panels;             // --panels N
-  std::optional<double> threshold;       // --threshold T
-  bool fit = false;                      // --fit
-  std::string timebar;                   // --timebar WIDTH (a length), "" = none
-  std::string page;                      // --page WxH or a name, "" = the default page
+  std::string plan_path;            // --plan: "" = none, "-" = standard output
+  std::optional<int> panels;        // --panels N
+  std::optional<double> threshold;  // --threshold T
+  bool fit = false;                 // --fit
+  std::string timebar;              // --timebar WIDTH (a length), "" = none
+  std::string page;                 // --page WxH or a name, "" = the default page
 };
 
 constexpr const char* kFooter =
     "Modes (at most one; without one, the default comic collapses every node of the\n"
-    "snapshot tree less complex than 0.2, §6.1):\n"
+    "snapshot tree less complex than 0.5, §6.1):\n"
     "  --panels N     exactly N panels, 1 to the number of leaves of the tree (§6.1)\n"
     "  --threshold T  collapse every node whose combining complexity is below T (§6.1)\n"
     "  --fit          the comic that best fills one page (§6.3)\n"
@@ -63,8 +63,12 @@ PageGeometry page_geometry(const ComicOptions& options, std::optional<double> ti
     geometry.height = geometry.margin_top + geometry.header_height + geometry.panel_height +
                       geometry.caption_height + geometry.footer_height + geometry.margin_bottom;
   }
-  if (const std::string problem = page_geometry_problem(geometry); !problem.empty())
-    throw UsageError("--page " + options.page + ": " + problem);
+  if (const std::string problem = page_geometry_problem(geometry); !problem.empty()) {
+    const std::string page = !options.page.empty() ? "--page " + options.page
+                             : timebar_width ? "the strip page of --timebar " + options.timebar
+                                             : "the default page";
+    throw UsageError(page + ": " + problem);
+  }
   return geometry;
 }
 
@@ -76,8 +80,9 @@ struct CheckedOptions {
 
 CheckedOptions check_options(const ComicOptions& options) {
   if (options.plan_path.empty())
-    throw UsageError("nothing to write: give --plan FILE ('-' for standard output); drawing "
-                     "pages with -o comes with the publishing stage");
+    throw UsageError(
+        "nothing to write: give --plan FILE ('-' for standard output); drawing "
+        "pages with -o comes with the publishing stage");
   CheckedOptions checked;
   std::optional<double> timebar_width;
   if (!options.timebar.empty()) {
@@ -102,7 +107,8 @@ CheckedOptions check_options(const ComicOptions& options) {
   }
   checked.geometry = page_geometry(options, timebar_width);
   if (timebar_width && *timebar_width > checked.geometry.content_width() * (1 + 1e-12)) {
-    throw UsageError("--timebar " + options.timebar + " is longer than the page is wide inside its "
+    throw UsageError("--timebar " + options.timebar +
+                     " is longer than the page is wide inside its "
                      "margins; give a wider --page or leave --page out for a strip page");
   }
   return checked;
@@ -114,9 +120,10 @@ void run_comic(const ComicOptions& options) {
   const SnapshotTree tree = build_snapshot_tree(poses);
   if (checked.request.mode == PlanRequest::Mode::kPanels &&
       checked.request.panels > tree.leaf_count()) {
-    throw UsageError("--panels " + std::to_string(checked.request.panels) + ": the snapshot tree of " +
-                     options.input.path + " has " + std::to_string(tree.leaf_count()) +
-                     " leaves, so 1 to " + std::to_string(tree.leaf_count()) + " panels");
+    throw UsageError("--panels " + std::to_string(checked.request.panels) +
+                     ": the snapshot tree of " + options.input.path + " has " +
+                     std::to_string(tree.leaf_count()) + " leaves, so 1 to " +
+                     std::to_string(tree.leaf_count()) + " panels");
   }
   PageLayout layout;
   try {
@@ -135,28 +142,33 @@ void add_comic_command(CLI::App& app) {
   auto* command = app.add_subcommand(
       "comic", "Lay out a full-frame comic of a motion on pages (plan as JSON with --plan)");
   add_motion_input(*command, options->input);
-  command->add_option("--plan", options->plan_path,
-                      "Write the page plan as JSON to FILE ('-': standard output): pages, rows "
-                      "and panel rectangles in points")
+  command
+      ->add_option("--plan", options->plan_path,
+                   "Write the page plan as JSON to FILE ('-': standard output): pages, rows "
+                   "and panel rectangles in points")
       ->type_name("FILE");
-  auto* panels = command->add_option("--panels", options->panels,
-                                     "Exactly N panels (1 to the tree's leaf count), by "
-                                     "combining complexity (§6.1)")
+  auto* panels = command
+                     ->add_option("--panels", options->panels,
+                                  "Exactly N panels (1 to the tree's leaf count), by "
+                                  "combining complexity (§6.1)")
                      ->type_name("N");
-  auto* threshold = command->add_option("--threshold", options->threshold,
-                                        "Collapse every tree node whose combining complexity "
-                                        "is below T (§6.1)")
+  auto* threshold = command
+                        ->add_option("--threshold", options->threshold,
+                                     "Collapse every tree node whose combining complexity "
+                                     "is below T (§6.1)")
                         ->type_name("T");
   auto* fit = command->add_flag("--fit", options->fit,
                                 "The comic that best fills one page: rows that fit × page "
                                 "width (§6.3)");
-  auto* timebar = command->add_option("--timebar", options->timebar,
-                                      "A comic-guided time bar WIDTH long (a length: 180mm): one "
-                                      "row whose panels sit over their frames (§6.2)")
+  auto* timebar = command
+                      ->add_option("--timebar", options->timebar,
+                                   "A comic-guided time bar WIDTH long (a length: 180mm): one "
+                                   "row whose panels sit over their frames (§6.2)")
                       ->type_name("WIDTH");
-  command->add_option("--page", options->page,
-                      "Page size WIDTHxHEIGHT with units (210mmx297mm) or a name (A4, Letter, "
-                      "A4-landscape, ...); default A4, or a strip just big enough for --timebar")
+  command
+      ->add_option("--page", options->page,
+                   "Page size WIDTHxHEIGHT with units (210mmx297mm) or a name (A4, Letter, "
+                   "A4-landscape, ...); default A4, or a strip just big enough for --timebar")
       ->type_name("WxH");
   panels->excludes(threshold)->excludes(fit)->excludes(timebar);
   threshold->excludes(fit)->excludes(timebar);

@@ -117,8 +117,8 @@ Cut cut_with_panels(const SnapshotTree& tree, int panels) {
   const std::vector<int> order = expansion_order(tree);
   if (panels < 1 || panels > static_cast<int>(order.size()) + 1) {
     throw std::invalid_argument("cut_with_panels: " + std::to_string(panels) +
-                                " panels asked of a tree of " +
-                                std::to_string(order.size() + 1) + " leaves");
+                                " panels asked of a tree of " + std::to_string(order.size() + 1) +
+                                " leaves");
   }
   return cut_after_expansions(tree, order, panels - 1);
 }

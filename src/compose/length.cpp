@@ -16,9 +16,9 @@ struct Unit {
   std::string_view suffix;
   double points;
 };
-constexpr std::array kUnits = {Unit{"mm", kPointsPerMillimetre}, Unit{"cm", 10 * kPointsPerMillimetre},
-                               Unit{"in", kPointsPerInch}, Unit{"pt", 1.0},
-                               Unit{"px", kPointsPerPixel}};
+constexpr std::array kUnits = {Unit{"mm", kPointsPerMillimetre},
+                               Unit{"cm", 10 * kPointsPerMillimetre}, Unit{"in", kPointsPerInch},
+                               Unit{"pt", 1.0}, Unit{"px", kPointsPerPixel}};
 
 struct NamedSize {
   std::string_view name;
@@ -49,8 +49,8 @@ std::string_view trim(std::string_view text) {
 char lower(char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); }
 
 bool equal_ignoring_case(std::string_view a, std::string_view b) {
-  return a.size() == b.size() &&
-         std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) { return lower(x) == lower(y); });
+  return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(),
+                                            [](char x, char y) { return lower(x) == lower(y); });
 }
 
 bool ends_with_ignoring_case(std::string_view text, std::string_view suffix) {
@@ -66,7 +66,8 @@ std::string unit_list() {
 
 std::string size_names() {
   std::string names;
-  for (const NamedSize& size : kPageSizes) names += (names.empty() ? "" : ", ") + std::string(size.name);
+  for (const NamedSize& size : kPageSizes)
+    names += (names.empty() ? "" : ", ") + std::string(size.name);
   return names;
 }
 
@@ -79,7 +80,8 @@ std::optional<double> parse_length(std::string_view text) {
     std::string_view number = trim(text.substr(0, text.size() - unit.suffix.size()));
     if (!number.empty() && number.front() == '+') number.remove_prefix(1);
     double value = 0;
-    const auto [end, error] = fast_float::from_chars(number.data(), number.data() + number.size(), value);
+    const auto [end, error] =
+        fast_float::from_chars(number.data(), number.data() + number.size(), value);
     if (number.empty() || error != std::errc() || end != number.data() + number.size() ||
         !std::isfinite(value) || value < 0)
       return std::nullopt;
@@ -90,8 +92,9 @@ std::optional<double> parse_length(std::string_view text) {
 
 double parse_length_or_throw(std::string_view text, const SourceLocation& where) {
   if (const auto points = parse_length(text)) return *points;
-  throw InputError(where, "'" + std::string(text) + "' is no length (expected a number with a unit: " +
-                              unit_list() + ", such as 210mm or 8.5in)");
+  throw InputError(where, "'" + std::string(text) +
+                              "' is no length (expected a number with a unit: " + unit_list() +
+                              ", such as 210mm or 8.5in)");
 }
 
 std::optional<PageSize> named_page_size(std::string_view name) {
@@ -114,8 +117,10 @@ PageSize parse_page_size(std::string_view text, const SourceLocation& where) {
   const std::string quoted = "'" + std::string(text) + "'";
   const std::size_t cross = text.find_first_of("xX");
   if (cross == std::string_view::npos) {
-    throw InputError(where, quoted + " is no page size (expected WIDTHxHEIGHT with units, such as "
-                            "210mmx297mm, or a name: " + size_names() + ", optionally -landscape)");
+    throw InputError(where, quoted +
+                                " is no page size (expected WIDTHxHEIGHT with units, such as "
+                                "210mmx297mm, or a name: " +
+                                size_names() + ", optionally -landscape)");
   }
   const std::string_view width_text = text.substr(0, cross), height_text = text.substr(cross + 1);
   const auto width = parse_length(width_text), height = parse_length(height_text);

@@ -5,16 +5,16 @@ namespace dyncomic {
 
 // All lengths in PostScript points (1/72 in).
 struct PageGeometry {
-  double width = 595.276;   // A4 portrait
+  double width = 595.276;  // A4 portrait
   double height = 841.890;
   double margin_top = 36, margin_right = 36, margin_bottom = 36, margin_left = 36;
-  double gutter = 8;        // horizontal space between panels in a row
-  double row_gutter = 10;   // vertical space between rows (below a row's caption band)
-  double panel_height = 110;  // the paper's fixed snapshot height h (§4.3, §6.3)
+  double gutter = 8;           // horizontal space between panels in a row
+  double row_gutter = 10;      // vertical space between rows (below a row's caption band)
+  double panel_height = 110;   // the paper's fixed snapshot height h (§4.3, §6.3)
   double caption_height = 14;  // caption band under each panel
   double header_height = 0;    // bands inside the margins, kept free of rows
   double footer_height = 0;
-  int rows_per_page = 0;       // 0 = as many as fit
+  int rows_per_page = 0;  // 0 = as many as fit
 
   double content_width() const { return width - margin_left - margin_right; }
   double content_height() const {

@@ -15,17 +15,17 @@ struct Rect {
 };
 
 struct PanelPlacement {
-  int node = 0;            // index into SnapshotTree::nodes
+  int node = 0;  // index into SnapshotTree::nodes
   FrameRange frames;
-  Rect panel;              // where the picture goes
-  Rect caption;            // the caption box under it
+  Rect panel;                // where the picture goes
+  Rect caption;              // the caption box under it
   double natural_width = 0;  // panel width at the panel height before justification
 };
 
 struct RowLayout {
-  double y = 0;            // top of the row's panels
-  double height = 0;       // panel height (captions below it)
-  double width = 0;        // the row's available width
+  double y = 0;       // top of the row's panels
+  double height = 0;  // panel height (captions below it)
+  double width = 0;   // the row's available width
   std::vector<PanelPlacement> panels;
 };
 
@@ -35,9 +35,9 @@ struct PageLayoutPage {
 
 struct PageLayout {
   PageGeometry geometry;
-  std::string mode;        // "panels", "threshold", "fit", "timebar", "default"
+  std::string mode;  // "panels", "threshold", "fit", "timebar", "default"
   std::vector<PageLayoutPage> pages;
-  double row_cost = 0;     // Σ (row width − natural row length)², pt², for "fit"
+  double row_cost = 0;  // Σ (row width − natural row length)², pt², for "fit"
 };
 
 }  // namespace dyncomic

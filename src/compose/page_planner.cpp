@@ -66,12 +66,13 @@ std::vector<double> natural_widths_of(const SnapshotTree& tree, const Cut& cut,
   std::vector<double> widths;
   widths.reserve(cut.nodes.size());
   for (const int node : cut.nodes)
-    widths.push_back(natural_panel_width(tree.nodes[node].aspect, g.panel_height, g.content_width()));
+    widths.push_back(
+        natural_panel_width(tree.nodes[node].aspect, g.panel_height, g.content_width()));
   return widths;
 }
 
-// The rows of `breaks` over the panels of `cut`, justified, each row's y
-// from `row_y`.
+// The rows of `breaks` over the panels of `cut`, justified; paginate() sets
+// their places on the page.
 std::vector<RowLayout> place_rows(const SnapshotTree& tree, const Cut& cut,
                                   std::span<const double> natural, const RowBreaks& breaks,
                                   const PageGeometry& g) {
@@ -149,7 +150,7 @@ Cut fit_window(const SnapshotTree& tree, const PageGeometry& g, int rows) {
   int fitting = 0;  // panels of the longest comic within the target; 0: none
   for (std::size_t k = 1; k <= length.size(); ++k)
     if (length[k - 1] <= target) fitting = static_cast<int>(k);
-  int panels = std::max(fitting, 1);
+  int panels = std::max(fitting, 1);  // no comic within the target: the root
   if (fitting > 0 && fitting < static_cast<int>(length.size())) {
     const double short_by = target - length[fitting - 1];
     const double over_by = length[fitting] - target;
@@ -182,12 +183,18 @@ std::string page_geometry_problem(const PageGeometry& g) {
   const struct {
     const char* name;
     double value;
-  } lengths[] = {{"page width", g.width},          {"page height", g.height},
-                 {"top margin", g.margin_top},     {"right margin", g.margin_right},
-                 {"bottom margin", g.margin_bottom}, {"left margin", g.margin_left},
-                 {"gutter", g.gutter},             {"row gutter", g.row_gutter},
-                 {"panel height", g.panel_height}, {"caption height", g.caption_height},
-                 {"header height", g.header_height}, {"footer height", g.footer_height}};
+  } lengths[] = {{"page width", g.width},
+                 {"page height", g.height},
+                 {"top margin", g.margin_top},
+                 {"right margin", g.margin_right},
+                 {"bottom margin", g.margin_bottom},
+                 {"left margin", g.margin_left},
+                 {"gutter", g.gutter},
+                 {"row gutter", g.row_gutter},
+                 {"panel height", g.panel_height},
+                 {"caption height", g.caption_height},
+                 {"header height", g.header_height},
+                 {"footer height", g.footer_height}};
   for (const auto& length : lengths) {
     if (!std::isfinite(length.value) || length.value < 0)
       return std::string("the ") + length.name + " must be a length of 0 or more";
@@ -214,11 +221,16 @@ std::string page_geometry_problem(const PageGeometry& g) {
 
 std::string plan_mode_name(PlanRequest::Mode mode) {
   switch (mode) {
-    case PlanRequest::Mode::kDefault: return "default";
-    case PlanRequest::Mode::kPanels: return "panels";
-    case PlanRequest::Mode::kThreshold: return "threshold";
-    case PlanRequest::Mode::kFit: return "fit";
-    case PlanRequest::Mode::kTimebar: return "timebar";
+    case PlanRequest::Mode::kDefault:
+      return "default";
+    case PlanRequest::Mode::kPanels:
+      return "panels";
+    case PlanRequest::Mode::kThreshold:
+      return "threshold";
+    case PlanRequest::Mode::kFit:
+      return "fit";
+    case PlanRequest::Mode::kTimebar:
+      return "timebar";
   }
   return "default";
 }
@@ -238,7 +250,8 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
       throw std::invalid_argument("a time bar " + format_points(request.timebar_width) +
                                   " wide does not fit the page's content width (" +
                                   format_points(g.content_width()) + ")");
-    // Within rounding of the content width (a strip page made for the bar), the bar keeps its width.
+    // Within rounding of the content width (a strip page made for the bar), the bar keeps its
+    // width.
     PageLayout layout = plan_timebar(tree, g, request.timebar_width);
     layout.mode = plan_mode_name(request.mode);
     return layout;
@@ -262,9 +275,14 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
         throw std::invalid_argument("the complexity threshold must be a number");
       cut = cut_by_threshold(tree, request.threshold);
       break;
-    case Mode::kDefault: cut = cut_by_threshold(tree, kDefaultComplexityThreshold); break;
-    case Mode::kFit: cut = fit_window(tree, g, per_page); break;
-    case Mode::kTimebar: break;  // handled above
+    case Mode::kDefault:
+      cut = cut_by_threshold(tree, kDefaultComplexityThreshold);
+      break;
+    case Mode::kFit:
+      cut = fit_window(tree, g, per_page);
+      break;
+    case Mode::kTimebar:
+      break;  // handled above
   }
 
   const std::vector<double> natural = natural_widths_of(tree, cut, g);
@@ -274,15 +292,19 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
   if (request.mode == Mode::kFit) {
     // §6.3: exactly the page's rows. Only when even the comic of every leaf is
     // too short to fill them (a short motion on a large page) would that
-    // leave rows of one panel each; it then takes the best count of at most R.
-    const int rows = std::min(per_page, panels);
-    const double length = std::accumulate(natural.begin(), natural.end(), 0.0) +
-                          g.gutter * (panels - rows);
-    if (panels == tree.leaf_count() && length < rows * g.content_width())
-      breaks = wrap_rows_any_count(natural, g.gutter, g.content_width(), rows, kMinRowScale);
-    if (breaks.row_starts.empty() || !std::isfinite(breaks.cost))
-      breaks = wrap_rows(natural, g.gutter, g.content_width(), rows);
-    rows_on_page = {static_cast<int>(breaks.row_starts.size())};
+    // leave rows of one panel each; it then takes the best count of at most R
+    // (among rows justifiable within kMinRowScale). The breaks are the §6.3
+    // optimum for that many rows, so row_cost is that optimum.
+    int rows = std::min(per_page, panels);
+    const double length =
+        std::accumulate(natural.begin(), natural.end(), 0.0) + g.gutter * (panels - rows);
+    if (panels == tree.leaf_count() && length < rows * g.content_width()) {
+      const RowBreaks free =
+          wrap_rows_any_count(natural, g.gutter, g.content_width(), rows, kMinRowScale);
+      if (std::isfinite(free.cost)) rows = static_cast<int>(free.row_starts.size());
+    }
+    breaks = wrap_rows(natural, g.gutter, g.content_width(), rows);
+    rows_on_page = {rows};
   } else {
     // Every panel fits a row alone (natural_panel_width), so rows within the
     // shrink bound always exist.
@@ -318,8 +340,10 @@ std::string page_layout_json(const PageLayout& layout) {
                           {"h", p.panel.h},
                           {"natural_w", p.natural_width}});
       }
-      rows.push_back(
-          {{"y", row.y}, {"height", row.height}, {"width", row.width}, {"panels", std::move(panels)}});
+      rows.push_back({{"y", row.y},
+                      {"height", row.height},
+                      {"width", row.width},
+                      {"panels", std::move(panels)}});
     }
     pages.push_back({{"rows", std::move(rows)}});
   }

@@ -33,12 +33,13 @@ struct PlanRequest {
 };
 
 // The combining complexity below which kDefault collapses a node (§6.1's
-// default comic). Our calibration on the 184 motions of ../shared/data: the
-// median merge has C = 0.22 (10 % below 0.11, 10 % above 0.47); at 0.2 the
-// default comic shows half the leaves of the median motion (3 panels; 1 to 9
-// for four motions in five), a compact comic that still splits where pose or
-// view change. At 0.5 nearly every motion (157 of 184) would be one panel.
-inline constexpr double kDefaultComplexityThreshold = 0.2;
+// default comic). Our calibration on the 184 motions of ../shared/data (trees
+// of the tree stage as of commit 6363229): the median merge has C = 0.56
+// (10 % below 0.35, 10 % above 0.91); at 0.5 the default comic of the median
+// motion shows half its leaves (3 panels; 1 to 10 for four motions in five),
+// a compact comic that still splits where pose or view change. Recalibrate
+// when the scale of Eq. 9 changes.
+inline constexpr double kDefaultComplexityThreshold = 0.5;
 
 // The number of rows on a page: geometry.rows_per_page when set, else as many
 // panel + caption bands (with the row gutter between them) as fit the content

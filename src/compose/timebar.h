@@ -34,9 +34,9 @@ inline constexpr double kTimebarMaxStretch = 1.25;
 // collapse/expand search (Eq. 11, read as argmin).
 //
 // Where the search starts decides where it stops: from the comic of all
-// leaves, or the best one of the §6.1 sequence, it can stop far from the best
-// comic (on an 11.6-minute motion and a 3,000 pt bar: 156 panels of mismatch
-// 0.35 where 93 panels reach 0.18). Eq. 10 is a sum over the shown panels, so
+// leaves (the paper's long bar) it can stop far from the best comic (on an
+// 11.6-minute motion and a 3,000 pt bar: 452 panels of mismatch 0.40 where 64
+// panels reach 0.13). Eq. 10 is a sum over the shown panels, so
 // the best comic of all is found exactly in one pass over the tree
 // (least_mismatch_cut); the search starts there and confirms that no comic
 // one collapse or expansion away matches better. The final widths fill the

@@ -92,10 +92,10 @@ int expect_valid_plan(const json& plan, int frames) {
 TEST(ComicCommand, HelpExplainsEveryOption) {
   const auto result = run_dyncomic({"comic", "--help"});
   ASSERT_EQ(result.exit_code, 0);
-  for (const char* text : {"MOTION", "--plan FILE", "--panels N", "--threshold T", "--fit",
-                           "--timebar WIDTH", "--page WxH", "--frames", "--up", "297mm", "11in",
-                           "612pt", "A4-landscape", "standard output", "§6.1", "§6.2", "§6.3",
-                           "docs/composition.md"}) {
+  for (const char* text :
+       {"MOTION", "--plan FILE", "--panels N", "--threshold T", "--fit", "--timebar WIDTH",
+        "--page WxH", "--frames", "--up", "297mm", "11in", "612pt", "A4-landscape",
+        "standard output", "§6.1", "§6.2", "§6.3", "docs/composition.md"}) {
     EXPECT_NE(result.out.find(text), std::string::npos) << text << " missing from\n" << result.out;
   }
 }
@@ -110,8 +110,8 @@ TEST(ComicCommand, PanelsGivesExactlyNPanelsForEveryN) {
     EXPECT_EQ(expect_valid_plan(plan, 780), n);
     EXPECT_FALSE(plan.contains("row_cost"));
   }
-  const auto too_many = run_dyncomic(
-      {"comic", kExample, "--plan", "-", "--panels", std::to_string(leaves + 1)});
+  const auto too_many =
+      run_dyncomic({"comic", kExample, "--plan", "-", "--panels", std::to_string(leaves + 1)});
   EXPECT_EQ(too_many.exit_code, 2);
   EXPECT_EQ(too_many.err, "dyncomic: --panels " + std::to_string(leaves + 1) +
                               ": the snapshot tree of " + kExample + " has " +
@@ -128,8 +128,7 @@ TEST(ComicCommand, EveryModeOnRealMotions) {
     const std::string motion = real_motion(relative);
     const auto info = run_dyncomic({"info", "--json", motion});
     const int frames = json::parse(info.out)["frames"];
-    for (const auto& [args, mode] :
-         std::vector<std::pair<std::vector<std::string>, std::string>>{
+    for (const auto& [args, mode] : std::vector<std::pair<std::vector<std::string>, std::string>>{
              {{}, "default"},
              {{"--threshold", "0.1"}, "threshold"},
              {{"--fit"}, "fit"},
@@ -149,9 +148,12 @@ TEST(ComicCommand, EveryModeOnRealMotions) {
 
 TEST(ComicCommand, FitRowCostIsTheOptimumOfThePlansNaturalWidths) {
   // Pages and parts of the motion small enough for the brute force (≤ 14 panels).
-  for (const auto& [page, frames] : std::vector<std::pair<std::string, std::string>>{
-           {"A6", "0:779"}, {"A5", "0:299"}, {"A4", "0:299"}, {"Letter-landscape", "200:499"},
-           {"300ptx400pt", "0:779"}}) {
+  for (const auto& [page, frames] :
+       std::vector<std::pair<std::string, std::string>>{{"A6", "0:779"},
+                                                        {"A5", "0:299"},
+                                                        {"A4", "0:299"},
+                                                        {"Letter-landscape", "200:499"},
+                                                        {"300ptx400pt", "0:779"}}) {
     SCOPED_TRACE(page + " " + frames);
     const json plan = plan_of(kExample, {"--fit", "--page", page, "--frames", frames});
     ASSERT_EQ(plan["pages"].size(), 1u);
@@ -164,8 +166,7 @@ TEST(ComicCommand, FitRowCostIsTheOptimumOfThePlansNaturalWidths) {
       for (const json& panel : row["panels"]) natural.push_back(panel["natural_w"]);
     }
     ASSERT_LE(natural.size(), 14u) << "too many panels for the brute force";
-    const double optimum =
-        testing::brute_force_cost(natural, plan["page"]["gutter"], width, rows);
+    const double optimum = testing::brute_force_cost(natural, plan["page"]["gutter"], width, rows);
     EXPECT_NEAR(plan["row_cost"].get<double>(), optimum, 1e-9 * std::max(1.0, optimum));
   }
 }
@@ -188,8 +189,8 @@ TEST(ComicCommand, TimebarIsOneRowAsLongAsTheBar) {
   const json on_a4 = plan_of(kExample, {"--timebar", "150mm", "--page", "A4"});
   EXPECT_NEAR(on_a4["page"]["width"].get<double>(), 595.27559055118104, 1e-9);
   EXPECT_EQ(on_a4["pages"][0]["rows"][0]["width"], 150 * kPointsPerMillimetre);
-  const auto too_long = run_dyncomic({"comic", kExample, "--plan", "-", "--timebar", "200mm",
-                                      "--page", "A4"});
+  const auto too_long =
+      run_dyncomic({"comic", kExample, "--plan", "-", "--timebar", "200mm", "--page", "A4"});
   EXPECT_EQ(too_long.exit_code, 2);
   EXPECT_EQ(too_long.err,
             "dyncomic: --timebar 200mm is longer than the page is wide inside its margins; give a "
@@ -237,8 +238,10 @@ TEST(ComicCommand, WritesTheSameBytesEveryTime) {
     text << in.rdbuf();
     return text.str();
   };
-  const auto first = run_dyncomic({"comic", kExample, "--fit", "--plan", (dir / "a.json").string()});
-  const auto second = run_dyncomic({"comic", kExample, "--fit", "--plan", (dir / "b.json").string()});
+  const auto first =
+      run_dyncomic({"comic", kExample, "--fit", "--plan", (dir / "a.json").string()});
+  const auto second =
+      run_dyncomic({"comic", kExample, "--fit", "--plan", (dir / "b.json").string()});
   ASSERT_EQ(first.exit_code, 0) << first.err;
   ASSERT_EQ(second.exit_code, 0) << second.err;
   EXPECT_EQ(first.out, "");
@@ -248,7 +251,8 @@ TEST(ComicCommand, WritesTheSameBytesEveryTime) {
 }
 
 TEST(ComicCommand, BadUsageExitsTwoAndWritesNothing) {
-  const std::filesystem::path out = std::filesystem::temp_directory_path() / "dyncomic-no-plan.json";
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / "dyncomic-no-plan.json";
   std::filesystem::remove(out);
   const struct {
     std::vector<std::string> args;
@@ -293,7 +297,8 @@ TEST(ComicCommand, BadUsageExitsTwoAndWritesNothing) {
 }
 
 TEST(ComicCommand, BadInputExitsOneAndWritesNothing) {
-  const std::filesystem::path out = std::filesystem::temp_directory_path() / "dyncomic-bad-input.json";
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / "dyncomic-bad-input.json";
   std::filesystem::remove(out);
   const auto missing = run_dyncomic({"comic", "/nonexistent/walk.bvh", "--plan", out.string()});
   EXPECT_EQ(missing.exit_code, 1);

@@ -24,8 +24,7 @@ using testing::tree_from_merges;
 //        .--'--.         .--'--.
 //        0     1         2     3
 SnapshotTree growing_tree() {
-  return tree_from_merges({10, 10, 10, 10}, {1, 1, 1, 1},
-                          {{0, 0.2, 2}, {1, 0.6, 2}, {0, 0.9, 4}});
+  return tree_from_merges({10, 10, 10, 10}, {1, 1, 1, 1}, {{0, 0.2, 2}, {1, 0.6, 2}, {0, 0.9, 4}});
 }
 
 // The same shape with the root less complex than its children:
@@ -36,8 +35,7 @@ SnapshotTree growing_tree() {
 //        .--'--.         .--'--.
 //        0     1         2     3
 SnapshotTree inverted_tree() {
-  return tree_from_merges({10, 10, 10, 10}, {1, 1, 1, 1},
-                          {{0, 0.8, 2}, {1, 0.5, 2}, {0, 0.3, 4}});
+  return tree_from_merges({10, 10, 10, 10}, {1, 1, 1, 1}, {{0, 0.8, 2}, {1, 0.5, 2}, {0, 0.3, 4}});
 }
 
 TEST(ComplexityCuts, SequenceOfHandDrawnTreeExpandsMostComplexFirst) {
@@ -56,8 +54,8 @@ TEST(ComplexityCuts, ThresholdCollapsesNodesBelowIt) {
   const struct {
     double threshold;
     std::vector<int> nodes;
-  } cases[] = {{1.0, {6}}, {0.9, {4, 5}}, {0.7, {4, 5}}, {0.5, {4, 2, 3}}, {0.2, {0, 1, 2, 3}},
-               {0.0, {0, 1, 2, 3}}, {-1.0, {0, 1, 2, 3}}};
+  } cases[] = {{1.0, {6}},          {0.9, {4, 5}},       {0.7, {4, 5}},       {0.5, {4, 2, 3}},
+               {0.2, {0, 1, 2, 3}}, {0.0, {0, 1, 2, 3}}, {-1.0, {0, 1, 2, 3}}};
   for (const auto& c : cases) {
     SCOPED_TRACE(c.threshold);
     EXPECT_EQ(cut_by_threshold(tree, c.threshold).nodes, c.nodes);
@@ -91,7 +89,8 @@ int expanded_node(const SnapshotTree& tree, const Cut& cut, const Cut& next) {
   for (int i = 0; i < cut.panel_count(); ++i) {
     if (cut.nodes[i] == next.nodes[i]) continue;
     const SnapshotNode& node = tree.nodes[cut.nodes[i]];
-    if (node.is_leaf() || next.nodes[i] != node.children[0] || next.nodes[i + 1] != node.children[1])
+    if (node.is_leaf() || next.nodes[i] != node.children[0] ||
+        next.nodes[i + 1] != node.children[1])
       return -1;
     if (!std::equal(cut.nodes.begin() + i + 1, cut.nodes.end(), next.nodes.begin() + i + 2))
       return -1;
@@ -140,7 +139,8 @@ TEST(ComplexityCuts, SequenceStepsByTheRulesOfSection61) {
     for (int trial = 0; trial < 150; ++trial) {
       const int leaves = 1 + trial % 40;
       SCOPED_TRACE("grows " + std::to_string(grows) + ", trial " + std::to_string(trial));
-      const SnapshotTree tree = random_tree(rng, {.leaves = leaves, .complexity_grows_upwards = grows});
+      const SnapshotTree tree =
+          random_tree(rng, {.leaves = leaves, .complexity_grows_upwards = grows});
       check_sequence(tree, grows);
       if (::testing::Test::HasFailure()) return;
     }
@@ -181,8 +181,8 @@ TEST(ComplexityCuts, DeepPathTreeDoesNotOverflowTheStack) {
   const int leaves = 20000;
   std::vector<Merge> merges;
   for (int i = 0; i < leaves - 1; ++i) merges.push_back({0, 1.0 + i, 1.0});
-  const SnapshotTree tree = tree_from_merges(std::vector<int>(leaves, 3),
-                                             std::vector<double>(leaves, 1.0), merges);
+  const SnapshotTree tree =
+      tree_from_merges(std::vector<int>(leaves, 3), std::vector<double>(leaves, 1.0), merges);
   const Cut all = cut_with_panels(tree, leaves);
   EXPECT_TRUE(tiles_all_frames(tree, all));
   EXPECT_EQ(cut_by_threshold(tree, 0.0).panel_count(), leaves);

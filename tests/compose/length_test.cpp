@@ -9,10 +9,19 @@ TEST(Length, UnitsConvertToPoints) {
   const struct {
     const char* text;
     double points;
-  } cases[] = {{"72pt", 72},       {"1in", 72},         {"11in", 792},    {"25.4mm", 72},
-               {"2.54cm", 72},     {"96px", 72},        {"297mm", 841.88976377952759},
-               {"612PT", 612},     {" 10 mm ", 28.346456692913385}, {"+3pt", 3},
-               {"0mm", 0},         {".5in", 36},        {"1e2pt", 100}};
+  } cases[] = {{"72pt", 72},
+               {"1in", 72},
+               {"11in", 792},
+               {"25.4mm", 72},
+               {"2.54cm", 72},
+               {"96px", 72},
+               {"297mm", 841.88976377952759},
+               {"612PT", 612},
+               {" 10 mm ", 28.346456692913385},
+               {"+3pt", 3},
+               {"0mm", 0},
+               {".5in", 36},
+               {"1e2pt", 100}};
   for (const auto& c : cases) {
     SCOPED_TRACE(c.text);
     const auto points = parse_length(c.text);
@@ -22,8 +31,8 @@ TEST(Length, UnitsConvertToPoints) {
 }
 
 TEST(Length, RefusesWhatIsNoLength) {
-  for (const char* text : {"", "mm", "210", "12qq", "-3mm", "1.2.3mm", "nanmm", "infpt", "3 m m",
-                           "3mmm", "x3mm"}) {
+  for (const char* text :
+       {"", "mm", "210", "12qq", "-3mm", "1.2.3mm", "nanmm", "infpt", "3 m m", "3mmm", "x3mm"}) {
     SCOPED_TRACE(text);
     EXPECT_FALSE(parse_length(text).has_value());
   }
@@ -66,13 +75,16 @@ TEST(PageSize, ErrorsSayWhatIsWrong) {
     const char* text;
     const char* message;
   } cases[] = {
-      {"A9", "--page: 'A9' is no page size (expected WIDTHxHEIGHT with units, such as 210mmx297mm, "
-             "or a name: A3, A4, A5, A6, B4, B5, Letter, Legal, Tabloid, Comic, optionally "
-             "-landscape)"},
-      {"210x297", "--page: '210x297': the width '210' is no length (expected a number with a "
-                  "unit: mm, cm, in, pt, px, such as 210mmx297mm)"},
-      {"210mmx", "--page: '210mmx': the height '' is no length (expected a number with a unit: mm, "
-                 "cm, in, pt, px, such as 210mmx297mm)"},
+      {"A9",
+       "--page: 'A9' is no page size (expected WIDTHxHEIGHT with units, such as 210mmx297mm, "
+       "or a name: A3, A4, A5, A6, B4, B5, Letter, Legal, Tabloid, Comic, optionally "
+       "-landscape)"},
+      {"210x297",
+       "--page: '210x297': the width '210' is no length (expected a number with a "
+       "unit: mm, cm, in, pt, px, such as 210mmx297mm)"},
+      {"210mmx",
+       "--page: '210mmx': the height '' is no length (expected a number with a unit: mm, "
+       "cm, in, pt, px, such as 210mmx297mm)"},
       {"0mmx297mm", "--page: '0mmx297mm': the width must be more than 0"},
   };
   for (const auto& c : cases) {

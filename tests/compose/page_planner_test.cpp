@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "brute_force.h"
 #include "compose/complexity_cuts.h"
 #include "compose/panel_width.h"
 #include "compose/row_wrapping.h"
-#include "brute_force.h"
 #include "layout_checks.h"
 #include "synthetic_tree.h"
 
@@ -141,10 +141,10 @@ TEST(PagePlanner, LongComicsSpreadOverPagesWithOptimalRowsOnEach) {
     // optimum for its own panels in its number of rows.
     std::vector<double> natural;
     for (const PanelPlacement& p : panels_in_order(layout)) natural.push_back(p.natural_width);
-    EXPECT_EQ(wrap_rows_any_count(natural, g.gutter, g.content_width(), tree.leaf_count(),
-                                  kMinRowScale)
-                  .row_starts.size(),
-              rows);
+    EXPECT_EQ(
+        wrap_rows_any_count(natural, g.gutter, g.content_width(), tree.leaf_count(), kMinRowScale)
+            .row_starts.size(),
+        rows);
     double total = 0;
     for (const PageLayoutPage& page : layout.pages) {
       const PageRows planned = page_rows(page, g.content_width(), g.gutter);
@@ -167,9 +167,9 @@ TEST(PagePlanner, RowsArePlacedDownThePageBelowTheHeader) {
   expect_valid_layout(tree, layout);
   for (const PageLayoutPage& page : layout.pages)
     for (std::size_t r = 0; r < page.rows.size(); ++r)
-      EXPECT_DOUBLE_EQ(page.rows[r].y,
-                       g.margin_top + g.header_height +
-                           static_cast<double>(r) * (g.panel_height + g.caption_height + g.row_gutter));
+      EXPECT_DOUBLE_EQ(page.rows[r].y, g.margin_top + g.header_height +
+                                           static_cast<double>(r) *
+                                               (g.panel_height + g.caption_height + g.row_gutter));
 }
 
 TEST(PagePlanner, FitFillsOnePageAndItsRowCostIsTheBruteForceOptimum) {
@@ -254,8 +254,13 @@ TEST(PagePlanner, FitOnALargerPageNeverGivesFewerPanels) {
 //        0     1     2     3     4     5     6     7
 SnapshotTree walk_tree() {
   return tree_from_merges(std::vector<int>(8, 100), std::vector<double>(8, 1.0),
-                          {{0, 0.1, 1.8}, {1, 0.1, 1.8}, {2, 0.1, 1.8}, {3, 0.1, 1.8},
-                           {0, 0.2, 3.0}, {1, 0.2, 3.0}, {0, 0.3, 4.0}});
+                          {{0, 0.1, 1.8},
+                           {1, 0.1, 1.8},
+                           {2, 0.1, 1.8},
+                           {3, 0.1, 1.8},
+                           {0, 0.2, 3.0},
+                           {1, 0.2, 3.0},
+                           {0, 0.3, 4.0}});
 }
 
 TEST(PagePlanner, OneRowPageGivesTheRootOrANearRootCut) {
@@ -325,7 +330,8 @@ TEST(PagePlanner, DefaultAndThresholdModesShowTheThresholdCut) {
   for (const PanelPlacement& p : panels_in_order(by_default)) nodes.push_back(p.node);
   EXPECT_EQ(nodes, cut_by_threshold(tree, kDefaultComplexityThreshold).nodes);
   for (const double t : {-1.0, 0.2, 0.6, 0.95, 2.0}) {
-    const PageLayout layout = plan_pages(tree, PageGeometry{}, {.mode = Mode::kThreshold, .threshold = t});
+    const PageLayout layout =
+        plan_pages(tree, PageGeometry{}, {.mode = Mode::kThreshold, .threshold = t});
     EXPECT_EQ(layout.mode, "threshold");
     expect_valid_layout(tree, layout);
     EXPECT_EQ(panel_count(layout), cut_by_threshold(tree, t).panel_count());
@@ -388,7 +394,8 @@ TEST(PagePlanner, JsonHoldsExactlyTheSchema) {
     }
   }
   // Only "fit" has a row cost.
-  const nlohmann::json by_panels = nlohmann::json::parse(page_layout_json(plan_pages(tree, g, panels(3))));
+  const nlohmann::json by_panels =
+      nlohmann::json::parse(page_layout_json(plan_pages(tree, g, panels(3))));
   EXPECT_FALSE(by_panels.contains("row_cost"));
   EXPECT_EQ(by_panels["mode"], "panels");
 }

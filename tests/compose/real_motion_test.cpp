@@ -42,7 +42,8 @@ const std::vector<RealTree>& real_trees() {
     const auto root = testing::shared_data_dir();
     for (const auto& path : testing::shared_bvh_files()) {
       const Poses poses = normalize_poses(compute_world_positions(read_bvh_file(path.string())));
-      result.push_back({std::filesystem::relative(path, root).string(), build_snapshot_tree(poses)});
+      result.push_back(
+          {std::filesystem::relative(path, root).string(), build_snapshot_tree(poses)});
     }
     return result;
   }();
@@ -81,11 +82,14 @@ TEST(RealMotions, EveryModeTilesAllFramesInsideTheMargins) {
     for (const auto& [page_name, g] : pages()) {
       SCOPED_TRACE(page_name);
       std::vector<PlanRequest> requests = {
-          {}, {.mode = Mode::kFit}, {.mode = Mode::kThreshold, .threshold = 0.1},
+          {},
+          {.mode = Mode::kFit},
+          {.mode = Mode::kThreshold, .threshold = 0.1},
           {.mode = Mode::kThreshold, .threshold = 0.4},
           {.mode = Mode::kTimebar, .timebar_width = g.content_width()},
           {.mode = Mode::kTimebar, .timebar_width = g.content_width() / 3}};
-      for (int n = 1; n <= tree.leaf_count(); ++n) requests.push_back({.mode = Mode::kPanels, .panels = n});
+      for (int n = 1; n <= tree.leaf_count(); ++n)
+        requests.push_back({.mode = Mode::kPanels, .panels = n});
       for (const PlanRequest& request : requests) {
         SCOPED_TRACE(plan_mode_name(request.mode) + " " + std::to_string(request.panels));
         const PageLayout layout = plan_pages(tree, g, request);
@@ -141,7 +145,8 @@ TEST(RealMotions, ComicsLongerThanAPageSpreadOverPages) {
     PageGeometry g;  // A5-sized pages hold few rows, so long motions need several
     g.width = 420;
     g.height = 595;
-    const PageLayout layout = plan_pages(real.tree, g, {.mode = Mode::kPanels, .panels = real.tree.leaf_count()});
+    const PageLayout layout =
+        plan_pages(real.tree, g, {.mode = Mode::kPanels, .panels = real.tree.leaf_count()});
     expect_valid_layout(real.tree, layout);
     std::size_t fewest = 1000, most = 0, rows = 0;
     for (const PageLayoutPage& page : layout.pages) {
@@ -278,7 +283,8 @@ TEST(RealMotions, APageOfOneRowGivesTheRootOrANearRootCut) {
     for (const PanelPlacement& p : panels) deepest = std::max(deepest, depth_of(real.tree, p.node));
   }
   std::cout << "one-row pages, panels: ";
-  for (const auto& [count, motions] : panels_seen) std::cout << count << " (" << motions << " motions) ";
+  for (const auto& [count, motions] : panels_seen)
+    std::cout << count << " (" << motions << " motions) ";
   std::cout << "; deepest node " << deepest << "\n";
 }
 

@@ -16,8 +16,8 @@ namespace {
 using testing::brute_force_cost;
 
 // The textbook O(rows · n²) programme, as a reference for instances too big to enumerate.
-double quadratic_programme_cost(const std::vector<double>& widths, double gutter,
-                                double row_width, int rows) {
+double quadratic_programme_cost(const std::vector<double>& widths, double gutter, double row_width,
+                                int rows) {
   const int n = static_cast<int>(widths.size());
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> previous(n + 1, inf), current(n + 1, inf);
@@ -28,7 +28,8 @@ double quadratic_programme_cost(const std::vector<double>& widths, double gutter
       double length = -gutter;
       for (int i = j - 1; i >= r - 1; --i) {
         length += widths[i] + gutter;
-        current[j] = std::min(current[j], previous[i] + (row_width - length) * (row_width - length));
+        current[j] =
+            std::min(current[j], previous[i] + (row_width - length) * (row_width - length));
       }
     }
     std::swap(previous, current);

@@ -58,8 +58,8 @@ SnapshotTree random_tree(std::mt19937& rng, const SyntheticTreeOptions& options)
     const SnapshotNode& right = tree.nodes[row[p + 1]];
     double complexity = unit(rng);
     if (options.complexity_grows_upwards)
-      complexity = std::max(left.complexity.value_or(0), right.complexity.value_or(0)) +
-                   0.3 * unit(rng);
+      complexity =
+          std::max(left.complexity.value_or(0), right.complexity.value_or(0)) + 0.3 * unit(rng);
     double aspect = (left.aspect + right.aspect) * (0.5 + 0.5 * unit(rng));
     if (unit(rng) < options.wide_chance) aspect = 20 + 40 * unit(rng);
     const int parent = add_parent(tree, row[p], row[p + 1], complexity, aspect);
@@ -79,8 +79,8 @@ SnapshotTree tree_from_merges(const std::vector<int>& leaf_frames,
   std::vector<int> row(leaf_frames.size());
   for (std::size_t i = 0; i < row.size(); ++i) row[i] = static_cast<int>(i);
   for (const Merge& merge : merges) {
-    const int parent =
-        add_parent(tree, row[merge.position], row[merge.position + 1], merge.complexity, merge.aspect);
+    const int parent = add_parent(tree, row[merge.position], row[merge.position + 1],
+                                  merge.complexity, merge.aspect);
     row.erase(row.begin() + merge.position + 1);
     row[merge.position] = parent;
   }

@@ -55,8 +55,13 @@ std::vector<Cut> neighbours(const SnapshotTree& tree, const Cut& cut) {
 //        0     1     2     3     4     5     6     7
 SnapshotTree walk_tree() {
   return tree_from_merges(std::vector<int>(8, 100), std::vector<double>(8, 1.0),
-                          {{0, 0.1, 1.8}, {1, 0.1, 1.8}, {2, 0.1, 1.8}, {3, 0.1, 1.8},
-                           {0, 0.2, 3.0}, {1, 0.2, 3.0}, {0, 0.3, 4.0}});
+                          {{0, 0.1, 1.8},
+                           {1, 0.1, 1.8},
+                           {2, 0.1, 1.8},
+                           {3, 0.1, 1.8},
+                           {0, 0.2, 3.0},
+                           {1, 0.2, 3.0},
+                           {0, 0.3, 4.0}});
 }
 
 TEST(Timebar, ShorterBarGivesFewerPanelsCoveringEveryFrame) {
@@ -66,7 +71,8 @@ TEST(Timebar, ShorterBarGivesFewerPanelsCoveringEveryFrame) {
   const struct {
     double bar;
     std::vector<int> nodes;
-  } cases[] = {{800, {0, 1, 2, 3, 4, 5, 6, 7}}, {720, {8, 9, 10, 11}}, {600, {12, 13}}, {400, {14}}};
+  } cases[] = {
+      {800, {0, 1, 2, 3, 4, 5, 6, 7}}, {720, {8, 9, 10, 11}}, {600, {12, 13}}, {400, {14}}};
   int previous_panels = 1 << 30;
   for (const auto& c : cases) {
     SCOPED_TRACE("bar " + std::to_string(c.bar));
