@@ -72,6 +72,7 @@ int main(int argc, char** argv) {
   std::vector<double> pool_next, pool_second;
   std::vector<double> relative_error, relative_error_large;
   int files = 0, same = 0, nodes_approximated = 0;
+  long shared_ranges = 0, internal_ranges = 0;
   double seconds_sampled = 0, seconds_exact = 0;
 
   for (int a = 1; a < argc; ++a) {
@@ -86,6 +87,18 @@ int main(int argc, char** argv) {
     seconds_sampled += std::chrono::duration<double>(t1 - t0).count();
     seconds_exact += std::chrono::duration<double>(t2 - t1).count();
     same += same_shape(tree, exact);
+    {
+      std::vector<std::pair<int, int>> exact_ranges;
+      for (const SnapshotNode& node : exact.nodes)
+        exact_ranges.emplace_back(node.snapshot.range.first, node.snapshot.range.last);
+      std::sort(exact_ranges.begin(), exact_ranges.end());
+      for (int i = tree.leaf_count(); i < static_cast<int>(tree.nodes.size()); ++i) {
+        const FrameRange r = tree.nodes[i].snapshot.range;
+        shared_ranges += std::binary_search(exact_ranges.begin(), exact_ranges.end(),
+                                            std::make_pair(r.first, r.last));
+        ++internal_ranges;
+      }
+    }
 
     const int internal = static_cast<int>(tree.nodes.size()) - tree.leaf_count();
     for (int i = tree.leaf_count(), k = 0; i < static_cast<int>(tree.nodes.size()); ++i, ++k) {
@@ -135,6 +148,18 @@ int main(int argc, char** argv) {
   print_quantiles("C'plane", plane);
   print_quantiles("C'length", length);
   print_quantiles("C", total);
+  {
+    const double p = kPlaneWeight * mean(plane), q = kPoseWeight * mean(pose),
+                 l = kLengthWeight * mean(length), c = mean(total);
+    int pose_largest = 0;
+    for (std::size_t i = 0; i < total.size(); ++i)
+      pose_largest += kPoseWeight * pose[i] >= kPlaneWeight * plane[i] &&
+                      kPoseWeight * pose[i] >= kLengthWeight * length[i];
+    std::printf("Mean contributions to C: w1 C'plane %.3f (%.0f%%), w2 C'pose %.3f (%.0f%%), "
+                "w3 C'length %.4f (%.1f%%); w2 C'pose the largest term in %.0f%% of merges\n",
+                p, 100 * p / c, q, 100 * q / c, l, 100 * l / c,
+                100.0 * pose_largest / static_cast<double>(total.size()));
+  }
   std::printf("By merge order (quarters of each tree's merges, first to last): mean C'pose / C'plane / C\n");
   for (int s = 0; s < 4; ++s)
     std::printf("  quarter %d: %.3f / %.3f / %.3f\n", s + 1, mean(pose_by_stage[s]),
@@ -148,7 +173,10 @@ int main(int argc, char** argv) {
   std::printf("  merges with a side over %d frames (%d): mean %.4f%%, p90 %.4f%%, max %.4f%%\n",
               kPoseQueryFrames, nodes_approximated, 100 * mean(relative_error_large),
               100 * quantile(relative_error_large, 0.9), 100 * quantile(relative_error_large, 1));
-  std::printf("  same tree shape: %d of %d files (%.1f%%)\n", same, files, 100.0 * same / files);
+  std::printf("  same tree shape: %d of %d files (%.1f%%); %ld of %ld internal nodes (%.1f%%) cover a "
+              "duration the exact tree also has\n",
+              same, files, 100.0 * same / files, shared_ranges, internal_ranges,
+              100.0 * static_cast<double>(shared_ranges) / static_cast<double>(internal_ranges));
   std::printf("  time: sampled %.2f s, exact %.2f s in all\n", seconds_sampled, seconds_exact);
   return 0;
 }

@@ -112,34 +112,61 @@ double mean_distance(const std::vector<double>& squared) {
   return squared.empty() ? 0.0 : sum / static_cast<double>(squared.size());
 }
 
-// Refines nearest squared distances found among `samples` of `range`: from
-// each query's best sample, a pattern search over the frames between that
-// sample's neighbours, with steps halving from half the sample spacing down
-// to one frame (poses change smoothly with time, so the distance to the
-// query is smooth around its minimum). O(log spacing) distances per query,
-// where looking at every frame between the neighbours would cost O(spacing)
-// and make the tree's cost grow with its depth.
-void refine(const PoseClouds& clouds, std::span<const int> queries, std::span<const int> samples,
-            FrameRange range, std::vector<double>& best, const std::vector<int>& best_sample) {
-  if (static_cast<int>(samples.size()) == range.size()) return;  // all frames seen already
-  const int last = static_cast<int>(samples.size()) - 1;
-  for (std::size_t q = 0; q < queries.size(); ++q) {
-    const int s = best_sample[q];
+// Squared aligned distances between every row frame and every column frame
+// (rows × columns), as three matrix products (A, B, C of pose_distance.h).
+RowMatrix squared_distances(const PoseClouds& clouds, std::span<const int> rows,
+                            std::span<const int> columns) {
+  const Gathered a = gather(clouds, rows), b = gather(clouds, columns);
+  const RowMatrix along = a.horizontal * b.horizontal.transpose();
+  const RowMatrix across = a.horizontal * b.turned.transpose();
+  RowMatrix d = a.vertical * b.vertical.transpose();
+  for (Eigen::Index i = 0; i < d.rows(); ++i)
+    for (Eigen::Index j = 0; j < d.cols(); ++j)
+      d(i, j) = std::max(a.norms[static_cast<std::size_t>(i)] + b.norms[static_cast<std::size_t>(j)] -
+                             2.0 * (std::hypot(along(i, j), across(i, j)) + d(i, j)),
+                         0.0);
+  return d;
+}
+
+// The nearest frame of `range` to `query`, from the squared distances to the
+// samples of `range` (ascending frames): a local search from each of the
+// kPoseRefineCandidates nearest samples, over the frames between that
+// sample's neighbours, with steps halving from a quarter of that span down
+// to one frame. Poses change smoothly with time, so the distance to the query
+// is smooth around its minima; several starts keep a long duration's other
+// occurrences of a similar pose in the race. O(log spacing) distances each,
+// where looking at every frame would cost O(spacing) and make the tree's
+// cost grow with its depth.
+double nearest_squared(const PoseClouds& clouds, int query, std::span<const int> samples,
+                       FrameRange range, const double* to_samples) {
+  const int count = static_cast<int>(samples.size());
+  const int starts = std::min(count, kPoseRefineCandidates);
+  std::vector<int> order(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) order[i] = i;
+  std::partial_sort(order.begin(), order.begin() + starts, order.end(), [&](int x, int y) {
+    return to_samples[x] < to_samples[y] || (to_samples[x] == to_samples[y] && x < y);
+  });
+  double best = to_samples[order[0]];
+  if (count == range.size()) return best;  // every frame is a sample
+  for (int k = 0; k < starts; ++k) {
+    const int s = order[k];
     const int from = samples[static_cast<std::size_t>(std::max(s - 1, 0))];
-    const int to = samples[static_cast<std::size_t>(std::min(s + 1, last))];
+    const int to = samples[static_cast<std::size_t>(std::min(s + 1, count - 1))];
     int at = samples[static_cast<std::size_t>(s)];
+    double here = to_samples[s];
     for (int step = std::max(1, (to - from) / 4); step >= 1; step /= 2) {
-      bool moved = true;
-      while (moved) {
+      for (bool moved = true; moved;) {
         moved = false;
         for (int g : {at - step, at + step}) {
           if (g < from || g > to) continue;
-          const double d = aligned_squared_distance(clouds, queries[q], clouds, g);
-          if (d < best[q]) best[q] = d, at = g, moved = true;
+          const double d = aligned_squared_distance(clouds, query, clouds, g);
+          if (d < here) here = d, at = g, moved = true;
         }
       }
     }
+    best = std::min(best, here);
   }
+  return best;
 }
 
 }  // namespace
@@ -164,14 +191,19 @@ double pose_complexity(const PoseClouds& clouds, FrameRange a, FrameRange b,
     const Nearest nearest = nearest_both_ways(clouds, rows, columns);
     return mean_distance(nearest.row_min) + mean_distance(nearest.column_min);
   }
-  static_assert(kPoseQueryFrames == kPoseReferenceFrames,
-                "one sample set serves as queries and as references");
-  const std::vector<int> rows = evenly_spaced_frames(a, kPoseQueryFrames);
-  const std::vector<int> columns = evenly_spaced_frames(b, kPoseQueryFrames);
-  Nearest nearest = nearest_both_ways(clouds, rows, columns);
-  refine(clouds, rows, columns, b, nearest.row_min, nearest.row_arg);
-  refine(clouds, columns, rows, a, nearest.column_min, nearest.column_arg);
-  return mean_distance(nearest.row_min) + mean_distance(nearest.column_min);
+  // Each way: sampled frames of one duration, each with its nearest frame of
+  // the other (Eq. 4's two sums).
+  auto one_way = [&](FrameRange from, FrameRange to) {
+    const std::vector<int> queries = evenly_spaced_frames(from, kPoseQueryFrames);
+    const std::vector<int> samples = evenly_spaced_frames(to, kPoseReferenceFrames);
+    const RowMatrix d = squared_distances(clouds, queries, samples);
+    std::vector<double> nearest(queries.size());
+    for (std::size_t i = 0; i < queries.size(); ++i)
+      nearest[i] = nearest_squared(clouds, queries[i], samples, to,
+                                   d.row(static_cast<Eigen::Index>(i)).data());
+    return mean_distance(nearest);
+  };
+  return one_way(a, b) + one_way(b, a);
 }
 
 CombiningComplexity combining_complexity(const Eigen::Vector3d& view_a, FrameRange a,

@@ -38,22 +38,30 @@ enum class PoseComplexityMethod {
   kExact,
   // At most kPoseQueryFrames evenly spaced frames of each duration are
   // compared (Eq. 4 averages over frames, so they estimate the mean), each
-  // against at most kPoseReferenceFrames evenly spaced frames of the other,
-  // after which a local search (steps halving down to one frame) between the
-  // neighbours of the best of those refines it (poses change smoothly from
-  // frame to frame, so the nearest frame lies next to the nearest sample). Exact for durations of up
-  // to that many frames; near-linear in the length of the motion overall.
+  // against at most kPoseReferenceFrames evenly spaced frames of the other;
+  // then a local search (steps halving down to one frame) between the
+  // neighbours of each of the kPoseRefineCandidates nearest of those finds
+  // the nearest frame (poses change smoothly from frame to frame, so it lies
+  // next to a near sample). Exact for durations of up to 128 frames against
+  // durations of up to 256; a bounded cost per pair, so near-linear in the
+  // length of the motion overall.
   kSampled,
 };
-// See kSampled. The error against kExact on the bandai-1 trees is measured by
-// bench/tree/pose_complexity_error and reported in docs/method.md.
+// See kSampled. The error against kExact is measured by
+// bench/tree/tree_calibration and reported in docs/method.md: on the 1,523
+// merges of the bandai-1 trees 0.06% on average (max 2.6%), the same tree on
+// 173 of the 174 files; on the 9,193-frame first eighth of the 10-minute
+// cmu-131 motion 0.18% of the summed C_pose. More reference frames than query
+// frames: an error in finding the nearest frame biases the sum one way, an
+// error in sampling the mean averages out.
 inline constexpr int kPoseQueryFrames = 128;
-inline constexpr int kPoseReferenceFrames = 128;
+inline constexpr int kPoseReferenceFrames = 256;
+// The local search starts from this many nearest samples: a long duration
+// holds a similar pose once per step, and the nearest of those need not be
+// next to the nearest sample (1 start: 0.74% error on the eighth above; 4:
+// 0.18% at 256 reference frames).
+inline constexpr int kPoseRefineCandidates = 4;
 
-// C_pose of Eq. 4 between adjacent (or any) durations a and b, in pose
-// distance units: each frame's distance to its nearest frame of the other
-// duration, averaged over the frames, summed for both directions. `clouds`
-// holds every frame of the motion (row f = frame f).
 double pose_complexity(const PoseClouds& clouds, FrameRange a, FrameRange b,
                        PoseComplexityMethod method = PoseComplexityMethod::kSampled);
 

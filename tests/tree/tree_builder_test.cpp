@@ -222,7 +222,7 @@ TEST(SnapshotTree, RootSeesACircleOrSpiralWalkFromAbove) {
 
 TEST(SnapshotTree, ExactAndSampledPoseComplexityGiveTheSameTreeOnShortMotions) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
-  // Durations of at most kPoseQueryFrames frames are compared exactly either
+  // Durations of at most kPoseQueryFrames (128) frames are compared exactly either
   // way; the measured differences on longer ones are in docs/method.md.
   const Poses poses = testing::normalized_from_file(
       ::dyncomic::testing::shared_data_dir() / "bandai-1/data/dataset-1_kick_normal_001.bvh");
