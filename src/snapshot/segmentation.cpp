@@ -26,8 +26,11 @@ constexpr double kSpeedSmoothingSeconds = 0.05;
 // (body heights per second; 0.03 h/s is 5 cm/s on a 1.7 m body) below the
 // lower of the two peaks around it, ...
 constexpr double kMinDipSpeed = 0.03;
-// ... and by at least this fraction of that peak: a walk's speed dips by a
-// third or more between steps, a body holding still wobbles by less.
+// ... and by at least this fraction of that peak, so that the wobble of a
+// fast movement is no cut. Real strokes dip far deeper (a walk's speed
+// halves between steps, 0.42 to 0.21 h/s in cmu-cc 002_01), shallower ones
+// are strokes too: at 15% bandai-1 loses 7% of its leaves (1,581 for
+// 1,697), at 25% 21%, merging strokes of its dances and gestures.
 constexpr double kMinDipFraction = 0.05;
 // No segment is shorter than this fraction of the motion's tempo (the median
 // duration between the dips above): a fast dance keeps its quick strokes, a
