@@ -4,6 +4,8 @@ add_executable(dyncomic
   main.cpp
   output.cpp
   motion_input.cpp
+  option_values.cpp
+  render_output.cpp
   info_command.cpp
   poses_command.cpp
   tree_command.cpp

@@ -1,10 +1,11 @@
 // `dyncomic comic MOTION`: a full-frame comic laid out on pages (§5.3, §6).
 //
-// The command reads the motion, builds its snapshot tree, plans the pages in
-// the chosen mode and writes what was asked for: the plan as JSON (--plan).
-// Drawing the pages (-o OUT, the publishing stage) joins as a second output
-// of the same plan in run_comic().
+// The command reads the motion, builds its snapshot tree, plans the pages of
+// the layout in the chosen mode and writes what was asked for: the drawn
+// pages (-o OUT: PDF, SVG or PNG) and/or the plan as JSON (--plan), both of
+// the same plan.
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -12,9 +13,12 @@
 
 #include "cli/commands.h"
 #include "cli/motion_input.h"
+#include "cli/option_values.h"
 #include "cli/output.h"
-#include "compose/length.h"
+#include "cli/render_output.h"
 #include "compose/page_planner.h"
+#include "layout/resources.h"
+#include "render/comic_renderer.h"
 #include "tree/tree_builder.h"
 
 namespace dyncomic::cli {
@@ -27,37 +31,44 @@ struct ComicOptions {
   std::optional<double> threshold;  // --threshold T
   bool fit = false;                 // --fit
   std::string timebar;              // --timebar WIDTH (a length), "" = none
-  std::string page;                 // --page WxH or a name, "" = the default page
+  std::string page;                 // --page WxH or a name, "" = the layout's page
+  std::string layout = std::string(kDefaultLayout);  // --layout NAME|FILE
+  RenderOutput render;              // -o, --template, --title, --format, --dpi
 };
 
-constexpr const char* kFooter =
-    "Modes (at most one; without one, the default comic collapses every node of the\n"
-    "snapshot tree less complex than 0.5, §6.1):\n"
-    "  --panels N     exactly N panels, 1 to the number of leaves of the tree (§6.1)\n"
-    "  --threshold T  collapse every node whose combining complexity is below T (§6.1)\n"
-    "  --fit          the comic that best fills one page (§6.3)\n"
-    "  --timebar W    a comic-guided time bar W long: one row, panels over their frames (§6.2)\n"
-    "Comics longer than a page continue over as many pages as they need, rows spread\n"
-    "evenly. Lengths take a unit: mm, cm, in, pt (1/72 in) or px (1/96 in), as in 297mm,\n"
-    "11in, 612pt. Page sizes: WIDTHxHEIGHT (210mmx297mm) or a name: A3, A4, A5, A6, B4,\n"
-    "B5, Letter, Legal, Tabloid, Comic, optionally with -landscape (A4-landscape).\n"
-    "Pages have 0.5 in margins, panels 110 pt high over a 14 pt caption band, 8 pt between\n"
-    "panels and 10 pt between rows. The plan (schema in docs/composition.md) gives every\n"
-    "rectangle in points from the page's top-left corner; frames count from 0 at the first\n"
-    "frame read (with --frames A:B, frame A of the file).";
+std::string footer() {
+  char threshold[32];
+  std::snprintf(threshold, sizeof threshold, "%g", kDefaultComplexityThreshold);
+  return std::string("Modes (at most one; without one, the default comic collapses every node of the\n"
+                     "snapshot tree less complex than ") + threshold + ", §6.1):\n" +
+         "  --panels N     exactly N panels, 1 to the number of leaves of the tree (§6.1)\n"
+         "  --threshold T  collapse every node whose combining complexity is below T (§6.1)\n"
+         "  --fit          the comic that best fills one page (§6.3)\n"
+         "  --timebar W    a comic-guided time bar W long: one row, panels over their frames (§6.2)\n"
+         "Comics longer than a page continue over as many pages as they need, rows spread\n"
+         "evenly. Margins, panel height, caption band, gutters, header and footer come from\n"
+         "the layout. Lengths take a unit: mm, cm, in, pt (1/72 in) or px (1/96 in), as in\n"
+         "297mm, 11in, 612pt. Page sizes: WIDTHxHEIGHT (210mmx297mm) or a name: A3, A4, A5,\n"
+         "A6, B4, B5, Letter, Legal, Tabloid, Comic, optionally with -landscape.\n"
+         "The plan (schema in docs/composition.md) gives every rectangle in points from the\n"
+         "page's top-left corner; frames count from 0 at the first frame read (with\n"
+         "--frames A:B, frame A of the file).\n"
+         "Examples:\n"
+         "  dyncomic comic walk.bvh -o walk.pdf\n"
+         "  dyncomic comic walk.bvh -o walk.svg --layout figure-strip --template paper --panels 6\n"
+         "  dyncomic comic walk.bvh --fit --layout letter-landscape -o walk.png --dpi 200";
+}
 
-// The page to plan on. Without --page the default page (A4 portrait, 0.5 in
-// margins); a time bar without --page gets a strip page just big enough for it.
-PageGeometry page_geometry(const ComicOptions& options, std::optional<double> timebar_width) {
-  PageGeometry geometry;
+// The page to plan on: the layout's, its size replaced by --page; a time bar
+// without --page gets a strip of the layout's margins and bands just big
+// enough for it.
+PageGeometry page_geometry(const ComicOptions& options, const PageGeometry& layout_page,
+                           std::optional<double> timebar_width) {
+  PageGeometry geometry = layout_page;
   if (!options.page.empty()) {
-    try {
-      const PageSize size = parse_page_size(options.page, {"--page", 0, 0});
-      geometry.width = size.width;
-      geometry.height = size.height;
-    } catch (const InputError& e) {
-      throw UsageError(e.what());
-    }
+    const PageSize size = page_size_option("--page", options.page);
+    geometry.width = size.width;
+    geometry.height = size.height;
   } else if (timebar_width) {
     geometry.width = *timebar_width + geometry.margin_left + geometry.margin_right;
     geometry.height = geometry.margin_top + geometry.header_height + geometry.panel_height +
@@ -66,7 +77,7 @@ PageGeometry page_geometry(const ComicOptions& options, std::optional<double> ti
   if (const std::string problem = page_geometry_problem(geometry); !problem.empty()) {
     const std::string page = !options.page.empty() ? "--page " + options.page
                              : timebar_width ? "the strip page of --timebar " + options.timebar
-                                             : "the default page";
+                                             : "the page of layout " + options.layout;
     throw UsageError(page + ": " + problem);
   }
   return geometry;
@@ -78,19 +89,13 @@ struct CheckedOptions {
   PageGeometry geometry;
 };
 
-CheckedOptions check_options(const ComicOptions& options) {
-  if (options.plan_path.empty())
-    throw UsageError(
-        "nothing to write: give --plan FILE ('-' for standard output); drawing "
-        "pages with -o comes with the publishing stage");
+CheckedOptions check_options(const ComicOptions& options, const PageGeometry& layout_page) {
+  if (options.plan_path.empty() && options.render.output.empty())
+    throw UsageError("nothing to write: give -o OUT (.pdf, .svg or .png) and/or --plan FILE");
   CheckedOptions checked;
   std::optional<double> timebar_width;
   if (!options.timebar.empty()) {
-    try {
-      timebar_width = parse_length_or_throw(options.timebar, {"--timebar", 0, 0});
-    } catch (const InputError& e) {
-      throw UsageError(e.what());
-    }
+    timebar_width = length_option("--timebar", options.timebar);
     if (!(*timebar_width > 0)) throw UsageError("--timebar: the bar must be longer than 0");
   }
   using Mode = PlanRequest::Mode;
@@ -105,7 +110,7 @@ CheckedOptions check_options(const ComicOptions& options) {
   } else if (timebar_width) {
     checked.request = {.mode = Mode::kTimebar, .timebar_width = *timebar_width};
   }
-  checked.geometry = page_geometry(options, timebar_width);
+  checked.geometry = page_geometry(options, layout_page, timebar_width);
   if (timebar_width && *timebar_width > checked.geometry.content_width() * (1 + 1e-12)) {
     throw UsageError("--timebar " + options.timebar +
                      " is longer than the page is wide inside its "
@@ -115,7 +120,16 @@ CheckedOptions check_options(const ComicOptions& options) {
 }
 
 void run_comic(const ComicOptions& options) {
-  const CheckedOptions checked = check_options(options);
+  // Everything the command line names is checked before the motion is read.
+  const Layout layout = load_layout(options.layout);
+  const CheckedOptions checked = check_options(options, layout.geometry);
+  std::optional<RenderOptions> render;
+  std::optional<ComicTemplate> look;
+  if (!options.render.output.empty()) {
+    render = render_options(options.render, options.input.path);
+    look = load_template(options.render.look);
+  }
+
   const Poses poses = load_poses(options.input);
   const SnapshotTree tree = build_snapshot_tree(poses);
   if (checked.request.mode == PlanRequest::Mode::kPanels &&
@@ -125,14 +139,24 @@ void run_comic(const ComicOptions& options) {
                      std::to_string(tree.leaf_count()) + " leaves, so 1 to " +
                      std::to_string(tree.leaf_count()) + " panels");
   }
-  PageLayout layout;
+  PageLayout plan;
   try {
-    layout = plan_pages(tree, checked.geometry, checked.request);
+    plan = plan_pages(tree, checked.geometry, checked.request);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  if (!options.plan_path.empty()) write_output(options.plan_path, page_layout_json(layout));
-  // The drawn pages (-o OUT) come here, from the same layout, tree and poses.
+  // Render before writing anything, so a failure leaves no output behind.
+  std::string drawing;
+  if (render) {
+    Layout page = layout;
+    page.geometry = checked.geometry;
+    drawing = render_comic(poses, tree, plan, page, *look, options.render.title, *render);
+  }
+  if (!options.plan_path.empty()) write_output(options.plan_path, page_layout_json(plan));
+  if (render) {
+    write_output(options.render.output, drawing);
+    report_written(options.render.output, describe_plan(plan) + " (" + plan.mode + ")");
+  }
 }
 
 }  // namespace
@@ -140,7 +164,7 @@ void run_comic(const ComicOptions& options) {
 void add_comic_command(CLI::App& app) {
   auto options = std::make_shared<ComicOptions>();
   auto* command = app.add_subcommand(
-      "comic", "Lay out a full-frame comic of a motion on pages (plan as JSON with --plan)");
+      "comic", "Draw a full-frame comic of a motion on pages: PDF, SVG or PNG (-o), plan as JSON (--plan)");
   add_motion_input(*command, options->input);
   command
       ->add_option("--plan", options->plan_path,
@@ -168,12 +192,19 @@ void add_comic_command(CLI::App& app) {
   command
       ->add_option("--page", options->page,
                    "Page size WIDTHxHEIGHT with units (210mmx297mm) or a name (A4, Letter, "
-                   "A4-landscape, ...); default A4, or a strip just big enough for --timebar")
+                   "A4-landscape, ...) instead of the layout's; with --timebar and no --page, a "
+                   "strip just big enough for the bar")
       ->type_name("WxH");
+  command
+      ->add_option("--layout", options->layout,
+                   "Pages: a shipped layout (a4-storyboard, letter-landscape, figure-strip, "
+                   "comic-book) or an XML file (docs/layout-format.md); default a4-storyboard")
+      ->type_name("NAME|FILE");
+  add_render_output(*command, options->render, /*output_required=*/false, "the motion's name");
   panels->excludes(threshold)->excludes(fit)->excludes(timebar);
   threshold->excludes(fit)->excludes(timebar);
   fit->excludes(timebar);
-  command->footer(kFooter);
+  command->footer(footer());
   command->callback([options] { run_comic(*options); });
 }
 

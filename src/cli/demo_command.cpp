@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/motion_input.h"
 #include "cli/output.h"
+#include "cli/render_output.h"
 #include "common/error.h"
 #include "compose/page_planner.h"
 #include "layout/resources.h"
@@ -22,46 +23,30 @@ constexpr const char* kDemoMotion = "examples/walk_and_wave.bvh";
 constexpr const char* kDemoTitle = "dyncomic demo: walk and wave";
 
 struct DemoOptions {
-  std::string output;
   std::string layout = std::string(kDefaultLayout);
-  std::string look = std::string(kDefaultTemplate);
-  std::string title = kDemoTitle;
-  std::string format;
-  double dpi = 150;
+  RenderOutput render;
 };
 
 void run(const DemoOptions& options) {
-  const auto format = choose_output_format(options.output, options.format);
-  if (!format) {
-    throw UsageError(options.format.empty()
-                         ? "-o " + options.output + ": the extension says no format (use .pdf, .svg or .png, or --format)"
-                         : "--format " + options.format + ": expected pdf, svg or png");
-  }
-  if (options.dpi < kMinDpi || options.dpi > kMaxDpi) throw UsageError("--dpi: expected 10 to 2400");
-  const Layout layout = load_layout(options.layout);
-  const ComicTemplate look = load_template(options.look);
   const std::filesystem::path motion = find_data_file(kDemoMotion);
   if (motion.empty()) {
     throw InputError({kDemoMotion, 0, 0},
                      "the shipped example motion is missing (set DYNCOMIC_DATA_DIR to the source tree)");
   }
+  const RenderOptions render = render_options(options.render, motion.string());
+  const Layout layout = load_layout(options.layout);
+  const ComicTemplate look = load_template(options.render.look);
   MotionInput input;
   input.path = motion.string();
   const Poses poses = load_poses(input);
   const SnapshotTree tree = build_snapshot_tree(poses);
   const PageLayout plan = plan_pages(tree, layout.geometry, PlanRequest{});
-  RenderOptions render;
-  render.format = *format;
-  render.dpi = options.dpi;
-  render.timestamp = file_timestamp(input.path);
-  write_output(options.output, render_comic(poses, tree, plan, layout, look, options.title, render));
-  int panels = 0;
-  for (const PageLayoutPage& page : plan.pages)
-    for (const RowLayout& row : page.rows) panels += static_cast<int>(row.panels.size());
-  std::cerr << "wrote " << (options.output == "-" ? "standard output" : options.output) << ": "
-            << plan.pages.size() << " page" << (plan.pages.size() == 1 ? "" : "s") << ", " << panels
-            << " panels of " << motion.filename().string() << " (" << poses.frame_count << " frames, "
-            << tree.leaf_count() << " leaves in the snapshot tree)\n";
+  const std::string title = options.render.title.empty() ? kDemoTitle : options.render.title;
+  write_output(options.render.output, render_comic(poses, tree, plan, layout, look, title, render));
+  report_written(options.render.output, describe_plan(plan) + " of " + motion.filename().string() +
+                                            " (" + std::to_string(poses.frame_count) + " frames, " +
+                                            std::to_string(tree.leaf_count()) +
+                                            " leaves in the snapshot tree)");
 }
 
 }  // namespace
@@ -74,18 +59,11 @@ void add_demo_command(CLI::App& app) {
       "Reads examples/walk_and_wave.bvh (a procedural figure that walks a curve, then waves and\n"
       "hops), builds its snapshot tree, takes the default comic (§6.1) and lays it out on the\n"
       "layout's pages (§6.3): what 'dyncomic comic' does with any motion.");
-  command->add_option("-o,--output", options->output, "Output file: .pdf, .svg or .png ('-' for standard output)")
-      ->required()
-      ->type_name("OUT");
   command->add_option("--layout", options->layout,
                       "Pages: a shipped layout (a4-storyboard, letter-landscape, figure-strip, comic-book) or an XML file")
       ->type_name("NAME|FILE");
-  command->add_option("--template", options->look, "Look: a shipped template (classic, paper, blueprint) or an XML file")
-      ->type_name("NAME|FILE");
-  command->add_option("--title", options->title, "The comic's title (default: 'dyncomic demo: walk and wave')");
-  command->add_option("--format", options->format, "pdf, svg or png, when the output's extension does not say")
-      ->type_name("FORMAT");
-  command->add_option("--dpi", options->dpi, "Pixels per inch of PNG output (default 150)");
+  add_render_output(*command, options->render, /*output_required=*/true,
+                    std::string("'") + kDemoTitle + "'");
   command->callback([options] {
     try {
       run(*options);

@@ -1,15 +1,15 @@
 // `dyncomic timebar MOTION -o OUT --width LEN`: the comic-guided time bar of
 // §6.2 as a figure — the comic whose panels best match their share of the
 // frames (Eq. 10, 11), side by side over a time axis, each joined to its frames.
-#include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "cli/commands.h"
 #include "cli/motion_input.h"
+#include "cli/option_values.h"
 #include "cli/output.h"
-#include "compose/length.h"
+#include "cli/render_output.h"
 #include "layout/resources.h"
 #include "render/timebar_renderer.h"
 #include "tree/tree_builder.h"
@@ -22,51 +22,30 @@ struct TimebarOptions {
   std::string output;
   std::string width = "180mm";      // the figure's width (a two-column paper's text width)
   std::string height = "25mm";      // the panels' height
-  std::string look = std::string(kDefaultTemplate);
-  std::string title;
-  std::string format;
-  double dpi = 150;
+  RenderOutput render;
 };
 
 // Panels lower than this cannot show a figure (about a 6 pt head).
 constexpr double kMinPanelHeight = 24;
 
-double length_option(const std::string& name, const std::string& text) {
-  const auto points = parse_length(text);
-  if (!points) {
-    throw UsageError(name + ": '" + text +
-                     "' is no length (expected a number with a unit: mm, cm, in, pt, px)");
-  }
-  return *points;
-}
-
 void run(const TimebarOptions& options) {
-  const auto format = choose_output_format(options.output, options.format);
-  if (!format) {
-    throw UsageError(options.format.empty()
-                         ? "-o " + options.output + ": the extension says no format (use .pdf, .svg or .png, or --format)"
-                         : "--format " + options.format + ": expected pdf, svg or png");
-  }
+  const RenderOptions render = render_options(options.render, options.input.path);
   const double width = length_option("--width", options.width);
   const double height = length_option("--height", options.height);
   if (timebar_bar_width(width) < height / 2)
     throw UsageError("--width " + options.width + ": too narrow for a time bar of " + options.height + " panels");
   if (height < kMinPanelHeight) throw UsageError("--height " + options.height + ": panels need 24pt (8.5mm) at least");
-  if (options.dpi < kMinDpi || options.dpi > kMaxDpi) throw UsageError("--dpi: expected 10 to 2400");
   // Everything the command line names is checked before the motion is read.
-  const ComicTemplate look = load_template(options.look);
+  const ComicTemplate look = load_template(options.render.look);
 
   const Poses poses = load_poses(options.input);
   const SnapshotTree tree = build_snapshot_tree(poses);
-  const TimebarFigure figure = make_timebar_figure(poses, tree, width, height, options.title);
-  RenderOptions render;
-  render.format = *format;
-  render.dpi = options.dpi;
-  render.timestamp = file_timestamp(options.input.path);
-  write_output(options.output, render_timebar(figure, look, render));
-  std::cerr << "wrote " << (options.output == "-" ? "standard output" : options.output) << ": "
-            << figure.panels.size() << " panel" << (figure.panels.size() == 1 ? "" : "s")
-            << " over " << poses.frame_count << " frames\n";
+  const TimebarFigure figure = make_timebar_figure(poses, tree, width, height, options.render.title);
+  write_output(options.render.output, render_timebar(figure, look, render));
+  report_written(options.render.output,
+                 std::to_string(figure.panels.size()) + " panel" +
+                     (figure.panels.size() == 1 ? "" : "s") + " over " +
+                     std::to_string(poses.frame_count) + " frames");
 }
 
 }  // namespace
@@ -82,19 +61,11 @@ void add_timebar_command(CLI::App& app) {
       "with ticks at panel boundaries (above) and at round times (below). A long trajectory\n"
       "over a short stretch of the axis is a fast motion.");
   add_motion_input(*command, options->input);
-  command->add_option("-o,--output", options->output, "Output file: .pdf, .svg or .png ('-' for standard output)")
-      ->required()
-      ->type_name("OUT");
   command->add_option("--width", options->width, "Width of the whole figure, with a unit (default 180mm)")
       ->type_name("LEN");
   command->add_option("--height", options->height, "Height of the panels, with a unit (default 25mm)")
       ->type_name("LEN");
-  command->add_option("--template", options->look, "Look: a shipped template (classic, paper, blueprint) or an XML file")
-      ->type_name("NAME|FILE");
-  command->add_option("--title", options->title, "A title above the bar (and the PDF's title)");
-  command->add_option("--format", options->format, "pdf, svg or png, when the output's extension does not say")
-      ->type_name("FORMAT");
-  command->add_option("--dpi", options->dpi, "Pixels per inch of PNG output (default 150)");
+  add_render_output(*command, options->render, /*output_required=*/true, "none");
   command->callback([options] {
     try {
       run(*options);

@@ -10,6 +10,7 @@
 
 #include "brute_force.h"
 #include "compose/length.h"
+#include "layout/resources.h"
 #include "support/run_command.h"
 #include "support/shared_data.h"
 
@@ -179,9 +180,15 @@ TEST(ComicCommand, TimebarIsOneRowAsLongAsTheBar) {
   ASSERT_EQ(strip["pages"][0]["rows"].size(), 1u);
   const double bar = 180 * kPointsPerMillimetre;
   EXPECT_EQ(strip["pages"][0]["rows"][0]["width"], bar);
-  // Without --page the page is a strip just big enough for the bar.
-  EXPECT_NEAR(strip["page"]["width"].get<double>(), bar + 72, 1e-9);
-  EXPECT_NEAR(strip["page"]["height"].get<double>(), 72 + 110 + 14, 1e-9);
+  // Without --page the page is a strip just big enough for the bar, with
+  // the layout's margins, header, one row of panels with captions, footer.
+  const Layout layout = load_layout(kDefaultLayout);
+  const PageGeometry& page = layout.geometry;
+  EXPECT_NEAR(strip["page"]["width"].get<double>(), bar + page.margin_left + page.margin_right, 1e-9);
+  EXPECT_NEAR(strip["page"]["height"].get<double>(),
+              page.margin_top + page.header_height + page.panel_height + page.caption_height +
+                  page.footer_height + page.margin_bottom,
+              1e-9);
   // A shorter bar shows fewer panels (§6.2, Figure 4), still every frame.
   const json short_strip = plan_of(kExample, {"--timebar", "2in"});
   EXPECT_LT(expect_valid_plan(short_strip, 780), expect_valid_plan(strip, 780));
@@ -212,8 +219,11 @@ TEST(ComicCommand, PageSizesTakeUnitsAndNames) {
     const json plan = plan_of(kExample, {"--page", c.page});
     EXPECT_NEAR(plan["page"]["width"].get<double>(), c.width, 1e-9);
     EXPECT_NEAR(plan["page"]["height"].get<double>(), c.height, 1e-9);
-    EXPECT_EQ(plan["page"]["margins"], (std::vector<double>{36, 36, 36, 36}));
-    EXPECT_EQ(plan["page"]["gutter"], 8);
+    // --page changes the size only: margins and gutters stay the layout's.
+    const PageGeometry page = load_layout(kDefaultLayout).geometry;
+    EXPECT_EQ(plan["page"]["margins"], (std::vector<double>{page.margin_top, page.margin_right,
+                                                            page.margin_bottom, page.margin_left}));
+    EXPECT_EQ(plan["page"]["gutter"], page.gutter);
     expect_valid_plan(plan, 780);
   }
 }
@@ -271,8 +281,8 @@ TEST(ComicCommand, BadUsageExitsTwoAndWritesNothing) {
        "210mmx297mm, or a name: A3, A4, A5, A6, B4, B5, Letter, Legal, Tabloid, Comic, optionally "
        "-landscape)\n"},
       {{"--page", "100mmx40mm"},
-       "dyncomic: --page 100mmx40mm: a page 113.386 pt high leaves 41.3858 pt inside its margins, "
-       "header and footer: less than one row of panel and caption (124 pt)\n"},
+       "dyncomic: --page 100mmx40mm: a page 113.386 pt high leaves 5.66929 pt inside its margins, "
+       "header and footer: less than one row of panel and caption (134.646 pt)\n"},
       {{"--fit", "--panels", "3"}, "--panels excludes --fit"},
       {{"--threshold", "abc"}, "--threshold"},
   };
@@ -292,8 +302,7 @@ TEST(ComicCommand, BadUsageExitsTwoAndWritesNothing) {
   const auto no_plan = run_dyncomic({"comic", kExample, "--fit"});
   EXPECT_EQ(no_plan.exit_code, 2);
   EXPECT_EQ(no_plan.err,
-            "dyncomic: nothing to write: give --plan FILE ('-' for standard output); drawing pages "
-            "with -o comes with the publishing stage\n");
+            "dyncomic: nothing to write: give -o OUT (.pdf, .svg or .png) and/or --plan FILE\n");
 }
 
 TEST(ComicCommand, BadInputExitsOneAndWritesNothing) {

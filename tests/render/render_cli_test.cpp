@@ -6,6 +6,9 @@
 #include <regex>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "layout/resources.h"
 #include "pdf_inspect.h"
 #include "support/run_command.h"
 #include "support/shared_data.h"
@@ -143,6 +146,115 @@ TEST_F(RenderCli, TimebarBadMotion) {
   EXPECT_FALSE(fs::exists(path("bar.pdf")));
   EXPECT_EQ(run_dyncomic({"timebar", motion, "-o", path("bar.pdf"), "--width", "12qq"}).exit_code, 2);
   EXPECT_EQ(run_dyncomic({"timebar", motion, "-o", path("bar.pdf"), "--width", "5mm"}).exit_code, 2);
+}
+
+// `dyncomic comic -o`: the pages drawn are the pages planned. The plan
+// (--plan, same run) gives every panel's rectangle; the PDF must have the
+// plan's pages at the layout's size, each panel's caption as text, and ink
+// inside each panel's rectangle. A layout with a bleed prints `bleed` points
+// beyond the trim page on every side.
+void expect_pdf_follows_plan(const std::string& pdf, const nlohmann::json& plan, double bleed = 0) {
+  const testing::PdfInfo info = testing::read_pdf(pdf);
+  ASSERT_EQ(info.pages.size(), plan["pages"].size());
+  const testing::PdfRaster raster(pdf, 36);
+  for (std::size_t p = 0; p < info.pages.size(); ++p) {
+    EXPECT_NEAR(info.pages[p].width, plan["page"]["width"].get<double>() + 2 * bleed, 0.01);
+    EXPECT_NEAR(info.pages[p].height, plan["page"]["height"].get<double>() + 2 * bleed, 0.01);
+    for (const auto& row : plan["pages"][p]["rows"]) {
+      for (const auto& panel : row["panels"]) {
+        // Every shipped layout's caption shows the frame range "first–last".
+        const std::string caption = std::to_string(panel["first"].get<int>()) + "\xE2\x80\x93" +
+                                    std::to_string(panel["last"].get<int>());
+        EXPECT_NE(info.pages[p].text.find(caption), std::string::npos) << caption;
+        const Rect inner{panel["x"].get<double>() + bleed + 5, panel["y"].get<double>() + bleed + 5,
+                         panel["w"].get<double>() - 10, panel["h"].get<double>() - 10};
+        EXPECT_GT(raster.ink(static_cast<int>(p), inner, 0xFFFFFF), 0.005) << caption;
+      }
+    }
+  }
+}
+
+TEST_F(RenderCli, ComicDrawsThePagesItPlans) {
+  const std::string example = std::string(DYNCOMIC_SOURCE_DIR) + "/examples/walk_and_wave.bvh";
+  const auto result = run_dyncomic({"comic", example, "-o", path("walk.pdf"), "--plan", path("walk.json"),
+                                    "--panels", "12", "--template", "paper"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  EXPECT_EQ(result.err, "wrote " + path("walk.pdf") + ": 1 page, 12 panels (panels)\n");
+  const auto plan = nlohmann::json::parse(read(path("walk.json")));
+  EXPECT_NEAR(plan["page"]["width"].get<double>(), 595.276, 0.01);  // a4-storyboard
+  expect_pdf_follows_plan(read(path("walk.pdf")), plan);
+  if (testing::have_tool("qpdf")) {
+    EXPECT_EQ(testing::run_tool("qpdf --check '" + path("walk.pdf") + "'").exit_code, 0);
+    for (const testing::PdfFont& font : testing::pdf_fonts(path("walk.pdf"))) {
+      EXPECT_TRUE(font.embedded) << font.name;
+      EXPECT_EQ(font.type.find("Type 3"), std::string::npos) << font.name;
+    }
+  }
+}
+
+TEST_F(RenderCli, ComicOnRealDataInEveryLayout) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
+  const std::string motion = (testing::shared_data_dir() / "cmu-131" / "131_03.bvh").string();
+  for (const char* layout : {"a4-storyboard", "letter-landscape", "figure-strip", "comic-book"}) {
+    SCOPED_TRACE(layout);
+    const auto result = run_dyncomic({"comic", motion, "--layout", layout, "--fit", "-o", path("c.pdf"),
+                                      "--plan", path("c.json"), "--template", "blueprint"});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    const auto plan = nlohmann::json::parse(read(path("c.json")));
+    const double bleed = load_layout(layout).bleed;  // comic-book: 1/8 in
+    expect_pdf_follows_plan(read(path("c.pdf")), plan, bleed);
+  }
+}
+
+TEST_F(RenderCli, ComicWritesSvgAndPng) {
+  const std::string example = std::string(DYNCOMIC_SOURCE_DIR) + "/examples/walk_and_wave.bvh";
+  ASSERT_EQ(run_dyncomic({"comic", example, "-o", path("w.svg"), "--layout", "figure-strip"}).exit_code, 0);
+  const std::string svg = read(path("w.svg"));
+  EXPECT_TRUE(svg.starts_with("<?xml")) << svg.substr(0, 40);
+  if (testing::have_tool("rsvg-convert")) {
+    EXPECT_EQ(testing::run_tool("rsvg-convert -o '" + path("w.svg.png") + "' '" + path("w.svg") + "'").exit_code, 0);
+  }
+  ASSERT_EQ(run_dyncomic({"comic", example, "-o", path("w.png"), "--dpi", "36", "--panels", "3"}).exit_code, 0);
+  const std::string png = read(path("w.png"));
+  ASSERT_GT(png.size(), 24u);
+  const auto be32 = [&](std::size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  EXPECT_EQ(be32(16), 298);  // A4 at 36 dpi: 8.27 in × 36
+  EXPECT_EQ(be32(20), 421);
+}
+
+TEST_F(RenderCli, ComicIsByteIdenticalAndTakesAJapaneseTitle) {
+  const std::string example = std::string(DYNCOMIC_SOURCE_DIR) + "/examples/walk_and_wave.bvh";
+  const std::string title = "\xE6\xAD\xA9\xE3\x81\x8F\xE4\xBA\xBA";  // 歩く人
+  for (const char* name : {"a.pdf", "b.pdf", "a.svg", "b.svg"})
+    ASSERT_EQ(run_dyncomic({"comic", example, "-o", path(name), "--title", title}).exit_code, 0);
+  EXPECT_EQ(read(path("a.pdf")), read(path("b.pdf")));
+  EXPECT_EQ(read(path("a.svg")), read(path("b.svg")));
+  const testing::PdfInfo info = testing::read_pdf(read(path("a.pdf")));
+  EXPECT_EQ(info.title, title);
+  EXPECT_NE(info.pages.at(0).text.find(title), std::string::npos);
+}
+
+TEST_F(RenderCli, ComicFailuresLeaveNoOutput) {
+  const std::string example = std::string(DYNCOMIC_SOURCE_DIR) + "/examples/walk_and_wave.bvh";
+  const std::string layout = write("bad.xml", "<layout>\n  <panels height=\"-4mm\"/>\n</layout>\n");
+  const auto bad_layout = run_dyncomic({"comic", example, "-o", path("x.pdf"), "--layout", layout});
+  EXPECT_EQ(bad_layout.exit_code, 1);
+  EXPECT_TRUE(std::regex_search(bad_layout.err, std::regex("^" + std::regex_replace(layout, std::regex("[.]"), "[.]") + ":2:[0-9]+: ")))
+      << bad_layout.err;
+  EXPECT_FALSE(fs::exists(path("x.pdf")));
+  const std::string motion = write("broken.bvh", "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n}\nMOTION\nFrames: x\n");
+  const std::string existing = write("keep.pdf", "old bytes");
+  const auto bad_motion = run_dyncomic({"comic", motion, "-o", existing, "--plan", path("p.json")});
+  EXPECT_EQ(bad_motion.exit_code, 1);
+  EXPECT_EQ(bad_motion.err, motion + ":7:9: expected a frame count after 'Frames:', found 'x'\n");
+  EXPECT_EQ(read(existing), "old bytes");
+  EXPECT_FALSE(fs::exists(path("p.json")));
+  EXPECT_EQ(run_dyncomic({"comic", example, "-o", path("x.tiff")}).exit_code, 2);
+  EXPECT_EQ(run_dyncomic({"comic", example}).exit_code, 2);
+  EXPECT_FALSE(fs::exists(path("x.tiff")));
 }
 
 }  // namespace
