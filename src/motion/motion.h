@@ -1,13 +1,40 @@
 // A motion as read from a file: skeleton plus local channel values per frame.
 #pragma once
 
+#include <memory>
 #include <span>
+#include <utility>
 #include <string>
 #include <vector>
 
 #include "motion/skeleton.h"
 
 namespace dyncomic {
+
+// An allocator whose value-initialisation leaves doubles uninitialised: the
+// reader sizes the channel values once and parses into them on all cores,
+// so zero-filling them first would only touch every page twice (about a
+// quarter of the time `info` takes on a long capture).
+template <typename T>
+struct UninitializedAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <typename U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  template <typename U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
+using ChannelValues = std::vector<double, UninitializedAllocator<double>>;
 
 struct Motion {
   std::string source;   // file name as given by the user, for messages and captions
@@ -16,7 +43,7 @@ struct Motion {
   int frame_count = 0;
   // frame_count × skeleton.channel_count values, frame after frame, in file
   // order: degrees for rotations, file units for positions.
-  std::vector<double> channel_values;
+  ChannelValues channel_values;
 
   std::span<const double> frame(int f) const {
     const auto width = static_cast<std::size_t>(skeleton.channel_count);
