@@ -35,8 +35,9 @@ std::string summary(const SnapshotTree& tree, const Poses& poses, double seconds
   const double rate = poses.frame_time > 0 ? 1.0 / poses.frame_time : 0.0;
   out << poses.source << ": " << poses.frame_count << " frames at " << format("%.4g", rate)
       << " fps (" << format("%.2f", poses.duration()) << " s)\n";
-  out << "snapshot tree: " << tree.leaf_count() << " leaves, " << tree.nodes.size()
-      << " nodes, depth " << tree_depth(tree) << "\n";
+  out << "snapshot tree: " << tree.leaf_count() << (tree.leaf_count() == 1 ? " leaf, " : " leaves, ")
+      << tree.nodes.size() << (tree.nodes.size() == 1 ? " node" : " nodes") << ", depth "
+      << tree_depth(tree) << "\n";
   double low = 0, high = 0;
   bool any = false;
   for (const SnapshotNode& node : tree.nodes) {

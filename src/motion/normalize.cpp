@@ -138,6 +138,8 @@ Eigen::Vector3d geometric_up_direction(const Poses& poses, const std::vector<int
       scatter += d * d.transpose();
     }
   }
+  // No body to judge (a lone joint): no direction; the caller keeps y.
+  if (!(scatter.trace() > 0)) return Eigen::Vector3d::Zero();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
   Eigen::Vector3d axis = solver.eigenvectors().col(2);  // largest eigenvalue
   long above = 0, below = 0;
@@ -200,6 +202,17 @@ Poses normalize_poses(Poses poses, std::optional<UpAxis> up) {
     poses.body_height = extents[k];
   }
   poses.unit_guess = guess_unit(poses.body_height);
+  // Every later threshold is relative to the body height, so it must be
+  // positive: a skeleton with no vertical extent (one joint, no bones, a
+  // body lying flat throughout) takes the largest side of the box around
+  // all its joints, or 1 file unit when they all sit on one point.
+  if (!(poses.body_height > 0)) {
+    Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d high = -low;
+    for (const Eigen::Vector3d& p : poses.positions) low = low.cwiseMin(p), high = high.cwiseMax(p);
+    const double extent = poses.positions.empty() ? 0.0 : (high - low).maxCoeff();
+    poses.body_height = extent > 0 && std::isfinite(extent) ? extent : 1.0;
+  }
   return poses;
 }
 

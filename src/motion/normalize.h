@@ -14,8 +14,8 @@ namespace dyncomic {
 UpAxis detect_up_axis(const Poses& file_space);
 
 // Rotates file-space poses so that `up` becomes +y (right-handed, lengths
-// unchanged), measures body height and guesses the unit. `up` defaults to
-// detect_up_axis(). Result has y_up = true.
+// unchanged), measures body height (always > 0) and guesses the unit. `up`
+// defaults to detect_up_axis(). Result has y_up = true.
 Poses normalize_poses(Poses file_space, std::optional<UpAxis> up = std::nullopt);
 
 // "y", "-z", ... and back; parse returns nullopt for anything else.

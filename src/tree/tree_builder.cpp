@@ -30,28 +30,12 @@ struct LaterOrMoreComplex {
   }
 };
 
-// The length every threshold is relative to, for a skeleton without a
-// vertical extent (one joint, or a body lying flat in every frame): the
-// largest side of the box around all joints, or 1 if all sit on one point.
-double fallback_body_height(const Poses& poses) {
-  Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d high = -low;
-  for (const Eigen::Vector3d& p : poses.positions) low = low.cwiseMin(p), high = high.cwiseMax(p);
-  const double extent = (high - low).maxCoeff();
-  return extent > 0 && std::isfinite(extent) ? extent : 1.0;
-}
-
 }  // namespace
 
 SnapshotTree build_snapshot_tree(const Poses& poses) { return build_snapshot_tree(poses, {}); }
 
 SnapshotTree build_snapshot_tree(const Poses& poses, const TreeOptions& options) {
-  assert(poses.frame_count > 0 && poses.frame_time > 0);
-  if (!(poses.body_height > 0)) {
-    Poses scaled = poses;
-    scaled.body_height = fallback_body_height(poses);
-    return build_snapshot_tree(scaled, options);
-  }
+  assert(poses.frame_count > 0 && poses.frame_time > 0 && poses.body_height > 0);
   SnapshotTree tree;
   tree.frame_count = poses.frame_count;
   tree.frame_time = poses.frame_time;

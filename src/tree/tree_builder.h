@@ -9,9 +9,8 @@ namespace dyncomic {
 
 // Segments the motion (§5.1), makes a snapshot per leaf, then repeatedly
 // merges the adjacent pair of least combining complexity (Eq. 9) until one
-// root remains. `poses` must be normalised (y-up, at least one frame);
-// should its body height be 0 (a single joint, a body lying flat throughout),
-// the largest extent of its joints stands in. Deterministic.
+// root remains. `poses` must be normalised (normalize_poses: y-up, body
+// height > 0) and hold at least one frame. Deterministic.
 SnapshotTree build_snapshot_tree(const Poses& poses);
 
 // Added by the tree stage: the same with a choice of how C_pose is evaluated

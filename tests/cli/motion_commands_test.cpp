@@ -168,6 +168,24 @@ TEST(CommandLine, HelpAndVersion) {
   EXPECT_EQ(version.out.rfind("dyncomic ", 0), 0u);
 }
 
+// A degenerate but valid motion (one joint, no bones) goes through every
+// stage: one leaf, one panel.
+TEST(CommandLine, ALoneJointMakesAOnePanelComic) {
+  const auto dir = std::filesystem::temp_directory_path() / ("dyncomic-lone-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto path = (dir / "one.bvh").string();
+  std::ofstream(path) << "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n}\n"
+                         "MOTION\nFrames: 3\nFrame Time: 0.1\n0 0 0\n1 0 0\n2 0 0\n";
+  EXPECT_EQ(run_dyncomic({"info", path}).exit_code, 0);
+  const auto tree = run_dyncomic({"tree", path});
+  EXPECT_EQ(tree.exit_code, 0) << tree.err;
+  EXPECT_NE(tree.out.find("1 leaf, 1 node"), std::string::npos) << tree.out;
+  const auto comic = run_dyncomic({"comic", path, "-o", (dir / "one.pdf").string()});
+  EXPECT_EQ(comic.exit_code, 0) << comic.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "one.pdf"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(CommandLine, AMissingFileIsBadInput) {
   const auto result = run_dyncomic({"info", "/nonexistent/walk.bvh"});
   EXPECT_EQ(result.exit_code, 1);

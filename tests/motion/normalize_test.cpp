@@ -78,6 +78,19 @@ TEST(Normalize, NamesAxesBothWays) {
   EXPECT_TRUE(up_vector(UpAxis::kNegZ).isApprox(Eigen::Vector3d(0, 0, -1)));
 }
 
+// Every threshold of the method is relative to the body height: a skeleton
+// with no body to measure still gets a positive one, and keeps y up.
+TEST(Normalize, ALoneJointGetsAPositiveHeight) {
+  const std::string text =
+      "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n}\n"
+      "MOTION\nFrames: 3\nFrame Time: 0.1\n0 0 0\n1 0 0\n2 0 0\n";
+  const Poses moving = normalize_poses(compute_world_positions(read_bvh(text, "one.bvh")));
+  EXPECT_EQ(moving.file_up, UpAxis::kPosY);
+  EXPECT_DOUBLE_EQ(moving.body_height, 2.0);  // the extent of its path
+  const std::string still = text.substr(0, text.find("0 0 0\n1")) + "0 0 0\n0 0 0\n0 0 0\n";
+  EXPECT_DOUBLE_EQ(normalize_poses(compute_world_positions(read_bvh(still, "still.bvh"))).body_height, 1.0);
+}
+
 TEST(FrameSampling, SpreadsFramesEvenlyWithBothEnds) {
   EXPECT_EQ(sample_frames(5, 10), (std::vector<int>{0, 1, 2, 3, 4}));
   EXPECT_EQ(sample_frames(11, 3), (std::vector<int>{0, 5, 10}));
