@@ -132,19 +132,16 @@ void add_svg_title(std::string& svg, const std::string& title) {
   svg.insert(end + 1, str_cat("\n<title>", escaped, "</title>"));
 }
 
-std::string render_svg(const SurfaceRequest& request,
-                       const std::function<void(cairo_t*, int)>& paint) {
-  std::string bytes;
-  cairo_surface_t* surface = cairo_svg_surface_create_for_stream(
-      append_bytes, &bytes, request.page_width, request.page_height * request.pages);
-  cairo_svg_surface_restrict_to_version(surface, CAIRO_SVG_VERSION_1_1);
-  cairo_svg_surface_set_document_unit(surface, CAIRO_SVG_UNIT_PT);
-  cairo_t* cr = cairo_create(surface);
+// SVG and PNG have no pages: the pages stand one below the other on one
+// canvas, each painting only its own band. `scale`: device units per point.
+// Should painting throw, `cr` and `surface` are released before it passes on.
+void paint_stacked_pages(cairo_t* cr, cairo_surface_t* surface, const SurfaceRequest& request,
+                         double scale, const std::function<void(cairo_t*, int)>& paint) {
   try {
     for (int page = 0; page < request.pages; ++page) {
       cairo_save(cr);
+      cairo_scale(cr, scale, scale);
       cairo_translate(cr, 0, page * request.page_height);
-      // Pages share one canvas: each paints only its own band.
       cairo_rectangle(cr, 0, 0, request.page_width, request.page_height);
       cairo_clip(cr);
       paint(cr, page);
@@ -155,6 +152,17 @@ std::string render_svg(const SurfaceRequest& request,
     cairo_surface_destroy(surface);
     throw;
   }
+}
+
+std::string render_svg(const SurfaceRequest& request,
+                       const std::function<void(cairo_t*, int)>& paint) {
+  std::string bytes;
+  cairo_surface_t* surface = cairo_svg_surface_create_for_stream(
+      append_bytes, &bytes, request.page_width, request.page_height * request.pages);
+  cairo_svg_surface_restrict_to_version(surface, CAIRO_SVG_VERSION_1_1);
+  cairo_svg_surface_set_document_unit(surface, CAIRO_SVG_UNIT_PT);
+  cairo_t* cr = cairo_create(surface);
+  paint_stacked_pages(cr, surface, request, 1.0, paint);
   const cairo_status_t status = cairo_status(cr);
   cairo_destroy(cr);
   cairo_surface_finish(surface);
@@ -183,22 +191,7 @@ std::string render_png(const SurfaceRequest& request, const RenderOptions& optio
                                                         static_cast<int>(height));
   check(cairo_surface_status(surface), "creating the PNG image");
   cairo_t* cr = cairo_create(surface);
-  try {
-    for (int page = 0; page < request.pages; ++page) {
-      cairo_save(cr);
-      cairo_scale(cr, scale, scale);
-      cairo_translate(cr, 0, page * request.page_height);
-      // Pages share one canvas: each paints only its own band.
-      cairo_rectangle(cr, 0, 0, request.page_width, request.page_height);
-      cairo_clip(cr);
-      paint(cr, page);
-      cairo_restore(cr);
-    }
-  } catch (...) {
-    cairo_destroy(cr);
-    cairo_surface_destroy(surface);
-    throw;
-  }
+  paint_stacked_pages(cr, surface, request, scale, paint);
   const cairo_status_t status = cairo_status(cr);
   cairo_destroy(cr);
   std::string bytes;
