@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "layout/resources.h"
-#include "layout/str_cat.h"
+#include "common/str_cat.h"
 #include "layout/xml_reader.h"
 
 namespace dyncomic {

@@ -6,7 +6,7 @@
 
 #include "compose/length.h"
 #include "compose/page_planner.h"
-#include "layout/str_cat.h"
+#include "common/str_cat.h"
 #include "layout/xml_reader.h"
 
 namespace dyncomic {

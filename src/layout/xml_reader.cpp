@@ -11,7 +11,7 @@
 
 #include "common/text_location.h"
 #include "compose/length.h"
-#include "layout/str_cat.h"
+#include "common/str_cat.h"
 
 namespace dyncomic {
 namespace {

@@ -19,7 +19,7 @@
 
 #include "common/error.h"
 #include "layout/color.h"
-#include "layout/str_cat.h"
+#include "common/str_cat.h"
 
 namespace dyncomic {
 

@@ -5,7 +5,7 @@
 #include <poppler.h>
 
 #include "common/error.h"
-#include "layout/str_cat.h"
+#include "common/str_cat.h"
 
 namespace dyncomic {
 

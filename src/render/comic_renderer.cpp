@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <optional>
 
-#include "layout/str_cat.h"
+#include "common/str_cat.h"
 #include "render/document_renderer.h"
 #include "snapshot/body_model.h"
 #include "snapshot/snapshot_builder.h"

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <memory>
 
-#include "layout/str_cat.h"
+#include "common/str_cat.h"
 #include "render/background_sheet.h"
 #include "render/font_face.h"
 #include "render/panel_painter.h"

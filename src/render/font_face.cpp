@@ -12,7 +12,7 @@
 #include FT_TRUETYPE_TABLES_H
 
 #include "common/error.h"
-#include "layout/str_cat.h"
+#include "common/str_cat.h"
 
 namespace dyncomic {
 namespace {

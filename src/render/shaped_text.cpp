@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "common/error.h"
-#include "layout/str_cat.h"
+#include "common/str_cat.h"
 
 namespace dyncomic {
 namespace {

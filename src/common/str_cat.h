@@ -1,7 +1,5 @@
-// Building messages from pieces without temporaries.
-//
-// GCC 12 warns (-Wrestrict, a false positive) on `"literal" + std::string`;
-// str_cat appends into one reserved string instead.
+// Building messages from pieces: one reserved string, no temporaries (GCC 12
+// has no std::format).
 #pragma once
 
 #include <string>
