@@ -21,6 +21,7 @@ using testing::expect_valid_layout;
 using testing::panels_in_order;
 using testing::random_tree;
 using testing::tree_from_merges;
+using testing::walk_tree;
 using Mode = PlanRequest::Mode;
 
 PlanRequest panels(int n) { return {.mode = Mode::kPanels, .panels = n}; }
@@ -242,26 +243,6 @@ TEST(PagePlanner, FitOnALargerPageNeverGivesFewerPanels) {
   }
 }
 
-// Eight leaves of a walk, wider the longer the stretch of it (as in the
-// time bar test): halves 3 and the whole 4 times as wide as high.
-//
-//                          14 (4.0)
-//                 .-----------'-----------.
-//              12 (3.0)                13 (3.0)
-//           .-----'-----.           .-----'-----.
-//         8 (1.8)     9 (1.8)    10 (1.8)    11 (1.8)
-//        .--'--.     .--'--.     .--'--.     .--'--.
-//        0     1     2     3     4     5     6     7
-SnapshotTree walk_tree() {
-  return tree_from_merges(std::vector<int>(8, 100), std::vector<double>(8, 1.0),
-                          {{0, 0.1, 1.8},
-                           {1, 0.1, 1.8},
-                           {2, 0.1, 1.8},
-                           {3, 0.1, 1.8},
-                           {0, 0.2, 3.0},
-                           {1, 0.2, 3.0},
-                           {0, 0.3, 4.0}});
-}
 
 TEST(PagePlanner, OneRowPageGivesTheRootOrANearRootCut) {
   const SnapshotTree tree = walk_tree();

@@ -28,6 +28,7 @@ namespace {
 
 using testing::expect_valid_layout;
 using testing::panels_in_order;
+using testing::neighbours;
 using Mode = PlanRequest::Mode;
 
 struct RealTree {
@@ -189,29 +190,6 @@ TEST(RealMotions, ALargerPageNeverGivesFewerPanels) {
   }
 }
 
-// Every comic one collapse or one expansion away from `cut`.
-std::vector<Cut> neighbours(const SnapshotTree& tree, const Cut& cut) {
-  std::vector<Cut> result;
-  for (int i = 0; i < cut.panel_count(); ++i) {
-    const SnapshotNode& node = tree.nodes[cut.nodes[i]];
-    if (!node.is_leaf()) {
-      Cut expanded = cut;
-      expanded.nodes[i] = node.children[1];
-      expanded.nodes.insert(expanded.nodes.begin() + i, node.children[0]);
-      result.push_back(expanded);
-    }
-    const int parent = node.parent;
-    if (i + 1 < cut.panel_count() && parent >= 0 &&
-        tree.nodes[parent].children[0] == cut.nodes[i] &&
-        tree.nodes[parent].children[1] == cut.nodes[i + 1]) {
-      Cut collapsed = cut;
-      collapsed.nodes[i] = parent;
-      collapsed.nodes.erase(collapsed.nodes.begin() + i + 1);
-      result.push_back(collapsed);
-    }
-  }
-  return result;
-}
 
 TEST(RealMotions, TimebarsAreLocallyOptimalAndShorterBarsShowFewerPanels) {
   DYNCOMIC_REQUIRE_SHARED_DATA();

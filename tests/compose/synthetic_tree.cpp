@@ -113,4 +113,39 @@ bool tiles_all_frames(const SnapshotTree& tree, const Cut& cut, std::string* why
   return true;
 }
 
+SnapshotTree walk_tree() {
+  return tree_from_merges(std::vector<int>(8, 100), std::vector<double>(8, 1.0),
+                          {{0, 0.1, 1.8},
+                           {1, 0.1, 1.8},
+                           {2, 0.1, 1.8},
+                           {3, 0.1, 1.8},
+                           {0, 0.2, 3.0},
+                           {1, 0.2, 3.0},
+                           {0, 0.3, 4.0}});
+}
+
+std::vector<Cut> neighbours(const SnapshotTree& tree, const Cut& cut) {
+  std::vector<Cut> result;
+  for (int i = 0; i < cut.panel_count(); ++i) {
+    const SnapshotNode& node = tree.nodes[cut.nodes[i]];
+    if (!node.is_leaf()) {
+      Cut expanded = cut;
+      expanded.nodes[i] = node.children[1];
+      expanded.nodes.insert(expanded.nodes.begin() + i, node.children[0]);
+      result.push_back(expanded);
+    }
+    if (i + 1 < cut.panel_count()) {
+      const int parent = tree.nodes[cut.nodes[i]].parent;
+      if (parent >= 0 && tree.nodes[parent].children[0] == cut.nodes[i] &&
+          tree.nodes[parent].children[1] == cut.nodes[i + 1]) {
+        Cut collapsed = cut;
+        collapsed.nodes[i] = parent;
+        collapsed.nodes.erase(collapsed.nodes.begin() + i + 1);
+        result.push_back(collapsed);
+      }
+    }
+  }
+  return result;
+}
+
 }  // namespace dyncomic::testing

@@ -38,6 +38,23 @@ SnapshotTree tree_from_merges(const std::vector<int>& leaf_frames,
                               const std::vector<double>& leaf_aspects,
                               const std::vector<Merge>& merges);
 
+// Eight leaves of 100 frames, each as wide as high; pairs 1.8, halves 3 and
+// the whole 4 times as wide as high (a walk seen from the side grows wider
+// with its duration):
+//
+//                          14 (4.0)
+//                 .-----------'-----------.
+//              12 (3.0)                13 (3.0)
+//           .-----'-----.           .-----'-----.
+//         8 (1.8)     9 (1.8)    10 (1.8)    11 (1.8)
+//        .--'--.     .--'--.     .--'--.     .--'--.
+//        0     1     2     3     4     5     6     7
+SnapshotTree walk_tree();
+
+// Every comic one collapse or one expansion away from `cut` (the paper's
+// one-step moves, §6.1–6.2).
+std::vector<Cut> neighbours(const SnapshotTree& tree, const Cut& cut);
+
 // True when the cut's nodes tile frames [0, tree.frame_count) in order; else
 // a gtest failure message in `why`.
 bool tiles_all_frames(const SnapshotTree& tree, const Cut& cut, std::string* why = nullptr);

@@ -16,53 +16,10 @@ namespace {
 using testing::random_tree;
 using testing::tiles_all_frames;
 using testing::tree_from_merges;
+using testing::walk_tree;
+using testing::neighbours;
 
-// Every comic one collapse or one expansion away from `cut`.
-std::vector<Cut> neighbours(const SnapshotTree& tree, const Cut& cut) {
-  std::vector<Cut> result;
-  for (int i = 0; i < cut.panel_count(); ++i) {
-    const SnapshotNode& node = tree.nodes[cut.nodes[i]];
-    if (!node.is_leaf()) {
-      Cut expanded = cut;
-      expanded.nodes[i] = node.children[1];
-      expanded.nodes.insert(expanded.nodes.begin() + i, node.children[0]);
-      result.push_back(expanded);
-    }
-    if (i + 1 < cut.panel_count()) {
-      const int parent = tree.nodes[cut.nodes[i]].parent;
-      if (parent >= 0 && tree.nodes[parent].children[0] == cut.nodes[i] &&
-          tree.nodes[parent].children[1] == cut.nodes[i + 1]) {
-        Cut collapsed = cut;
-        collapsed.nodes[i] = parent;
-        collapsed.nodes.erase(collapsed.nodes.begin() + i + 1);
-        result.push_back(collapsed);
-      }
-    }
-  }
-  return result;
-}
 
-// Eight leaves of 100 frames, each as wide as high; pairs 1.8, halves 3 and
-// the whole 4 times as wide as high (a walk seen from the side grows wider
-// with its duration):
-//
-//                          14 (4.0)
-//                 .-----------'-----------.
-//              12 (3.0)                13 (3.0)
-//           .-----'-----.           .-----'-----.
-//         8 (1.8)     9 (1.8)    10 (1.8)    11 (1.8)
-//        .--'--.     .--'--.     .--'--.     .--'--.
-//        0     1     2     3     4     5     6     7
-SnapshotTree walk_tree() {
-  return tree_from_merges(std::vector<int>(8, 100), std::vector<double>(8, 1.0),
-                          {{0, 0.1, 1.8},
-                           {1, 0.1, 1.8},
-                           {2, 0.1, 1.8},
-                           {3, 0.1, 1.8},
-                           {0, 0.2, 3.0},
-                           {1, 0.2, 3.0},
-                           {0, 0.3, 4.0}});
-}
 
 TEST(Timebar, ShorterBarGivesFewerPanelsCoveringEveryFrame) {
   // §6.2, Figure 4: a long bar shows the detailed comic, a short one two

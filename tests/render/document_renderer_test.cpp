@@ -32,18 +32,8 @@ std::string render(const ComicDocument& document, const Layout& layout, const Co
   return render_document(document, layout, look, options);
 }
 
-unsigned rgb(const Color& c) {
-  const auto byte = [](double v) { return static_cast<unsigned>(std::lround(v * 255)); };
-  return (byte(c.r) << 16) | (byte(c.g) << 8) | byte(c.b);
-}
-
-// Removes all whitespace: pdftotext-style extraction splits lines its own way.
-std::string squeeze(const std::string& s) {
-  std::string out;
-  for (const char c : s)
-    if (c != ' ' && c != '\n' && c != '\t') out += c;
-  return out;
-}
+using testing::rgb;
+using testing::squeeze;
 
 bool inside(const Rect& inner, const Rect& outer, double slack) {
   return inner.x >= outer.x - slack && inner.y >= outer.y - slack &&

@@ -240,4 +240,16 @@ std::vector<PdfFont> pdf_fonts(const std::string& pdf_path) {
   return fonts;
 }
 
+unsigned rgb(const Color& c) {
+  const auto byte = [](double v) { return static_cast<unsigned>(std::lround(v * 255)); };
+  return (byte(c.r) << 16) | (byte(c.g) << 8) | byte(c.b);
+}
+
+std::string squeeze(const std::string& s) {
+  std::string out;
+  for (const char c : s)
+    if (c != ' ' && c != '\n' && c != '\t') out += c;
+  return out;
+}
+
 }  // namespace dyncomic::testing

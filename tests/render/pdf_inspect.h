@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "compose/page_layout.h"
+#include "layout/color.h"
 
 namespace dyncomic::testing {
 
@@ -52,6 +53,12 @@ class PdfRaster {
   double scale_;
   std::vector<void*> images_;  // cairo_surface_t*
 };
+
+// 0xRRGGBB of a template colour (its alpha ignored), for ink_fraction's background.
+unsigned rgb(const Color& c);
+
+// `s` without blanks: Poppler's text extraction splits lines its own way.
+std::string squeeze(const std::string& s);
 
 // Writes `bytes` to a fresh file in the temporary folder; returns its path.
 std::string write_temp_file(const std::string& bytes, const std::string& suffix);

@@ -37,17 +37,8 @@ Poses read_poses(const fs::path& file) {
   return normalize_poses(compute_world_positions(read_bvh_file(file.string())));
 }
 
-unsigned rgb(const Color& c) {
-  const auto byte = [](double v) { return static_cast<unsigned>(std::lround(v * 255)); };
-  return (byte(c.r) << 16) | (byte(c.g) << 8) | byte(c.b);
-}
-
-std::string squeeze(const std::string& s) {
-  std::string out;
-  for (const char c : s)
-    if (c != ' ' && c != '\n' && c != '\t') out += c;
-  return out;
-}
+using testing::rgb;
+using testing::squeeze;
 
 TEST(RealData, EveryMotionEveryLayoutEveryTemplate) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
