@@ -38,6 +38,18 @@ std::string iso_date(std::int64_t seconds) {
 
 std::string creator() { return str_cat("dyncomic ", DYNCOMIC_VERSION); }
 
+// Releases the context and the stream surface of a PDF or SVG, flushing the
+// document into its stream; throws if drawing or writing failed.
+void finish_stream_surface(cairo_t* cr, cairo_surface_t* surface, const char* format) {
+  const cairo_status_t status = cairo_status(cr);
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const cairo_status_t finished = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  check(status, str_cat("drawing the ", format).c_str());
+  check(finished, str_cat("writing the ", format).c_str());
+}
+
 std::string render_pdf(const SurfaceRequest& request, const RenderOptions& options,
                        const std::function<void(cairo_t*, int)>& paint) {
   std::string bytes;
@@ -75,13 +87,7 @@ std::string render_pdf(const SurfaceRequest& request, const RenderOptions& optio
         surface, parent, entry.label.c_str(), link.c_str(),
         entry.parent < 0 ? CAIRO_PDF_OUTLINE_FLAG_OPEN : static_cast<cairo_pdf_outline_flags_t>(0)));
   }
-  const cairo_status_t status = cairo_status(cr);
-  cairo_destroy(cr);
-  cairo_surface_finish(surface);
-  const cairo_status_t finished = cairo_surface_status(surface);
-  cairo_surface_destroy(surface);
-  check(status, "drawing the PDF");
-  check(finished, "writing the PDF");
+  finish_stream_surface(cr, surface, "PDF");
   return bytes;
 }
 
@@ -163,13 +169,7 @@ std::string render_svg(const SurfaceRequest& request,
   cairo_svg_surface_set_document_unit(surface, CAIRO_SVG_UNIT_PT);
   cairo_t* cr = cairo_create(surface);
   paint_stacked_pages(cr, surface, request, 1.0, paint);
-  const cairo_status_t status = cairo_status(cr);
-  cairo_destroy(cr);
-  cairo_surface_finish(surface);
-  const cairo_status_t finished = cairo_surface_status(surface);
-  cairo_surface_destroy(surface);
-  check(status, "drawing the SVG");
-  check(finished, "writing the SVG");
+  finish_stream_surface(cr, surface, "SVG");
   renumber_svg_surfaces(bytes);
   add_svg_title(bytes, request.title);
   return bytes;

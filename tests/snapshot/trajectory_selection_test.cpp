@@ -45,14 +45,19 @@ TwoGroups two_groups() {
   return g;
 }
 
-TEST(TrajectorySelection, KMeansFindsTwoClearlySeparatedGroups) {
-  const TwoGroups g = two_groups();
+// k-means over all 12 joints of the two groups, equally weighted, every frame.
+TrajectoryClusters cluster_all(const TwoGroups& g) {
   std::vector<int> candidates(12);
   std::iota(candidates.begin(), candidates.end(), 0);
   const std::vector<double> weights(12, 1.0 / 12);
   std::vector<int> frames(120);
   std::iota(frames.begin(), frames.end(), 0);
-  const TrajectoryClusters clusters = cluster_trajectories(g.poses, candidates, weights, frames);
+  return cluster_trajectories(g.poses, candidates, weights, frames);
+}
+
+TEST(TrajectorySelection, KMeansFindsTwoClearlySeparatedGroups) {
+  const TwoGroups g = two_groups();
+  const TrajectoryClusters clusters = cluster_all(g);
   std::array<std::vector<int>, 2> found = clusters.members;
   for (auto& m : found) std::sort(m.begin(), m.end());
   if (found[0] != g.circling) std::swap(found[0], found[1]);
@@ -70,12 +75,7 @@ TEST(TrajectorySelection, RepresentativeIsTheMemberNearestItsClusterMean) {
   // constant offsets vanish in Eq. 1's centring): the group's mean circle has
   // the mean radius 0.457, nearest to joint 6's 0.46.
   const TwoGroups g = two_groups();
-  std::vector<int> candidates(12);
-  std::iota(candidates.begin(), candidates.end(), 0);
-  const std::vector<double> weights(12, 1.0 / 12);
-  std::vector<int> frames(120);
-  std::iota(frames.begin(), frames.end(), 0);
-  const TrajectoryClusters clusters = cluster_trajectories(g.poses, candidates, weights, frames);
+  const TrajectoryClusters clusters = cluster_all(g);
   const int c = std::count(g.circling.begin(), g.circling.end(), clusters.representatives[0]) ? 0 : 1;
   EXPECT_EQ(clusters.representatives[c], 6);
 }
