@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/number_text.h"
 #include "cli/motion_input.h"
 #include "motion/bvh_reader.h"
 #include "motion/forward_kinematics.h"
@@ -19,12 +20,6 @@ struct InfoOptions {
   MotionInput input;
   bool json = false;
 };
-
-std::string format(const char* pattern, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, pattern, value);
-  return buffer;
-}
 
 void run_info(const InfoOptions& options) {
   std::optional<UpAxis> up;
@@ -80,11 +75,11 @@ void run_info(const InfoOptions& options) {
             << "subjects    " << subjects << "\n"
             << "joints      " << joints << " (+ " << end_sites << " end sites), "
             << motion.skeleton.channel_count << " channels\n"
-            << "frames      " << motion.frame_count << " at " << format("%.4g", 1.0 / motion.frame_time)
-            << " fps (frame time " << format("%.7g", motion.frame_time) << " s)\n"
-            << "duration    " << format("%.3f", duration) << " s\n"
+            << "frames      " << motion.frame_count << " at " << number_text("%.4g", 1.0 / motion.frame_time)
+            << " fps (frame time " << number_text("%.7g", motion.frame_time) << " s)\n"
+            << "duration    " << number_text("%.3f", duration) << " s\n"
             << "up axis     " << up_text << (up ? " (from --up)" : " (detected)") << "\n"
-            << "height      " << format("%.4g", poses.body_height) << " file units (unit guess: "
+            << "height      " << number_text("%.4g", poses.body_height) << " file units (unit guess: "
             << unit << ")\n";
   if (!helper_links.empty()) {
     std::cout << "helper links";

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/number_text.h"
 #include "cli/motion_input.h"
 #include "cli/output.h"
 #include "tree/tree_builder.h"
@@ -24,17 +25,11 @@ struct TreeOptions {
   std::string json;  // --json FILE; "-" for standard output; "" for none
 };
 
-std::string format(const char* pattern, double value) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, pattern, value);
-  return buffer;
-}
-
 std::string summary(const SnapshotTree& tree, const Poses& poses, double seconds) {
   std::ostringstream out;
   const double rate = poses.frame_time > 0 ? 1.0 / poses.frame_time : 0.0;
-  out << poses.source << ": " << poses.frame_count << " frames at " << format("%.4g", rate)
-      << " fps (" << format("%.2f", poses.duration()) << " s)\n";
+  out << poses.source << ": " << poses.frame_count << " frames at " << number_text("%.4g", rate)
+      << " fps (" << number_text("%.2f", poses.duration()) << " s)\n";
   out << "snapshot tree: " << tree.leaf_count() << (tree.leaf_count() == 1 ? " leaf, " : " leaves, ")
       << tree.nodes.size() << (tree.nodes.size() == 1 ? " node" : " nodes") << ", depth "
       << tree_depth(tree) << "\n";
@@ -47,20 +42,20 @@ std::string summary(const SnapshotTree& tree, const Poses& poses, double seconds
     any = true;
   }
   if (any)
-    out << "combining complexity of the merges: " << format("%.4f", low) << " to "
-        << format("%.4f", high) << "\n";
+    out << "combining complexity of the merges: " << number_text("%.4f", low) << " to "
+        << number_text("%.4f", high) << "\n";
   else
     out << "combining complexity of the merges: none (a single leaf)\n";
   const Snapshot& root = tree.nodes[tree.root].snapshot;
   const double elevation =
       std::asin(std::clamp(root.view_direction.y(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
-  out << "root: view (" << format("%.3f", root.view_direction.x()) << ", "
-      << format("%.3f", root.view_direction.y()) << ", " << format("%.3f", root.view_direction.z())
-      << "), elevation " << format("%.0f", elevation) << " deg; trajectories "
+  out << "root: view (" << number_text("%.3f", root.view_direction.x()) << ", "
+      << number_text("%.3f", root.view_direction.y()) << ", " << number_text("%.3f", root.view_direction.z())
+      << "), elevation " << number_text("%.0f", elevation) << " deg; trajectories "
       << display_joint_name(poses, root.trajectory_joints[0]) << " and "
       << display_joint_name(poses, root.trajectory_joints[1]) << "; " << root.key_frames.size()
       << " key pose" << (root.key_frames.size() == 1 ? "" : "s") << "\n";
-  out << "built in " << format("%.2f", seconds) << " s\n";
+  out << "built in " << number_text("%.2f", seconds) << " s\n";
   return out.str();
 }
 

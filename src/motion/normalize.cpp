@@ -9,6 +9,7 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "common/ascii.h"
 #include "motion/frame_sampling.h"
 
 namespace dyncomic {
@@ -73,12 +74,6 @@ Eigen::Matrix3d rotation_to_y_up(UpAxis up) {
   return r;
 }
 
-std::string lower(std::string_view text) {
-  std::string out(text);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-
 bool name_has_any(const std::string& name, std::initializer_list<std::string_view> parts) {
   return std::any_of(parts.begin(), parts.end(),
                      [&](std::string_view part) { return name.find(part) != std::string::npos; });
@@ -101,7 +96,7 @@ std::vector<std::uint8_t> body_joints(const Poses& poses) {
 Eigen::Vector3d head_feet_direction(const Poses& poses, const std::vector<int>& frames) {
   std::vector<int> heads, feet;
   for (int j = 0; j < poses.joint_count(); ++j) {
-    const std::string name = lower(poses.joint_names[j]);
+    const std::string name = ascii_lower(poses.joint_names[j]);
     if (name_has_any(name, {"head"})) heads.push_back(j);
     if (name_has_any(name, {"foot", "toe", "ankle", "heel"})) feet.push_back(j);
   }
@@ -223,7 +218,7 @@ std::string_view to_string(UpAxis axis) {
 }
 
 std::optional<UpAxis> parse_up_axis(std::string_view text) {
-  std::string name = lower(text);
+  std::string name = ascii_lower(text);
   if (!name.empty() && name.front() == '+') name.erase(0, 1);
   for (const auto& [value, axis_name] : kAxisNames)
     if (name == axis_name) return value;

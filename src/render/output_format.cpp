@@ -6,12 +6,12 @@
 
 #include <sys/stat.h>
 
+#include "common/ascii.h"
+
 namespace dyncomic {
 
 std::optional<OutputFormat> parse_output_format(std::string_view name) {
-  std::string lower(name);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string lower = ascii_lower(name);
   if (lower == "pdf") return OutputFormat::kPdf;
   if (lower == "svg") return OutputFormat::kSvg;
   if (lower == "png") return OutputFormat::kPng;

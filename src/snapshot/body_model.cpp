@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "common/ascii.h"
 #include "snapshot/frame_subsample.h"
 
 namespace dyncomic {
@@ -14,12 +15,6 @@ namespace {
 // Frames the floor is judged on: enough to see every stretch of a long
 // capture, cheap enough to recompute for every picture.
 constexpr int kFloorFrames = 2048;
-
-std::string lower(const std::string& text) {
-  std::string out = text;
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 bool is_bone(const Poses& poses, int j) {
   return j < static_cast<int>(poses.is_bone.size()) && poses.is_bone[j] != 0 &&
@@ -33,7 +28,7 @@ int find_head(const Poses& poses, const std::vector<std::uint8_t>& on_body) {
   for (int j = 0; j < poses.joint_count(); ++j) {
     if (!on_body[j]) continue;
     if (j < static_cast<int>(poses.is_end_site.size()) && poses.is_end_site[j]) continue;
-    const std::string name = lower(poses.joint_names[j]);
+    const std::string name = ascii_lower(poses.joint_names[j]);
     if (name.find("head") == std::string::npos) continue;
     if (best < 0 || poses.joint_names[j].size() < poses.joint_names[best].size()) best = j;
   }
