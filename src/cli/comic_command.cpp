@@ -130,6 +130,11 @@ void run_comic(const ComicOptions& options) {
     look = load_template(options.render.look);
   }
 
+  const std::string inputs[] = {options.input.path, layout.source, look ? look->source : ""};
+  check_output_path("-o", options.render.output, inputs);
+  check_output_path("--plan", options.plan_path, inputs);
+  check_distinct_outputs("-o", options.render.output, "--plan", options.plan_path);
+
   const Poses poses = load_poses(options.input);
   const SnapshotTree tree = build_snapshot_tree(poses);
   if (checked.request.mode == PlanRequest::Mode::kPanels &&

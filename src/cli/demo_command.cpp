@@ -36,6 +36,8 @@ void run(const DemoOptions& options) {
   const RenderOptions render = render_options(options.render, motion.string());
   const Layout layout = load_layout(options.layout);
   const ComicTemplate look = load_template(options.render.look);
+  const std::string inputs[] = {motion.string(), layout.source, look.source};
+  check_output_path("-o", options.render.output, inputs);
   MotionInput input;
   input.path = motion.string();
   const Poses poses = load_poses(input);

@@ -1,5 +1,6 @@
 #include "cli/output.h"
 
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -9,23 +10,71 @@
 #include <filesystem>
 #include <string>
 
+#include "cli/commands.h"
 #include "common/error.h"
 
 namespace dyncomic::cli {
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw InputError({path, 0, 0}, what + ": " + std::strerror(errno));
+namespace fs = std::filesystem;
+
+[[noreturn]] void fail(const std::string& path, const std::string& what, int error) {
+  throw InputError({path, 0, 0}, what + ": " + std::strerror(error));
 }
 
-void write_all(int fd, std::string_view bytes, const std::string& path) {
+// Writes all of `bytes`; returns 0 or the errno of the failed write.
+int write_all(int fd, std::string_view bytes) {
   while (!bytes.empty()) {
     const ssize_t n = ::write(fd, bytes.data(), bytes.size());
     if (n < 0) {
       if (errno == EINTR) continue;
-      fail(path, "cannot write");
+      return errno;
     }
     bytes.remove_prefix(static_cast<std::size_t>(n));
+  }
+  return 0;
+}
+
+// A device, FIFO or socket: written in place, never replaced (see output.h).
+void write_in_place(const std::string& path, std::string_view bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_TRUNC | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) fail(path, "cannot write output", errno);
+  int error = write_all(fd, bytes);
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) fail(path, "cannot write", error);
+}
+
+// A new file, or one that replaces the regular file `target` (real path, no
+// links) atomically; `existing` is its stat when it exists.
+void write_by_rename(const std::string& path, const std::filesystem::path& target,
+                     const struct stat* existing, std::string_view bytes) {
+  // The temporary sits beside the target so that rename() stays on one file system.
+  std::string temp_name = ".";
+  temp_name += target.filename().string();
+  temp_name += ".XXXXXX";
+  std::string temp = (target.parent_path() / temp_name).string();
+  const int fd = ::mkstemp(temp.data());
+  if (fd < 0) fail(path, "cannot create output", errno);
+  // mkstemp creates 0600: give the file the mode of the one it replaces, or
+  // the one a plain open() would give a new file.
+  mode_t mode = 0;
+  if (existing != nullptr) {
+    mode = existing->st_mode & 07777;
+  } else {
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    mode = 0666 & ~mask;
+  }
+  int error = write_all(fd, bytes);
+  if (error == 0 && ::fchmod(fd, mode) != 0) error = errno;
+  // Flushed before the rename, so a crash cannot leave the new name with
+  // only part of the bytes behind it.
+  if (error == 0 && ::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) error = errno;
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error == 0 && std::rename(temp.c_str(), target.c_str()) != 0) error = errno;
+  if (error != 0) {
+    ::unlink(temp.c_str());
+    fail(path, "cannot write", error);
   }
 }
 
@@ -33,43 +82,55 @@ void write_all(int fd, std::string_view bytes, const std::string& path) {
 
 void write_output(const std::string& path, std::string_view bytes) {
   if (path == "-") {
-    write_all(STDOUT_FILENO, bytes, "<stdout>");
+    if (const int error = write_all(STDOUT_FILENO, bytes); error != 0)
+      fail("standard output", "cannot write", error);
     return;
   }
-  const std::filesystem::path target(path);
-  if (std::filesystem::is_directory(target)) {
-    errno = EISDIR;
-    fail(path, "cannot write output");
+  struct stat followed {};
+  if (::stat(path.c_str(), &followed) != 0) {
+    // Nothing there (or a dangling link, which the new file replaces).
+    write_by_rename(path, std::filesystem::path(path), nullptr, bytes);
+    return;
   }
-  // The temporary sits beside the target so that rename() stays on one file system.
-  std::string temp_name = ".";
-  temp_name += target.filename().string();
-  temp_name += ".XXXXXX";
-  std::string temp = (target.parent_path() / temp_name).string();
-  const int fd = ::mkstemp(temp.data());
-  if (fd < 0) fail(path, "cannot create output");
-  // mkstemp creates 0600; give the file the mode a plain open() would.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  bool ok = true;
-  try {
-    write_all(fd, bytes, path);
-  } catch (...) {
-    ok = false;
+  if (S_ISDIR(followed.st_mode)) fail(path, "cannot write output", EISDIR);
+  if (!S_ISREG(followed.st_mode)) {
+    write_in_place(path, bytes);
+    return;
   }
-  ok = ok && ::fchmod(fd, 0666 & ~mask) == 0;
-  ok = ::close(fd) == 0 && ok;
-  if (!ok) {
-    const int saved = errno;
-    ::unlink(temp.c_str());
-    errno = saved;
-    fail(path, "cannot write");
+  std::error_code ec;
+  const std::filesystem::path target = std::filesystem::canonical(path, ec);
+  if (ec) fail(path, "cannot write output", ec.value());
+  write_by_rename(path, target, &followed, bytes);
+}
+
+void check_output_path(const std::string& option, const std::string& output,
+                       std::span<const std::string> inputs) {
+  if (output.empty() || output == "-") return;
+  for (const std::string& input : inputs) {
+    if (input.empty() || input == "-") continue;
+    std::error_code ec;
+    if (std::filesystem::equivalent(output, input, ec) && !ec) {
+      throw UsageError(option + " " + output + ": that is the input " + input +
+                       ", which writing would destroy; choose another output file");
+    }
   }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const int saved = errno;
-    ::unlink(temp.c_str());
-    errno = saved;
-    fail(path, "cannot write output");
+}
+
+void check_distinct_outputs(const std::string& option_a, const std::string& output_a,
+                            const std::string& option_b, const std::string& output_b) {
+  if (output_a.empty() || output_b.empty()) return;
+  if (output_a == "-" && output_b == "-") {
+    throw UsageError(option_a + " - and " + option_b +
+                     " -: only one of them can go to standard output");
+  }
+  if (output_a == "-" || output_b == "-") return;
+  std::error_code ec_a, ec_b;
+  const fs::path a = fs::weakly_canonical(output_a, ec_a);
+  const fs::path b = fs::weakly_canonical(output_b, ec_b);
+  const bool same = (!ec_a && !ec_b && a == b) || fs::equivalent(output_a, output_b, ec_a);
+  if (same) {
+    throw UsageError(option_a + " " + output_a + " and " + option_b + " " + output_b +
+                     " are one file: give each its own");
   }
 }
 

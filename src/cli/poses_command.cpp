@@ -106,6 +106,8 @@ void run_poses(const PosesOptions& options) {
     const auto& out = options.output;
     format = out.size() > 4 && out.compare(out.size() - 4, 4, ".csv") == 0 ? "csv" : "json";
   }
+  const std::string inputs[] = {options.input.path};
+  check_output_path("-o", options.output, inputs);
   const bool file_space = options.space == "file";
   Poses poses = load_poses(options.input, file_space);
   if (!file_space) poses.file_up = UpAxis::kPosY;

@@ -37,6 +37,8 @@ void run(const TimebarOptions& options) {
   if (height < kMinPanelHeight) throw UsageError("--height " + options.height + ": panels need 24pt (8.5mm) at least");
   // Everything the command line names is checked before the motion is read.
   const ComicTemplate look = load_template(options.render.look);
+  const std::string inputs[] = {options.input.path, look.source};
+  check_output_path("-o", options.render.output, inputs);
 
   const Poses poses = load_poses(options.input);
   const SnapshotTree tree = build_snapshot_tree(poses);

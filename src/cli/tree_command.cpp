@@ -85,6 +85,8 @@ void add_tree_command(CLI::App& app) {
                       "goes to standard error)")
       ->type_name("FILE");
   command->callback([options] {
+    const std::string inputs[] = {options->input.path};
+    check_output_path("--json", options->json, inputs);
     const auto start = std::chrono::steady_clock::now();
     const Poses poses = load_poses(options->input);
     const SnapshotTree tree = build_snapshot_tree(poses);
