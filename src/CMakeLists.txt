@@ -3,12 +3,19 @@
 #   common ← motion ← snapshot ← tree ← compose ← layout ← render ← cli
 # `dyncomic::pipeline` is all of them together.
 
+# Every header is included under the project's prefix, as an installed copy
+# is: #include "dyncomic/motion/poses.h". In the build tree that prefix is a
+# link to this folder, so the sources need no copying.
+set(DYNCOMIC_BUILD_INCLUDE_DIR ${PROJECT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${DYNCOMIC_BUILD_INCLUDE_DIR})
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${DYNCOMIC_BUILD_INCLUDE_DIR}/dyncomic SYMBOLIC)
+
 # dyncomic_stage(NAME SOURCES... [DEPENDS stages...] [PRIVATE_LIBS libs...])
 function(dyncomic_stage name)
   cmake_parse_arguments(STAGE "" "" "SOURCES;DEPENDS;PRIVATE_LIBS" ${ARGN})
   add_library(dyncomic_${name} STATIC ${STAGE_SOURCES})
   add_library(dyncomic::${name} ALIAS dyncomic_${name})
-  target_include_directories(dyncomic_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_include_directories(dyncomic_${name} PUBLIC $<BUILD_INTERFACE:${DYNCOMIC_BUILD_INCLUDE_DIR}>)
   target_link_libraries(dyncomic_${name} PUBLIC Eigen3::Eigen ${STAGE_DEPENDS}
                         PRIVATE ${STAGE_PRIVATE_LIBS})
   target_compile_definitions(dyncomic_${name} PUBLIC

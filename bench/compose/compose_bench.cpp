@@ -19,14 +19,14 @@
 
 #include <benchmark/benchmark.h>
 
-#include "compose/complexity_cuts.h"
-#include "compose/page_planner.h"
-#include "compose/row_wrapping.h"
-#include "compose/timebar.h"
-#include "motion/bvh_reader.h"
-#include "motion/forward_kinematics.h"
-#include "motion/normalize.h"
-#include "tree/tree_builder.h"
+#include "dyncomic/compose/complexity_cuts.h"
+#include "dyncomic/compose/page_planner.h"
+#include "dyncomic/compose/row_wrapping.h"
+#include "dyncomic/compose/timebar.h"
+#include "dyncomic/motion/bvh_reader.h"
+#include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/normalize.h"
+#include "dyncomic/tree/tree_builder.h"
 
 namespace dyncomic {
 namespace {

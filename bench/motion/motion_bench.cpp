@@ -1,16 +1,16 @@
 // Parse and forward kinematics of a long real motion.
 //
-//   python3 ../shared/tools/concat_bvh.py /tmp/cmu131x10.bvh ../shared/data/cmu-131/*.bvh --repeat 10
-//   build/bench/motion/motion_bench /tmp/cmu131x10.bvh
+//   python3 ../shared/tools/concat_bvh.py /tmp/cmu131x10.bvh ../shared/data/cmu-131/*.bvh --repeat
+//   10 build/bench/motion/motion_bench /tmp/cmu131x10.bvh
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include <benchmark/benchmark.h>
 
-#include "motion/bvh_reader.h"
-#include "motion/forward_kinematics.h"
-#include "motion/normalize.h"
+#include "dyncomic/motion/bvh_reader.h"
+#include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/normalize.h"
 
 namespace {
 

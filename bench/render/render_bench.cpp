@@ -13,13 +13,13 @@
 
 #include <benchmark/benchmark.h>
 
-#include "compose/page_planner.h"
-#include "layout/resources.h"
-#include "motion/bvh_reader.h"
-#include "motion/forward_kinematics.h"
-#include "motion/normalize.h"
-#include "render/comic_renderer.h"
-#include "tree/tree_builder.h"
+#include "dyncomic/compose/page_planner.h"
+#include "dyncomic/layout/resources.h"
+#include "dyncomic/motion/bvh_reader.h"
+#include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/normalize.h"
+#include "dyncomic/render/comic_renderer.h"
+#include "dyncomic/tree/tree_builder.h"
 
 namespace dyncomic {
 namespace {
@@ -65,8 +65,10 @@ void BM_TreePlanPdf(benchmark::State& state) {
   const Input& in = *input();
   for (auto _ : state) {
     const SnapshotTree tree = build_snapshot_tree(in.poses);
-    const PageLayout plan = plan_pages(tree, in.layout.geometry, request_for(static_cast<int>(state.range(0))));
-    const std::string pdf = render_comic(in.poses, tree, plan, in.layout, in.look, "", RenderOptions{});
+    const PageLayout plan =
+        plan_pages(tree, in.layout.geometry, request_for(static_cast<int>(state.range(0))));
+    const std::string pdf =
+        render_comic(in.poses, tree, plan, in.layout, in.look, "", RenderOptions{});
     benchmark::DoNotOptimize(pdf.data());
     report(state, plan, pdf.size());
   }
@@ -76,10 +78,12 @@ BENCHMARK(BM_TreePlanPdf)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterat
 // The PDF alone, from a built tree and plan.
 void BM_RenderPdf(benchmark::State& state) {
   const Input& in = *input();
-  const PageLayout plan = plan_pages(in.tree, in.layout.geometry, request_for(static_cast<int>(state.range(0))));
+  const PageLayout plan =
+      plan_pages(in.tree, in.layout.geometry, request_for(static_cast<int>(state.range(0))));
   std::size_t bytes = 0;
   for (auto _ : state) {
-    const std::string pdf = render_comic(in.poses, in.tree, plan, in.layout, in.look, "", RenderOptions{});
+    const std::string pdf =
+        render_comic(in.poses, in.tree, plan, in.layout, in.look, "", RenderOptions{});
     bytes = pdf.size();
     benchmark::DoNotOptimize(pdf.data());
   }

@@ -7,14 +7,14 @@
 
 #include <benchmark/benchmark.h>
 
-#include "motion/bvh_reader.h"
-#include "motion/forward_kinematics.h"
-#include "motion/normalize.h"
-#include "snapshot/body_model.h"
-#include "snapshot/segmentation.h"
-#include "snapshot/snapshot_builder.h"
-#include "tree/combining_complexity.h"
-#include "tree/tree_builder.h"
+#include "dyncomic/motion/bvh_reader.h"
+#include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/normalize.h"
+#include "dyncomic/snapshot/body_model.h"
+#include "dyncomic/snapshot/segmentation.h"
+#include "dyncomic/snapshot/snapshot_builder.h"
+#include "dyncomic/tree/combining_complexity.h"
+#include "dyncomic/tree/tree_builder.h"
 
 namespace dyncomic {
 namespace {
@@ -38,8 +38,10 @@ void BM_PoseComplexity(benchmark::State& state, PoseComplexityMethod method) {
   for (auto _ : state)
     benchmark::DoNotOptimize(pose_complexity(clouds, {0, 499}, {500, 1101}, method));
 }
-BENCHMARK_CAPTURE(BM_PoseComplexity, exact, PoseComplexityMethod::kExact)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_PoseComplexity, sampled, PoseComplexityMethod::kSampled)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PoseComplexity, exact, PoseComplexityMethod::kExact)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_PoseComplexity, sampled, PoseComplexityMethod::kSampled)
+    ->Unit(benchmark::kMillisecond);
 
 // One snapshot of a leaf-sized duration (0.5 s) and of the whole motion.
 void BM_MakeSnapshot(benchmark::State& state) {
@@ -64,7 +66,8 @@ void BM_BuildTree(benchmark::State& state, const char* name) {
 }
 BENCHMARK_CAPTURE(BM_BuildTree, cmu_131_02, "cmu-131/131_02.bvh")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_BuildTree, cmu_cc_005_02, "cmu-cc/005_02.bvh")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_BuildTree, bandai_dance_short, "bandai-1/data/dataset-1_dance-short_normal_001.bvh")
+BENCHMARK_CAPTURE(BM_BuildTree, bandai_dance_short,
+                  "bandai-1/data/dataset-1_dance-short_normal_001.bvh")
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

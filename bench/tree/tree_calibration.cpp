@@ -17,13 +17,13 @@
 #include <string>
 #include <vector>
 
-#include "motion/bvh_reader.h"
-#include "motion/forward_kinematics.h"
-#include "motion/normalize.h"
-#include "snapshot/body_model.h"
-#include "snapshot/pose_distance.h"
-#include "tree/combining_complexity.h"
-#include "tree/tree_builder.h"
+#include "dyncomic/motion/bvh_reader.h"
+#include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/normalize.h"
+#include "dyncomic/snapshot/body_model.h"
+#include "dyncomic/snapshot/pose_distance.h"
+#include "dyncomic/tree/combining_complexity.h"
+#include "dyncomic/tree/tree_builder.h"
 
 namespace {
 
@@ -39,10 +39,11 @@ double quantile(std::vector<double> values, double q) {
 }
 
 void print_quantiles(const char* name, const std::vector<double>& values) {
-  std::printf("  %-22s n=%5zu  min %7.3f  p10 %7.3f  p25 %7.3f  median %7.3f  p75 %7.3f  p90 %7.3f  max %7.3f\n",
-              name, values.size(), quantile(values, 0), quantile(values, 0.1), quantile(values, 0.25),
-              quantile(values, 0.5), quantile(values, 0.75), quantile(values, 0.9),
-              quantile(values, 1));
+  std::printf(
+      "  %-22s n=%5zu  min %7.3f  p10 %7.3f  p25 %7.3f  median %7.3f  p75 %7.3f  p90 %7.3f  max "
+      "%7.3f\n",
+      name, values.size(), quantile(values, 0), quantile(values, 0.1), quantile(values, 0.25),
+      quantile(values, 0.5), quantile(values, 0.75), quantile(values, 0.9), quantile(values, 1));
 }
 
 double mean(const std::vector<double>& values) {
@@ -155,12 +156,15 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < total.size(); ++i)
       pose_largest += kPoseWeight * pose[i] >= kPlaneWeight * plane[i] &&
                       kPoseWeight * pose[i] >= kLengthWeight * length[i];
-    std::printf("Mean contributions to C: w1 C'plane %.3f (%.0f%%), w2 C'pose %.3f (%.0f%%), "
-                "w3 C'length %.4f (%.1f%%); w2 C'pose the largest term in %.0f%% of merges\n",
-                p, 100 * p / c, q, 100 * q / c, l, 100 * l / c,
-                100.0 * pose_largest / static_cast<double>(total.size()));
+    std::printf(
+        "Mean contributions to C: w1 C'plane %.3f (%.0f%%), w2 C'pose %.3f (%.0f%%), "
+        "w3 C'length %.4f (%.1f%%); w2 C'pose the largest term in %.0f%% of merges\n",
+        p, 100 * p / c, q, 100 * q / c, l, 100 * l / c,
+        100.0 * pose_largest / static_cast<double>(total.size()));
   }
-  std::printf("By merge order (quarters of each tree's merges, first to last): mean C'pose / C'plane / C\n");
+  std::printf(
+      "By merge order (quarters of each tree's merges, first to last): mean C'pose / C'plane / "
+      "C\n");
   for (int s = 0; s < 4; ++s)
     std::printf("  quarter %d: %.3f / %.3f / %.3f\n", s + 1, mean(pose_by_stage[s]),
                 mean(plane_by_stage[s]), mean(total_by_stage[s]));
@@ -173,10 +177,11 @@ int main(int argc, char** argv) {
   std::printf("  merges with a side over %d frames (%d): mean %.4f%%, p90 %.4f%%, max %.4f%%\n",
               kPoseQueryFrames, nodes_approximated, 100 * mean(relative_error_large),
               100 * quantile(relative_error_large, 0.9), 100 * quantile(relative_error_large, 1));
-  std::printf("  same tree shape: %d of %d files (%.1f%%); %ld of %ld internal nodes (%.1f%%) cover a "
-              "duration the exact tree also has\n",
-              same, files, 100.0 * same / files, shared_ranges, internal_ranges,
-              100.0 * static_cast<double>(shared_ranges) / static_cast<double>(internal_ranges));
+  std::printf(
+      "  same tree shape: %d of %d files (%.1f%%); %ld of %ld internal nodes (%.1f%%) cover a "
+      "duration the exact tree also has\n",
+      same, files, 100.0 * same / files, shared_ranges, internal_ranges,
+      100.0 * static_cast<double>(shared_ranges) / static_cast<double>(internal_ranges));
   std::printf("  time: sampled %.2f s, exact %.2f s in all\n", seconds_sampled, seconds_exact);
   return 0;
 }

@@ -23,10 +23,10 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kDegrees = 180.0 / kPi;
 
 // Gait: about 1.3 m/s with 1.1 s strides, a typical adult walk.
-constexpr double kWalkSpeed = 130.0;      // cm/s
-constexpr double kStrideSeconds = 1.1;    // one full gait cycle (two steps)
-constexpr double kHipHeight = 95.0;       // cm, standing
-constexpr double kArmsDown = 75.0;        // degrees from the T-pose down to the sides
+constexpr double kWalkSpeed = 130.0;    // cm/s
+constexpr double kStrideSeconds = 1.1;  // one full gait cycle (two steps)
+constexpr double kHipHeight = 95.0;     // cm, standing
+constexpr double kArmsDown = 75.0;      // degrees from the T-pose down to the sides
 
 struct JointSpec {
   const char* name;
@@ -39,11 +39,27 @@ struct JointSpec {
 
 // Depth first, parents before children. Indices are used below.
 enum : int {
-  kHips, kSpine, kChest, kNeck, kHead,
-  kLeftShoulder, kLeftArm, kLeftForeArm, kLeftHand,
-  kRightShoulder, kRightArm, kRightForeArm, kRightHand,
-  kLeftUpLeg, kLeftLeg, kLeftFoot, kLeftToe,
-  kRightUpLeg, kRightLeg, kRightFoot, kRightToe,
+  kHips,
+  kSpine,
+  kChest,
+  kNeck,
+  kHead,
+  kLeftShoulder,
+  kLeftArm,
+  kLeftForeArm,
+  kLeftHand,
+  kRightShoulder,
+  kRightArm,
+  kRightForeArm,
+  kRightHand,
+  kLeftUpLeg,
+  kLeftLeg,
+  kLeftFoot,
+  kLeftToe,
+  kRightUpLeg,
+  kRightLeg,
+  kRightFoot,
+  kRightToe,
   kJointCount
 };
 
@@ -192,7 +208,7 @@ FramePose action_target(const ProceduralMotionSpec& spec, double walk_end, doubl
   const double wave_part = 0.6 * length;
   if (t < wave_part) {
     const double u = t / wave_part;
-    const double raise = std::sin(std::min(1.0, u * 4) * kPi / 2);   // raise in the first quarter
+    const double raise = std::sin(std::min(1.0, u * 4) * kPi / 2);  // raise in the first quarter
     const double lower = std::sin(std::clamp((1 - u) * 5, 0.0, 1.0) * kPi / 2);  // lower at the end
     const double up = std::min(raise, lower);
     // Right arm from down at the side (+75° about z) up beside the head (−60°).

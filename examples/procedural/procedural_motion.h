@@ -14,7 +14,7 @@ struct ProceduralMotionSpec {
   double walk_seconds = 4.0;    // walking part
   double action_seconds = 0.0;  // afterwards: the figure stops and waves / jumps
   double frame_rate = 60.0;
-  double radius = 2.0;          // metres, for circle and spiral paths
+  double radius = 2.0;  // metres, for circle and spiral paths
 };
 
 // A complete BVH file (y-up, centimetres, one subject). Deterministic.

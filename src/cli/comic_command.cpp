@@ -11,40 +11,43 @@
 #include <stdexcept>
 #include <string>
 
-#include "cli/commands.h"
-#include "cli/motion_input.h"
-#include "cli/option_values.h"
-#include "cli/output.h"
-#include "cli/render_output.h"
-#include "compose/page_planner.h"
-#include "layout/resources.h"
-#include "render/comic_renderer.h"
-#include "tree/tree_builder.h"
+#include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/motion_input.h"
+#include "dyncomic/cli/option_values.h"
+#include "dyncomic/cli/output.h"
+#include "dyncomic/cli/render_output.h"
+#include "dyncomic/compose/page_planner.h"
+#include "dyncomic/layout/resources.h"
+#include "dyncomic/render/comic_renderer.h"
+#include "dyncomic/tree/tree_builder.h"
 
 namespace dyncomic::cli {
 namespace {
 
 struct ComicOptions {
   MotionInput input;
-  std::string plan_path;            // --plan: "" = none, "-" = standard output
-  std::optional<int> panels;        // --panels N
-  std::optional<double> threshold;  // --threshold T
-  bool fit = false;                 // --fit
-  std::string timebar;              // --timebar WIDTH (a length), "" = none
-  std::string page;                 // --page WxH or a name, "" = the layout's page
+  std::string plan_path;                             // --plan: "" = none, "-" = standard output
+  std::optional<int> panels;                         // --panels N
+  std::optional<double> threshold;                   // --threshold T
+  bool fit = false;                                  // --fit
+  std::string timebar;                               // --timebar WIDTH (a length), "" = none
+  std::string page;                                  // --page WxH or a name, "" = the layout's page
   std::string layout = std::string(kDefaultLayout);  // --layout NAME|FILE
-  RenderOutput render;              // -o, --template, --title, --format, --dpi
+  RenderOutput render;                               // -o, --template, --title, --format, --dpi
 };
 
 std::string footer() {
   char threshold[32];
   std::snprintf(threshold, sizeof threshold, "%g", kDefaultComplexityThreshold);
-  return std::string("Modes (at most one; without one, the default comic collapses every node of the\n"
-                     "snapshot tree less complex than ") + threshold + ", §6.1):\n" +
+  return std::string(
+             "Modes (at most one; without one, the default comic collapses every node of the\n"
+             "snapshot tree less complex than ") +
+         threshold + ", §6.1):\n" +
          "  --panels N     exactly N panels, 1 to the number of leaves of the tree (§6.1)\n"
          "  --threshold T  collapse every node whose combining complexity is below T (§6.1)\n"
          "  --fit          the comic that best fills one page (§6.3)\n"
-         "  --timebar W    a comic-guided time bar W long: one row, panels over their frames (§6.2)\n"
+         "  --timebar W    a comic-guided time bar W long: one row, panels over their frames "
+         "(§6.2)\n"
          "Comics longer than a page continue over as many pages as they need, rows spread\n"
          "evenly. Margins, panel height, caption band, gutters, header and footer come from\n"
          "the layout. Lengths take a unit: mm, cm, in, pt (1/72 in) or px (1/96 in), as in\n"
@@ -169,7 +172,8 @@ void run_comic(const ComicOptions& options) {
 void add_comic_command(CLI::App& app) {
   auto options = std::make_shared<ComicOptions>();
   auto* command = app.add_subcommand(
-      "comic", "Draw a full-frame comic of a motion on pages: PDF, SVG or PNG (-o), plan as JSON (--plan)");
+      "comic",
+      "Draw a full-frame comic of a motion on pages: PDF, SVG or PNG (-o), plan as JSON (--plan)");
   add_motion_input(*command, options->input);
   command
       ->add_option("--plan", options->plan_path,

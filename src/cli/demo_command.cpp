@@ -5,15 +5,15 @@
 #include <stdexcept>
 #include <string>
 
-#include "cli/commands.h"
-#include "cli/motion_input.h"
-#include "cli/output.h"
-#include "cli/render_output.h"
-#include "common/error.h"
-#include "compose/page_planner.h"
-#include "layout/resources.h"
-#include "render/comic_renderer.h"
-#include "tree/tree_builder.h"
+#include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/motion_input.h"
+#include "dyncomic/cli/output.h"
+#include "dyncomic/cli/render_output.h"
+#include "dyncomic/common/error.h"
+#include "dyncomic/compose/page_planner.h"
+#include "dyncomic/layout/resources.h"
+#include "dyncomic/render/comic_renderer.h"
+#include "dyncomic/tree/tree_builder.h"
 
 namespace dyncomic::cli {
 namespace {
@@ -30,8 +30,9 @@ struct DemoOptions {
 void run(const DemoOptions& options) {
   const std::filesystem::path motion = find_data_file(kDemoMotion);
   if (motion.empty()) {
-    throw InputError({kDemoMotion, 0, 0},
-                     "the shipped example motion is missing (set DYNCOMIC_DATA_DIR to the source tree)");
+    throw InputError(
+        {kDemoMotion, 0, 0},
+        "the shipped example motion is missing (set DYNCOMIC_DATA_DIR to the source tree)");
   }
   const RenderOptions render = render_options(options.render, motion.string());
   const Layout layout = load_layout(options.layout);
@@ -61,8 +62,10 @@ void add_demo_command(CLI::App& app) {
       "Reads examples/walk_and_wave.bvh (a procedural figure that walks a curve, then waves and\n"
       "hops), builds its snapshot tree, takes the default comic (§6.1) and lays it out on the\n"
       "layout's pages (§6.3): what 'dyncomic comic' does with any motion.");
-  command->add_option("--layout", options->layout,
-                      "Pages: a shipped layout (a4-storyboard, letter-landscape, figure-strip, comic-book) or an XML file")
+  command
+      ->add_option("--layout", options->layout,
+                   "Pages: a shipped layout (a4-storyboard, letter-landscape, figure-strip, "
+                   "comic-book) or an XML file")
       ->type_name("NAME|FILE");
   add_render_output(*command, options->render, /*output_required=*/true,
                     std::string("'") + kDemoTitle + "'");

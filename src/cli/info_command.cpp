@@ -5,13 +5,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/commands.h"
-#include "cli/number_text.h"
-#include "cli/motion_input.h"
-#include "motion/bvh_reader.h"
-#include "motion/forward_kinematics.h"
-#include "motion/frame_sampling.h"
-#include "motion/normalize.h"
+#include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/motion_input.h"
+#include "dyncomic/cli/number_text.h"
+#include "dyncomic/motion/bvh_reader.h"
+#include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/frame_sampling.h"
+#include "dyncomic/motion/normalize.h"
 
 namespace dyncomic::cli {
 namespace {
@@ -75,12 +75,13 @@ void run_info(const InfoOptions& options) {
             << "subjects    " << subjects << "\n"
             << "joints      " << joints << " (+ " << end_sites << " end sites), "
             << motion.skeleton.channel_count << " channels\n"
-            << "frames      " << motion.frame_count << " at " << number_text("%.4g", 1.0 / motion.frame_time)
-            << " fps (frame time " << number_text("%.7g", motion.frame_time) << " s)\n"
+            << "frames      " << motion.frame_count << " at "
+            << number_text("%.4g", 1.0 / motion.frame_time) << " fps (frame time "
+            << number_text("%.7g", motion.frame_time) << " s)\n"
             << "duration    " << number_text("%.3f", duration) << " s\n"
             << "up axis     " << up_text << (up ? " (from --up)" : " (detected)") << "\n"
-            << "height      " << number_text("%.4g", poses.body_height) << " file units (unit guess: "
-            << unit << ")\n";
+            << "height      " << number_text("%.4g", poses.body_height)
+            << " file units (unit guess: " << unit << ")\n";
   if (!helper_links.empty()) {
     std::cout << "helper links";
     for (const auto& link : helper_links) std::cout << " " << link;

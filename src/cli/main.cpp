@@ -9,8 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/commands.h"
-#include "common/error.h"
+#include "dyncomic/cli/commands.h"
+#include "dyncomic/common/error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{

@@ -1,12 +1,12 @@
-#include "cli/motion_input.h"
+#include "dyncomic/cli/motion_input.h"
 
 #include <charconv>
 #include <iostream>
 
-#include "cli/commands.h"
-#include "motion/bvh_reader.h"
-#include "motion/forward_kinematics.h"
-#include "motion/normalize.h"
+#include "dyncomic/cli/commands.h"
+#include "dyncomic/motion/bvh_reader.h"
+#include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/normalize.h"
 
 namespace dyncomic::cli {
 
@@ -42,8 +42,8 @@ FrameRange parse_frame_selection(const std::string& text, int frame_count) {
   if (range.first > range.last)
     throw UsageError("--frames " + text + ": the first frame is after the last");
   if (range.last >= frame_count)
-    throw UsageError("--frames " + text + ": the motion has frames 0:" +
-                     std::to_string(frame_count - 1));
+    throw UsageError("--frames " + text +
+                     ": the motion has frames 0:" + std::to_string(frame_count - 1));
   return range;
 }
 
@@ -52,8 +52,9 @@ namespace {
 Poses select_frames(const Poses& poses, FrameRange range) {
   Poses selected = poses;
   const auto joints = static_cast<std::size_t>(poses.joint_count());
-  selected.positions.assign(poses.positions.begin() + static_cast<std::ptrdiff_t>(range.first * joints),
-                            poses.positions.begin() + static_cast<std::ptrdiff_t>((range.last + 1) * joints));
+  selected.positions.assign(
+      poses.positions.begin() + static_cast<std::ptrdiff_t>(range.first * joints),
+      poses.positions.begin() + static_cast<std::ptrdiff_t>((range.last + 1) * joints));
   selected.frame_count = range.size();
   selected.first_source_frame = poses.first_source_frame + range.first;
   return selected;

@@ -6,16 +6,16 @@
 
 #include <CLI/CLI.hpp>
 
-#include "motion/motion.h"
-#include "motion/poses.h"
-#include "snapshot/frame_range.h"
+#include "dyncomic/motion/motion.h"
+#include "dyncomic/motion/poses.h"
+#include "dyncomic/snapshot/frame_range.h"
 
 namespace dyncomic::cli {
 
 struct MotionInput {
-  std::string path;                  // the motion file; "-" for standard input
-  std::string up;                    // --up: "" = detect, else y, z, -y, ...
-  std::string frames;                // --frames A:B: "" = all
+  std::string path;    // the motion file; "-" for standard input
+  std::string up;      // --up: "" = detect, else y, z, -y, ...
+  std::string frames;  // --frames A:B: "" = all
 };
 
 // Adds the positional MOTION argument; with_up/with_frames add --up and --frames.

@@ -1,6 +1,6 @@
-#include "cli/option_values.h"
+#include "dyncomic/cli/option_values.h"
 
-#include "cli/commands.h"
+#include "dyncomic/cli/commands.h"
 
 namespace dyncomic::cli {
 

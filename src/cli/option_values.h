@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "compose/length.h"
+#include "dyncomic/compose/length.h"
 
 namespace dyncomic::cli {
 

@@ -1,17 +1,16 @@
-#include "cli/output.h"
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
+#include "dyncomic/cli/output.h"
 
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <string>
+#include <sys/stat.h>
+#include <unistd.h>
 
-#include "cli/commands.h"
-#include "common/error.h"
+#include "dyncomic/cli/commands.h"
+#include "dyncomic/common/error.h"
 
 namespace dyncomic::cli {
 namespace {

@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cli/commands.h"
-#include "cli/motion_input.h"
-#include "cli/output.h"
-#include "motion/normalize.h"
+#include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/motion_input.h"
+#include "dyncomic/cli/output.h"
+#include "dyncomic/motion/normalize.h"
 
 namespace dyncomic::cli {
 namespace {
@@ -44,7 +44,8 @@ std::vector<std::string> csv_joint_names(const Poses& poses) {
   for (int j = 0; j < poses.joint_count(); ++j) {
     std::string name = poses.joint_names[j];
     if (poses.is_end_site[j]) {
-      const std::string base = (poses.parents[j] >= 0 ? poses.joint_names[poses.parents[j]] : "") + "_end";
+      const std::string base =
+          (poses.parents[j] >= 0 ? poses.joint_names[poses.parents[j]] : "") + "_end";
       name = base;
       for (int n = 2; used.count(name); ++n) name = base + std::to_string(n);
     }
@@ -124,20 +125,24 @@ void add_poses_command(CLI::App& app) {
   auto* command = app.add_subcommand("poses", "Export world positions of every joint and end site");
   command->description(
       "Export the world position of every joint and end site at every frame (after forward "
-      "kinematics).\nJSON: {source, space, up_axis, frame_count, frame_time, joints (file order, end sites "
+      "kinematics).\nJSON: {source, space, up_axis, frame_count, frame_time, joints (file order, "
+      "end sites "
       "named 'End Site'), frames (0-based file frames), positions[i][j] = [x, y, z]}.\n"
       "CSV: one row per frame: frame,time,<joint>.x,<joint>.y,<joint>.z,... (end sites are "
       "named after their parent plus '_end').");
   add_motion_input(*command, options->input);
   command->add_option("--every", options->every, "Keep every N-th frame (default 1)")
       ->check(CLI::Range(1, 1 << 30));
-  command->add_option("--space", options->space,
-                      "file: the file's own axes and units (default); normalized: y-up, file units")
+  command
+      ->add_option("--space", options->space,
+                   "file: the file's own axes and units (default); normalized: y-up, file units")
       ->check(CLI::IsMember({"file", "normalized"}));
-  command->add_option("--format", options->format,
-                      "json or csv (default: csv when the output ends in .csv, else json)")
+  command
+      ->add_option("--format", options->format,
+                   "json or csv (default: csv when the output ends in .csv, else json)")
       ->check(CLI::IsMember({"json", "csv"}));
-  command->add_option("-o,--output", options->output, "Output file ('-', the default, is standard output)");
+  command->add_option("-o,--output", options->output,
+                      "Output file ('-', the default, is standard output)");
   command->callback([options] { run_poses(*options); });
 }
 

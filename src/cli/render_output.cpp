@@ -1,16 +1,17 @@
-#include "cli/render_output.h"
+#include "dyncomic/cli/render_output.h"
 
 #include <iostream>
 
-#include "cli/commands.h"
-#include "layout/resources.h"
+#include "dyncomic/cli/commands.h"
+#include "dyncomic/layout/resources.h"
 
 namespace dyncomic::cli {
 
 void add_render_output(CLI::App& command, RenderOutput& output, bool output_required,
                        const std::string& default_title) {
-  auto* option = command.add_option("-o,--output", output.output,
-                                    "Output file: .pdf, .svg or .png ('-' for standard output)")
+  auto* option = command
+                     .add_option("-o,--output", output.output,
+                                 "Output file: .pdf, .svg or .png ('-' for standard output)")
                      ->type_name("OUT");
   if (output_required) option->required();
   output.look = std::string(kDefaultTemplate);
@@ -19,10 +20,11 @@ void add_render_output(CLI::App& command, RenderOutput& output, bool output_requ
                   "Look: a shipped template (classic, paper, blueprint) or an XML file "
                   "(docs/template-format.md); default classic")
       ->type_name("NAME|FILE");
-  command.add_option("--title", output.title, "Title (PDF title, {title} in headers); default " +
-                                                  default_title);
-  command.add_option("--format", output.format,
-                     "pdf, svg or png, when the output's extension does not say")
+  command.add_option("--title", output.title,
+                     "Title (PDF title, {title} in headers); default " + default_title);
+  command
+      .add_option("--format", output.format,
+                  "pdf, svg or png, when the output's extension does not say")
       ->type_name("FORMAT");
   command.add_option("--dpi", output.dpi, "Pixels per inch of PNG output (default 150)");
 }
@@ -30,10 +32,11 @@ void add_render_output(CLI::App& command, RenderOutput& output, bool output_requ
 RenderOptions render_options(const RenderOutput& output, const std::string& motion_path) {
   const auto format = choose_output_format(output.output, output.format);
   if (!format) {
-    throw UsageError(output.format.empty()
-                         ? "-o " + output.output +
-                               ": the extension says no format (use .pdf, .svg or .png, or --format)"
-                         : "--format " + output.format + ": expected pdf, svg or png");
+    throw UsageError(
+        output.format.empty()
+            ? "-o " + output.output +
+                  ": the extension says no format (use .pdf, .svg or .png, or --format)"
+            : "--format " + output.format + ": expected pdf, svg or png");
   }
   if (!(output.dpi >= kMinDpi && output.dpi <= kMaxDpi))
     throw UsageError("--dpi: expected 10 to 2400");

@@ -7,18 +7,18 @@
 
 #include <CLI/CLI.hpp>
 
-#include "compose/page_layout.h"
-#include "layout/comic_template.h"
-#include "render/output_format.h"
+#include "dyncomic/compose/page_layout.h"
+#include "dyncomic/layout/comic_template.h"
+#include "dyncomic/render/output_format.h"
 
 namespace dyncomic::cli {
 
 struct RenderOutput {
-  std::string output;   // -o: a file, "-" for standard output; "" = not asked for
-  std::string look;     // --template: a shipped name or an XML file
-  std::string title;    // --title
-  std::string format;   // --format: "" = from the output's extension
-  double dpi = 150;     // --dpi, PNG only
+  std::string output;  // -o: a file, "-" for standard output; "" = not asked for
+  std::string look;    // --template: a shipped name or an XML file
+  std::string title;   // --title
+  std::string format;  // --format: "" = from the output's extension
+  double dpi = 150;    // --dpi, PNG only
 };
 
 // Adds -o/--output (required when `output_required`), --template, --title,

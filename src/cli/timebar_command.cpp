@@ -5,14 +5,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "cli/commands.h"
-#include "cli/motion_input.h"
-#include "cli/option_values.h"
-#include "cli/output.h"
-#include "cli/render_output.h"
-#include "layout/resources.h"
-#include "render/timebar_renderer.h"
-#include "tree/tree_builder.h"
+#include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/motion_input.h"
+#include "dyncomic/cli/option_values.h"
+#include "dyncomic/cli/output.h"
+#include "dyncomic/cli/render_output.h"
+#include "dyncomic/layout/resources.h"
+#include "dyncomic/render/timebar_renderer.h"
+#include "dyncomic/tree/tree_builder.h"
 
 namespace dyncomic::cli {
 namespace {
@@ -20,8 +20,8 @@ namespace {
 struct TimebarOptions {
   MotionInput input;
   std::string output;
-  std::string width = "180mm";      // the figure's width (a two-column paper's text width)
-  std::string height = "25mm";      // the panels' height
+  std::string width = "180mm";  // the figure's width (a two-column paper's text width)
+  std::string height = "25mm";  // the panels' height
   RenderOutput render;
 };
 
@@ -33,8 +33,10 @@ void run(const TimebarOptions& options) {
   const double width = length_option("--width", options.width);
   const double height = length_option("--height", options.height);
   if (timebar_bar_width(width) < height / 2)
-    throw UsageError("--width " + options.width + ": too narrow for a time bar of " + options.height + " panels");
-  if (height < kMinPanelHeight) throw UsageError("--height " + options.height + ": panels need 24pt (8.5mm) at least");
+    throw UsageError("--width " + options.width + ": too narrow for a time bar of " +
+                     options.height + " panels");
+  if (height < kMinPanelHeight)
+    throw UsageError("--height " + options.height + ": panels need 24pt (8.5mm) at least");
   // Everything the command line names is checked before the motion is read.
   const ComicTemplate look = load_template(options.render.look);
   const std::string inputs[] = {options.input.path, look.source};
@@ -42,12 +44,12 @@ void run(const TimebarOptions& options) {
 
   const Poses poses = load_poses(options.input);
   const SnapshotTree tree = build_snapshot_tree(poses);
-  const TimebarFigure figure = make_timebar_figure(poses, tree, width, height, options.render.title);
+  const TimebarFigure figure =
+      make_timebar_figure(poses, tree, width, height, options.render.title);
   write_output(options.render.output, render_timebar(figure, look, render));
-  report_written(options.render.output,
-                 std::to_string(figure.panels.size()) + " panel" +
-                     (figure.panels.size() == 1 ? "" : "s") + " over " +
-                     std::to_string(poses.frame_count) + " frames");
+  report_written(options.render.output, std::to_string(figure.panels.size()) + " panel" +
+                                            (figure.panels.size() == 1 ? "" : "s") + " over " +
+                                            std::to_string(poses.frame_count) + " frames");
 }
 
 }  // namespace
@@ -63,9 +65,12 @@ void add_timebar_command(CLI::App& app) {
       "with ticks at panel boundaries (above) and at round times (below). A long trajectory\n"
       "over a short stretch of the axis is a fast motion.");
   add_motion_input(*command, options->input);
-  command->add_option("--width", options->width, "Width of the whole figure, with a unit (default 180mm)")
+  command
+      ->add_option("--width", options->width,
+                   "Width of the whole figure, with a unit (default 180mm)")
       ->type_name("LEN");
-  command->add_option("--height", options->height, "Height of the panels, with a unit (default 25mm)")
+  command
+      ->add_option("--height", options->height, "Height of the panels, with a unit (default 25mm)")
       ->type_name("LEN");
   add_render_output(*command, options->render, /*output_required=*/true, "none");
   command->callback([options] {

@@ -10,12 +10,12 @@
 #include <sstream>
 #include <string>
 
-#include "cli/commands.h"
-#include "cli/number_text.h"
-#include "cli/motion_input.h"
-#include "cli/output.h"
-#include "tree/tree_builder.h"
-#include "tree/tree_json.h"
+#include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/motion_input.h"
+#include "dyncomic/cli/number_text.h"
+#include "dyncomic/cli/output.h"
+#include "dyncomic/tree/tree_builder.h"
+#include "dyncomic/tree/tree_json.h"
 
 namespace dyncomic::cli {
 namespace {
@@ -30,9 +30,9 @@ std::string summary(const SnapshotTree& tree, const Poses& poses, double seconds
   const double rate = poses.frame_time > 0 ? 1.0 / poses.frame_time : 0.0;
   out << poses.source << ": " << poses.frame_count << " frames at " << number_text("%.4g", rate)
       << " fps (" << number_text("%.2f", poses.duration()) << " s)\n";
-  out << "snapshot tree: " << tree.leaf_count() << (tree.leaf_count() == 1 ? " leaf, " : " leaves, ")
-      << tree.nodes.size() << (tree.nodes.size() == 1 ? " node" : " nodes") << ", depth "
-      << tree_depth(tree) << "\n";
+  out << "snapshot tree: " << tree.leaf_count()
+      << (tree.leaf_count() == 1 ? " leaf, " : " leaves, ") << tree.nodes.size()
+      << (tree.nodes.size() == 1 ? " node" : " nodes") << ", depth " << tree_depth(tree) << "\n";
   double low = 0, high = 0;
   bool any = false;
   for (const SnapshotNode& node : tree.nodes) {
@@ -50,8 +50,9 @@ std::string summary(const SnapshotTree& tree, const Poses& poses, double seconds
   const double elevation =
       std::asin(std::clamp(root.view_direction.y(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
   out << "root: view (" << number_text("%.3f", root.view_direction.x()) << ", "
-      << number_text("%.3f", root.view_direction.y()) << ", " << number_text("%.3f", root.view_direction.z())
-      << "), elevation " << number_text("%.0f", elevation) << " deg; trajectories "
+      << number_text("%.3f", root.view_direction.y()) << ", "
+      << number_text("%.3f", root.view_direction.z()) << "), elevation "
+      << number_text("%.0f", elevation) << " deg; trajectories "
       << display_joint_name(poses, root.trajectory_joints[0]) << " and "
       << display_joint_name(poses, root.trajectory_joints[1]) << "; " << root.key_frames.size()
       << " key pose" << (root.key_frames.size() == 1 ? "" : "s") << "\n";
@@ -80,9 +81,10 @@ void add_tree_command(CLI::App& app) {
       "key_frames and aspect (picture width / height). The same input always gives the same\n"
       "JSON, byte for byte.");
   add_motion_input(*command, options->input);
-  command->add_option("--json", options->json,
-                      "Write the tree as JSON to FILE ('-' for standard output; the summary then "
-                      "goes to standard error)")
+  command
+      ->add_option("--json", options->json,
+                   "Write the tree as JSON to FILE ('-' for standard output; the summary then "
+                   "goes to standard error)")
       ->type_name("FILE");
   command->callback([options] {
     const std::string inputs[] = {options->input.path};

@@ -1,4 +1,4 @@
-#include "common/error.h"
+#include "dyncomic/common/error.h"
 
 namespace dyncomic {
 

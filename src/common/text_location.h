@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <string_view>
 
-#include "common/error.h"
+#include "dyncomic/common/error.h"
 
 namespace dyncomic {
 

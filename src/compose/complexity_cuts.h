@@ -19,8 +19,8 @@
 #include <span>
 #include <vector>
 
-#include "compose/cut.h"
-#include "tree/snapshot_tree.h"
+#include "dyncomic/compose/cut.h"
+#include "dyncomic/tree/snapshot_tree.h"
 
 namespace dyncomic {
 

@@ -1,4 +1,4 @@
-#include "compose/length.h"
+#include "dyncomic/compose/length.h"
 
 #include <algorithm>
 #include <array>

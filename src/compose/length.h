@@ -4,7 +4,7 @@
 #include <optional>
 #include <string_view>
 
-#include "common/error.h"
+#include "dyncomic/common/error.h"
 
 namespace dyncomic {
 

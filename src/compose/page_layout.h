@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "compose/page_geometry.h"
-#include "snapshot/frame_range.h"
+#include "dyncomic/compose/page_geometry.h"
+#include "dyncomic/snapshot/frame_range.h"
 
 namespace dyncomic {
 

@@ -1,4 +1,4 @@
-#include "compose/page_planner.h"
+#include "dyncomic/compose/page_planner.h"
 
 #include <algorithm>
 #include <cassert>
@@ -10,10 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "compose/complexity_cuts.h"
-#include "compose/panel_width.h"
-#include "compose/row_wrapping.h"
-#include "compose/timebar.h"
+#include "dyncomic/compose/complexity_cuts.h"
+#include "dyncomic/compose/panel_width.h"
+#include "dyncomic/compose/row_wrapping.h"
+#include "dyncomic/compose/timebar.h"
 
 namespace dyncomic {
 namespace {

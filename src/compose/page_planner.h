@@ -19,8 +19,8 @@
 
 #include <string>
 
-#include "compose/page_layout.h"
-#include "tree/snapshot_tree.h"
+#include "dyncomic/compose/page_layout.h"
+#include "dyncomic/tree/snapshot_tree.h"
 
 namespace dyncomic {
 

@@ -1,4 +1,4 @@
-#include "compose/panel_width.h"
+#include "dyncomic/compose/panel_width.h"
 
 #include <algorithm>
 #include <cmath>

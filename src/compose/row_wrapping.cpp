@@ -1,4 +1,4 @@
-#include "compose/row_wrapping.h"
+#include "dyncomic/compose/row_wrapping.h"
 
 #include <algorithm>
 #include <cassert>

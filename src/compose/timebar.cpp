@@ -1,4 +1,4 @@
-#include "compose/timebar.h"
+#include "dyncomic/compose/timebar.h"
 
 #include <algorithm>
 #include <cassert>
@@ -6,7 +6,7 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "compose/panel_width.h"
+#include "dyncomic/compose/panel_width.h"
 
 namespace dyncomic {
 namespace {

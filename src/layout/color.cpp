@@ -1,4 +1,4 @@
-#include "layout/color.h"
+#include "dyncomic/layout/color.h"
 
 #include <array>
 
@@ -27,7 +27,9 @@ std::optional<Color> parse_color(std::string_view text) {
     if (!d) return std::nullopt;
     values[i] = *d;
   }
-  const auto channel = [&](std::size_t i) { return (values[2 * i] * 16 + values[2 * i + 1]) / 255.0; };
+  const auto channel = [&](std::size_t i) {
+    return (values[2 * i] * 16 + values[2 * i + 1]) / 255.0;
+  };
   switch (digits.size()) {
     case 3:
       return Color{values[0] / 15.0, values[1] / 15.0, values[2] / 15.0, 1};

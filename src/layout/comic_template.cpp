@@ -1,11 +1,11 @@
-#include "layout/comic_template.h"
+#include "dyncomic/layout/comic_template.h"
 
 #include <algorithm>
 #include <filesystem>
 
-#include "layout/resources.h"
-#include "common/str_cat.h"
-#include "layout/xml_reader.h"
+#include "dyncomic/common/str_cat.h"
+#include "dyncomic/layout/resources.h"
+#include "dyncomic/layout/xml_reader.h"
 
 namespace dyncomic {
 namespace {
@@ -38,10 +38,11 @@ std::string resolve(const ElementReader& element, std::string_view attribute,
     std::error_code error;
     if (fs::is_regular_file(candidate, error)) return candidate.lexically_normal().string();
   }
-  element.fail(attribute, str_cat("file '", value, "' not found (looked beside the template",
-                                  given.is_absolute() ? std::string()
-                                                      : str_cat(" and in the shipped ", folder, "/"),
-                                  ")"));
+  element.fail(
+      attribute,
+      str_cat("file '", value, "' not found (looked beside the template",
+              given.is_absolute() ? std::string() : str_cat(" and in the shipped ", folder, "/"),
+              ")"));
 }
 
 std::string default_font(std::string_view relative) {
@@ -143,7 +144,7 @@ void read_fonts(const ElementReader& e, ComicTemplate& t) {
   }
   for (const pugi::xml_node child : e.children({"caption", "header", "footer"})) {
     const std::string_view role = child.name();
-    FontStyle& font = role == "caption" ? t.caption_font
+    FontStyle& font = role == "caption"  ? t.caption_font
                       : role == "header" ? t.header_font
                                          : t.footer_font;
     read_font(ElementReader(e.file(), child, {"file", "face", "size", "color", "align"}), font);
@@ -171,8 +172,9 @@ ComicTemplate parse_template(std::string_view text, const std::string& file_name
   const XmlFile file{std::string(text), file_name};
   const pugi::xml_node root_node = file.root();
   if (std::string_view(root_node.name()) != "template") {
-    throw InputError(file.where(root_node), str_cat("expected <template> as the root element, found <",
-                                                    root_node.name(), ">"));
+    throw InputError(
+        file.where(root_node),
+        str_cat("expected <template> as the root element, found <", root_node.name(), ">"));
   }
   const ElementReader root(file, root_node, {"name", "description"});
   ComicTemplate t = default_template();
@@ -180,8 +182,8 @@ ComicTemplate parse_template(std::string_view text, const std::string& file_name
   t.name = root.string("name").value_or(fs::path(file_name).stem().string());
   t.description = root.string("description").value_or("");
   std::vector<std::string> seen;
-  for (const pugi::xml_node child : root.children(
-           {"page", "background", "panel", "figure", "trajectories", "ground", "fonts", "timebar"})) {
+  for (const pugi::xml_node child : root.children({"page", "background", "panel", "figure",
+                                                   "trajectories", "ground", "fonts", "timebar"})) {
     const std::string name = child.name();
     if (std::find(seen.begin(), seen.end(), name) != seen.end())
       throw InputError(file.where(child), str_cat("<", name, "> given twice"));
@@ -191,12 +193,14 @@ ComicTemplate parse_template(std::string_view text, const std::string& file_name
     } else if (name == "background") {
       read_background(ElementReader(file, child, {"pdf", "page"}), t);
     } else if (name == "panel") {
-      read_panel(ElementReader(file, child, {"fill", "frame", "frame-color", "frame-width",
-                                             "corner-radius", "padding"}),
+      read_panel(ElementReader(
+                     file, child,
+                     {"fill", "frame", "frame-color", "frame-width", "corner-radius", "padding"}),
                  t.panel);
     } else if (name == "figure") {
-      read_figure(ElementReader(file, child, {"color", "width", "head-scale", "ghost-lightest",
-                                              "halo", "far-side-fade"}),
+      read_figure(ElementReader(
+                      file, child,
+                      {"color", "width", "head-scale", "ghost-lightest", "halo", "far-side-fade"}),
                   t.figure);
     } else if (name == "trajectories") {
       read_trajectories(ElementReader(file, child, {"cue", "cue-size"}), t);
@@ -211,9 +215,9 @@ ComicTemplate parse_template(std::string_view text, const std::string& file_name
   }
   for (const FontStyle* font : {&t.caption_font, &t.header_font, &t.footer_font}) {
     if (font->file.empty()) {
-      throw InputError({file_name, 0, 0}, str_cat("no font given and the shipped fonts/",
-                                                  kDefaultFontFile,
-                                                  " is missing (set DYNCOMIC_DATA_DIR)"));
+      throw InputError({file_name, 0, 0},
+                       str_cat("no font given and the shipped fonts/", kDefaultFontFile,
+                               " is missing (set DYNCOMIC_DATA_DIR)"));
     }
   }
   return t;

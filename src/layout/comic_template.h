@@ -9,8 +9,8 @@
 #include <string_view>
 #include <vector>
 
-#include "common/error.h"
-#include "layout/color.h"
+#include "dyncomic/common/error.h"
+#include "dyncomic/layout/color.h"
 
 namespace dyncomic {
 
@@ -22,47 +22,47 @@ enum class TextAlign { kLeft, kCenter, kRight };
 
 // A font role: which file, how big, what colour.
 struct FontStyle {
-  std::string file;        // path of an OpenType/TrueType file, resolved when read
-  int face_index = 0;      // face inside a collection (.ttc)
-  double size = 8;         // points
+  std::string file;    // path of an OpenType/TrueType file, resolved when read
+  int face_index = 0;  // face inside a collection (.ttc)
+  double size = 8;     // points
   Color color{0, 0, 0, 1};
   TextAlign align = TextAlign::kCenter;
 };
 
 struct TrajectoryStyle {
   Color color{0, 0, 0, 1};
-  double width = 1.2;              // points
-  std::vector<double> dash;        // on/off lengths in points; empty = solid
+  double width = 1.2;        // points
+  std::vector<double> dash;  // on/off lengths in points; empty = solid
 };
 
 // A page of a PDF drawn (as vectors, through Poppler) under every page.
 struct BackgroundSheet {
-  std::string pdf;                 // resolved path
-  int page = 1;                    // 1-based
-  SourceLocation where;            // of the <background> element, for later errors
+  std::string pdf;       // resolved path
+  int page = 1;          // 1-based
+  SourceLocation where;  // of the <background> element, for later errors
 };
 
 struct ComicTemplate {
   std::string name;
   std::string description;
-  std::string source;              // the file it was read from
+  std::string source;  // the file it was read from
 
-  Color page_color{1, 1, 1, 1};    // under everything (and the bleed)
+  Color page_color{1, 1, 1, 1};  // under everything (and the bleed)
   std::optional<BackgroundSheet> background;
 
   struct Panel {
     Color fill{1, 1, 1, 1};
     FrameStyle frame = FrameStyle::kSquare;
     Color frame_color{0, 0, 0, 1};
-    double frame_width = 1.0;      // points
-    double corner_radius = 0;      // points, kRounded
-    double padding = 5;            // points between the frame and the picture
+    double frame_width = 1.0;  // points
+    double corner_radius = 0;  // points, kRounded
+    double padding = 5;        // points between the frame and the picture
   } panel;
 
   struct Figure {
     Color color{0.1, 0.1, 0.1, 1};
-    double width = 2.2;            // limb stroke width, points (thinner for small figures)
-    double head_scale = 1.0;       // × the scene's head radius
+    double width = 2.2;       // limb stroke width, points (thinner for small figures)
+    double head_scale = 1.0;  // × the scene's head radius
     // Strength of the earliest key pose (mixed towards the panel fill); the
     // latest is drawn at full strength, the ones between in proportion.
     double ghost_lightest = 0.3;
@@ -73,16 +73,15 @@ struct ComicTemplate {
     double far_side_fade = 0.3;
   } figure;
 
-  std::array<TrajectoryStyle, 2> trajectories{
-      TrajectoryStyle{{0.85, 0.15, 0.2, 1}, 1.3, {}},
-      TrajectoryStyle{{0.1, 0.35, 0.8, 1}, 1.3, {}}};
+  std::array<TrajectoryStyle, 2> trajectories{TrajectoryStyle{{0.85, 0.15, 0.2, 1}, 1.3, {}},
+                                              TrajectoryStyle{{0.1, 0.35, 0.8, 1}, 1.3, {}}};
   DirectionCue cue = DirectionCue::kArrowAndTaper;
-  double cue_size = 4.5;           // arrowhead length, points
+  double cue_size = 4.5;  // arrowhead length, points
 
   struct Ground {
     GroundStyle style = GroundStyle::kLine;
     Color color{0.55, 0.55, 0.55, 1};
-    double width = 0.8;            // points
+    double width = 0.8;  // points
   } ground;
 
   FontStyle caption_font, header_font, footer_font;
@@ -90,7 +89,7 @@ struct ComicTemplate {
   struct Timebar {
     Color axis{0.2, 0.2, 0.2, 1};
     Color link{0.55, 0.55, 0.55, 1};
-    double axis_width = 0.8;       // points
+    double axis_width = 0.8;  // points
   } timebar;
 };
 

@@ -1,13 +1,13 @@
-#include "layout/layout.h"
+#include "dyncomic/layout/layout.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <optional>
 
-#include "compose/length.h"
-#include "compose/page_planner.h"
-#include "common/str_cat.h"
-#include "layout/xml_reader.h"
+#include "dyncomic/common/str_cat.h"
+#include "dyncomic/compose/length.h"
+#include "dyncomic/compose/page_planner.h"
+#include "dyncomic/layout/xml_reader.h"
 
 namespace dyncomic {
 namespace {
@@ -23,7 +23,8 @@ void read_page(const ElementReader& page, Layout& layout) {
   const auto size = page.string("size");
   const auto width = page.length("width", 1, kMaxPageSide);
   const auto height = page.length("height", 1, kMaxPageSide);
-  if (size && (width || height)) page.fail("size", "give either size or width and height, not both");
+  if (size && (width || height))
+    page.fail("size", "give either size or width and height, not both");
   if (size) {
     // A name (A4, Letter, ...) or WIDTHxHEIGHT, as compose/length.h reads them.
     const PageSize parsed = parse_page_size(*size, page.file().where(page.node(), "size"));
@@ -36,7 +37,8 @@ void read_page(const ElementReader& page, Layout& layout) {
     g.height = *height;
   }
   const auto orientation = page.choice<Orientation>(
-      "orientation", {{"portrait", Orientation::kPortrait}, {"landscape", Orientation::kLandscape}});
+      "orientation",
+      {{"portrait", Orientation::kPortrait}, {"landscape", Orientation::kLandscape}});
   if (orientation) {
     const bool landscape = *orientation == Orientation::kLandscape;
     if ((g.width > g.height) != landscape) std::swap(g.width, g.height);
@@ -97,7 +99,8 @@ void check_room(const ElementReader& root, const Layout& layout) {
                           " pt left between margins, header and footer"));
   }
   // Whatever else the planner would refuse (rows="N" that do not fit, ...).
-  if (const std::string problem = page_geometry_problem(g); !problem.empty()) root.fail("", problem);
+  if (const std::string problem = page_geometry_problem(g); !problem.empty())
+    root.fail("", problem);
 }
 
 }  // namespace
@@ -106,8 +109,9 @@ Layout parse_layout(std::string_view text, const std::string& file_name) {
   const XmlFile file{std::string(text), file_name};
   const pugi::xml_node root_node = file.root();
   if (std::string_view(root_node.name()) != "layout") {
-    throw InputError(file.where(root_node),
-                     str_cat("expected <layout> as the root element, found <", root_node.name(), ">"));
+    throw InputError(
+        file.where(root_node),
+        str_cat("expected <layout> as the root element, found <", root_node.name(), ">"));
   }
   const ElementReader root(file, root_node, {"name", "description"});
   Layout layout;
@@ -133,9 +137,11 @@ Layout parse_layout(std::string_view text, const std::string& file_name) {
     } else if (name == "caption") {
       read_caption(ElementReader(file, child, {"height", "text"}), layout);
     } else if (name == "header") {
-      read_band(ElementReader(file, child, {"height"}), layout.header, layout.geometry.header_height);
+      read_band(ElementReader(file, child, {"height"}), layout.header,
+                layout.geometry.header_height);
     } else {
-      read_band(ElementReader(file, child, {"height"}), layout.footer, layout.geometry.footer_height);
+      read_band(ElementReader(file, child, {"height"}), layout.footer,
+                layout.geometry.footer_height);
     }
   }
   check_room(root, layout);

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "compose/page_geometry.h"
+#include "dyncomic/compose/page_geometry.h"
 
 namespace dyncomic {
 
@@ -18,9 +18,9 @@ struct PageBand {
 };
 
 struct Layout {
-  std::string name;         // the <layout name="..."> or the file's stem
+  std::string name;  // the <layout name="..."> or the file's stem
   std::string description;
-  std::string source;       // the file it was read from, for messages
+  std::string source;  // the file it was read from, for messages
   // The trim page (what the reader holds), margins, gutters, panel height,
   // caption band, header and footer heights, rows per page: what the page
   // planner (compose/) needs. Points.

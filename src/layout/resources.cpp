@@ -1,11 +1,11 @@
-#include "layout/resources.h"
+#include "dyncomic/layout/resources.h"
 
 #include <algorithm>
 #include <cstdlib>
 #include <set>
 
-#include "common/error.h"
-#include "common/str_cat.h"
+#include "dyncomic/common/error.h"
+#include "dyncomic/common/str_cat.h"
 
 namespace dyncomic {
 namespace {
@@ -22,10 +22,11 @@ fs::path find_named(std::string_view kind, std::string_view name) {
 
 [[noreturn]] void no_such(std::string_view kind, std::string_view singular, std::string_view name) {
   std::string shipped;
-  for (const std::string& n : shipped_names(kind)) shipped += str_cat(shipped.empty() ? "" : ", ", n);
+  for (const std::string& n : shipped_names(kind))
+    shipped += str_cat(shipped.empty() ? "" : ", ", n);
   throw InputError({std::string(name), 0, 0},
-                   str_cat("no such ", singular, " (shipped: ",
-                           shipped.empty() ? std::string("none found") : shipped,
+                   str_cat("no such ", singular,
+                           " (shipped: ", shipped.empty() ? std::string("none found") : shipped,
                            "; or give the path of an XML file)"));
 }
 
@@ -52,7 +53,8 @@ std::vector<std::string> shipped_names(std::string_view kind) {
   std::set<std::string> names;
   for (const fs::path& dir : data_dirs()) {
     std::error_code error;
-    for (fs::directory_iterator it(dir / kind, error), end; !error && it != end; it.increment(error)) {
+    for (fs::directory_iterator it(dir / kind, error), end; !error && it != end;
+         it.increment(error)) {
       if (it->path().extension() == ".xml") names.insert(it->path().stem().string());
     }
   }

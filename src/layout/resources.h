@@ -11,8 +11,8 @@
 #include <string_view>
 #include <vector>
 
-#include "layout/comic_template.h"
-#include "layout/layout.h"
+#include "dyncomic/layout/comic_template.h"
+#include "dyncomic/layout/layout.h"
 
 namespace dyncomic {
 

@@ -1,4 +1,4 @@
-#include "layout/xml_reader.h"
+#include "dyncomic/layout/xml_reader.h"
 
 #include <algorithm>
 #include <cctype>
@@ -9,9 +9,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/text_location.h"
-#include "compose/length.h"
-#include "common/str_cat.h"
+#include "dyncomic/common/str_cat.h"
+#include "dyncomic/common/text_location.h"
+#include "dyncomic/compose/length.h"
 
 namespace dyncomic {
 namespace {
@@ -132,9 +132,9 @@ std::vector<pugi::xml_node> ElementReader::children(std::initializer_list<std::s
       case pugi::node_pcdata:
       case pugi::node_cdata:
         if (!text_allowed && !trim(child.value()).empty()) {
-          throw InputError(file_->where(child.type() == pugi::node_pcdata ? node_ : child),
-                           str_cat("unexpected text '", trim(child.value()), "' in <",
-                                   node_.name(), ">"));
+          throw InputError(
+              file_->where(child.type() == pugi::node_pcdata ? node_ : child),
+              str_cat("unexpected text '", trim(child.value()), "' in <", node_.name(), ">"));
         }
         break;
       default:  // comments, processing instructions
@@ -147,7 +147,8 @@ std::vector<pugi::xml_node> ElementReader::children(std::initializer_list<std::s
 std::string ElementReader::text() const {
   std::string text;
   for (const pugi::xml_node child : node_.children()) {
-    if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata) text += child.value();
+    if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata)
+      text += child.value();
   }
   return std::string(trim(text));
 }
@@ -223,8 +224,9 @@ std::optional<std::vector<double>> ElementReader::lengths(std::string_view name)
     while (end < rest.size() && !is_space(rest[end]) && rest[end] != ',') ++end;
     const auto points = parse_length(rest.substr(0, end));
     if (!points || *points < 0) {
-      fail(name, str_cat("'", rest.substr(0, end),
-                         "' is no length (expected a list of lengths with units, such as '3pt 2pt')"));
+      fail(name,
+           str_cat("'", rest.substr(0, end),
+                   "' is no length (expected a list of lengths with units, such as '3pt 2pt')"));
     }
     result.push_back(*points);
     rest.remove_prefix(end);

@@ -10,13 +10,14 @@
 // of the file and is read line by line with fast_float. Nothing recurses
 // (nesting depth is bounded only by the file), nothing is allocated from a
 // declared count before the data backs it.
-#include "motion/bvh_reader.h"
+#include "dyncomic/motion/bvh_reader.h"
 
 #include <algorithm>
 #include <array>
 #include <cassert>
 #include <cerrno>
 #include <cmath>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -24,16 +25,14 @@
 #include <limits>
 #include <optional>
 #include <span>
-#include <thread>
-
-#include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
+#include <thread>
 #include <unistd.h>
 
 #include <fast_float/fast_float.h>
 
-#include "common/error.h"
+#include "dyncomic/common/error.h"
 
 namespace dyncomic {
 namespace {
@@ -286,8 +285,8 @@ class HierarchyReader {
       const std::size_t at = in_.pos();
       const std::string_view token = in_.word();
       if (token.empty())
-        throw InputError(in_.line_only(), "unexpected end of file: expected '{' after joint " +
-                                              quote(joint.name));
+        throw InputError(in_.line_only(),
+                         "unexpected end of file: expected '{' after joint " + quote(joint.name));
       if (token.front() != '{')
         in_.fail(at, "expected '{' after joint " + quote(joint.name) + ", found " + quote(token));
       in_.rewind_to(at + 1);
@@ -306,10 +305,11 @@ class HierarchyReader {
     const std::size_t at = in_.pos();
     const std::string_view token = in_.word();
     if (token.empty())
-      throw InputError(in_.line_only(), "unexpected end of file: expected a number in " +
-                                            std::string(what));
+      throw InputError(in_.line_only(),
+                       "unexpected end of file: expected a number in " + std::string(what));
     const auto value = parse_number(token.data(), token.data() + token.size());
-    if (!value) in_.fail(at, "expected a number in " + std::string(what) + ", found " + quote(token));
+    if (!value)
+      in_.fail(at, "expected a number in " + std::string(what) + ", found " + quote(token));
     if (!std::isfinite(*value) || std::abs(*value) > kMaxAbsValue)
       in_.fail(at, "value out of range in " + std::string(what) + ": " + quote(token));
     return *value;
@@ -324,7 +324,8 @@ class HierarchyReader {
         value && *value == std::floor(*value) && *value >= 0 && *value <= 6)
       count = static_cast<int>(*value);
     if (count < 0)
-      in_.fail(at, "expected a channel count from 0 to 6 after CHANNELS, found " + quote(count_text));
+      in_.fail(at,
+               "expected a channel count from 0 to 6 after CHANNELS, found " + quote(count_text));
     for (int i = 0; i < count; ++i) {
       in_.skip_white();
       const std::size_t name_at = in_.pos();
@@ -440,7 +441,8 @@ std::size_t count_tokens(std::string_view text, std::size_t begin, std::size_t e
   bool in_token = false;
   for (std::size_t p = begin; p < end; ++p) {
     const char c = text[p];
-    const bool separator = c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
+    const bool separator =
+        c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
     tokens += !separator && !in_token;
     in_token = !separator;
   }
@@ -526,11 +528,12 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
   // Split at line starts, parse the chunks side by side.
   const std::size_t bytes = text.size() - data_start;
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t chunks = std::clamp<std::size_t>(bytes / kMinChunkBytes, 1,
-                                                     std::min(hardware, kMaxParseThreads));
+  const std::size_t chunks =
+      std::clamp<std::size_t>(bytes / kMinChunkBytes, 1, std::min(hardware, kMaxParseThreads));
   std::vector<std::size_t> bounds{data_start};
   for (std::size_t c = 1; c < chunks; ++c)
-    bounds.push_back(std::max(bounds.back(), next_line_start(text, data_start + bytes * c / chunks)));
+    bounds.push_back(
+        std::max(bounds.back(), next_line_start(text, data_start + bytes * c / chunks)));
   bounds.push_back(text.size());
   // Two passes over the chunks: count the tokens, then parse each chunk
   // into its own slice of the values (no copies, nothing over-allocated).
@@ -540,7 +543,8 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
     for (std::size_t c = 1; c < chunks; ++c) workers.emplace_back(work, c);
     work(std::size_t{0});
   };
-  in_parallel([&](std::size_t c) { first_value[c + 1] = count_tokens(text, bounds[c], bounds[c + 1]); });
+  in_parallel(
+      [&](std::size_t c) { first_value[c + 1] = count_tokens(text, bounds[c], bounds[c + 1]); });
   for (std::size_t c = 0; c < chunks; ++c) first_value[c + 1] += first_value[c];
   motion.channel_values.resize(first_value[chunks]);
   std::vector<ChunkResult> results(chunks);
@@ -584,8 +588,12 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
       const std::string_view token = text.substr(error->offset, token_end - error->offset);
       std::string message;
       switch (error->kind) {
-        case ChunkError::Kind::kNotANumber: message = "expected a number, found " + quote(token); break;
-        case ChunkError::Kind::kOutOfRange: message = "value out of range: " + quote(token); break;
+        case ChunkError::Kind::kNotANumber:
+          message = "expected a number, found " + quote(token);
+          break;
+        case ChunkError::Kind::kOutOfRange:
+          message = "value out of range: " + quote(token);
+          break;
         case ChunkError::Kind::kTooManyValues:
           message = "frame line has more than the " + std::to_string(width) +
                     " values the CHANNELS declare";
@@ -601,7 +609,8 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
   }
 
   // Without errors every token was a value: the slices are full.
-  for (std::size_t c = 0; c < chunks; ++c) assert(results[c].value_count == first_value[c + 1] - first_value[c]);
+  for (std::size_t c = 0; c < chunks; ++c)
+    assert(results[c].value_count == first_value[c + 1] - first_value[c]);
   // With no channels a frame line is empty: the declared count is all there is.
   if (width == 0) frames = declared;
   if (frames < declared && warnings) {
@@ -609,8 +618,8 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
     std::size_t last_frame_line = 0;
     for (const ChunkResult& chunk : results)
       if (!chunk.frame_lines.empty()) last_frame_line = chunk.frame_lines.back();
-    const int last_line = frames == 0 ? header.frames_line
-                                      : line_of(text, data_start, data_line, last_frame_line);
+    const int last_line =
+        frames == 0 ? header.frames_line : line_of(text, data_start, data_line, last_frame_line);
     warnings->push_back(motion.source + ":" + std::to_string(last_line) +
                         ": warning: the file ends after " + std::to_string(frames) + " of the " +
                         std::to_string(declared) + " frames declared; keeping the complete frames");

@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "motion/motion.h"
+#include "dyncomic/motion/motion.h"
 
 namespace dyncomic {
 

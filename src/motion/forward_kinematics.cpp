@@ -1,5 +1,5 @@
 // Forward kinematics with Eigen (DESIGN §3.1).
-#include "motion/forward_kinematics.h"
+#include "dyncomic/motion/forward_kinematics.h"
 
 #include <algorithm>
 #include <array>
@@ -10,8 +10,8 @@
 
 #include <Eigen/Geometry>
 
-#include "common/error.h"
-#include "motion/frame_sampling.h"
+#include "dyncomic/common/error.h"
+#include "dyncomic/motion/frame_sampling.h"
 
 namespace dyncomic {
 namespace {
@@ -37,7 +37,7 @@ constexpr std::size_t kFramesPerThread = 512;
 struct JointStep {
   int parent = -1;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-  std::array<int, 3> position_value{-1, -1, -1};  // value index per axis, -1: use the OFFSET
+  std::array<int, 3> position_value{-1, -1, -1};   // value index per axis, -1: use the OFFSET
   std::array<std::pair<int, int>, 6> rotations{};  // (axis, value index) in listed order
   int rotation_count = 0;
 };
@@ -52,12 +52,24 @@ std::vector<JointStep> plan_steps(const Skeleton& skeleton) {
     for (std::size_t c = 0; c < joint.channels.size(); ++c) {
       const int value = joint.first_channel + static_cast<int>(c);
       switch (joint.channels[c]) {
-        case Channel::kXposition: step.position_value[0] = value; break;
-        case Channel::kYposition: step.position_value[1] = value; break;
-        case Channel::kZposition: step.position_value[2] = value; break;
-        case Channel::kXrotation: step.rotations[step.rotation_count++] = {0, value}; break;
-        case Channel::kYrotation: step.rotations[step.rotation_count++] = {1, value}; break;
-        case Channel::kZrotation: step.rotations[step.rotation_count++] = {2, value}; break;
+        case Channel::kXposition:
+          step.position_value[0] = value;
+          break;
+        case Channel::kYposition:
+          step.position_value[1] = value;
+          break;
+        case Channel::kZposition:
+          step.position_value[2] = value;
+          break;
+        case Channel::kXrotation:
+          step.rotations[step.rotation_count++] = {0, value};
+          break;
+        case Channel::kYrotation:
+          step.rotations[step.rotation_count++] = {1, value};
+          break;
+        case Channel::kZrotation:
+          step.rotations[step.rotation_count++] = {2, value};
+          break;
       }
     }
   }
@@ -121,7 +133,8 @@ void find_bones(Poses& poses) {
     if (poses.parents[j] >= 0) means.push_back(sum_length[j] / static_cast<double>(frames.size()));
   double median = 0;
   if (!means.empty()) {
-    std::nth_element(means.begin(), means.begin() + static_cast<std::ptrdiff_t>(means.size() / 2), means.end());
+    std::nth_element(means.begin(), means.begin() + static_cast<std::ptrdiff_t>(means.size() / 2),
+                     means.end());
     median = means[means.size() / 2];
   }
   poses.is_bone.assign(static_cast<std::size_t>(joints), 0);
@@ -143,10 +156,10 @@ namespace {
 void check_size(const Motion& motion, std::size_t frames) {
   const std::size_t joints = motion.skeleton.joints.size();
   if (joints > 0 && frames > kMaxPositions / joints) {
-    throw InputError({motion.source, 0, 0},
-                     "too large: " + std::to_string(frames) + " frames of " +
-                         std::to_string(joints) + " joints exceed the limit of " +
-                         std::to_string(kMaxPositions) + " joint positions");
+    throw InputError({motion.source, 0, 0}, "too large: " + std::to_string(frames) + " frames of " +
+                                                std::to_string(joints) +
+                                                " joints exceed the limit of " +
+                                                std::to_string(kMaxPositions) + " joint positions");
   }
 }
 
@@ -181,8 +194,8 @@ Poses compute_world_positions(const Motion& motion, std::span<const int> frames)
   // Frames are independent: split them over the cores (the result does not
   // depend on the split).
   const std::size_t hardware = std::max(1u, std::thread::hardware_concurrency());
-  const std::size_t threads =
-      std::clamp<std::size_t>(frames.size() / kFramesPerThread, 1, std::min<std::size_t>(hardware, 8));
+  const std::size_t threads = std::clamp<std::size_t>(frames.size() / kFramesPerThread, 1,
+                                                      std::min<std::size_t>(hardware, 8));
   if (threads == 1) {
     pose_range(0, frames.size());
   } else {

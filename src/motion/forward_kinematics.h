@@ -3,8 +3,8 @@
 
 #include <span>
 
-#include "motion/motion.h"
-#include "motion/poses.h"
+#include "dyncomic/motion/motion.h"
+#include "dyncomic/motion/poses.h"
 
 namespace dyncomic {
 

@@ -1,4 +1,4 @@
-#include "motion/frame_sampling.h"
+#include "dyncomic/motion/frame_sampling.h"
 
 #include <cstdint>
 
@@ -14,7 +14,8 @@ std::vector<int> sample_frames(int frame_count, int max_count) {
   }
   // Integer arithmetic: the same frames on every machine.
   const std::int64_t last = frame_count - 1, steps = max_count - 1;
-  for (std::int64_t i = 0; i <= steps; ++i) frames.push_back(static_cast<int>((i * last + steps / 2) / steps));
+  for (std::int64_t i = 0; i <= steps; ++i)
+    frames.push_back(static_cast<int>((i * last + steps / 2) / steps));
   return frames;
 }
 

@@ -3,11 +3,11 @@
 
 #include <memory>
 #include <span>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
-#include "motion/skeleton.h"
+#include "dyncomic/motion/skeleton.h"
 
 namespace dyncomic {
 
@@ -37,7 +37,7 @@ struct UninitializedAllocator : std::allocator<T> {
 using ChannelValues = std::vector<double, UninitializedAllocator<double>>;
 
 struct Motion {
-  std::string source;   // file name as given by the user, for messages and captions
+  std::string source;  // file name as given by the user, for messages and captions
   Skeleton skeleton;
   double frame_time = 0;  // seconds per frame, > 0
   int frame_count = 0;

@@ -1,5 +1,5 @@
 // Up axis, body height and unit guess (DESIGN §3.1).
-#include "motion/normalize.h"
+#include "dyncomic/motion/normalize.h"
 
 #include <algorithm>
 #include <array>
@@ -9,8 +9,8 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "common/ascii.h"
-#include "motion/frame_sampling.h"
+#include "dyncomic/common/ascii.h"
+#include "dyncomic/motion/frame_sampling.h"
 
 namespace dyncomic {
 namespace {
@@ -37,12 +37,18 @@ constexpr std::array<std::pair<UpAxis, std::string_view>, 6> kAxisNames{{
 
 Eigen::Vector3d axis_vector(UpAxis axis) {
   switch (axis) {
-    case UpAxis::kPosX: return Eigen::Vector3d::UnitX();
-    case UpAxis::kNegX: return -Eigen::Vector3d::UnitX();
-    case UpAxis::kPosY: return Eigen::Vector3d::UnitY();
-    case UpAxis::kNegY: return -Eigen::Vector3d::UnitY();
-    case UpAxis::kPosZ: return Eigen::Vector3d::UnitZ();
-    case UpAxis::kNegZ: return -Eigen::Vector3d::UnitZ();
+    case UpAxis::kPosX:
+      return Eigen::Vector3d::UnitX();
+    case UpAxis::kNegX:
+      return -Eigen::Vector3d::UnitX();
+    case UpAxis::kPosY:
+      return Eigen::Vector3d::UnitY();
+    case UpAxis::kNegY:
+      return -Eigen::Vector3d::UnitY();
+    case UpAxis::kPosZ:
+      return Eigen::Vector3d::UnitZ();
+    case UpAxis::kNegZ:
+      return -Eigen::Vector3d::UnitZ();
   }
   return Eigen::Vector3d::UnitY();
 }
@@ -53,9 +59,12 @@ UpAxis nearest_axis(const Eigen::Vector3d& d) {
   d.cwiseAbs().maxCoeff(&i);
   const bool positive = d[i] >= 0;
   switch (i) {
-    case 0: return positive ? UpAxis::kPosX : UpAxis::kNegX;
-    case 1: return positive ? UpAxis::kPosY : UpAxis::kNegY;
-    default: return positive ? UpAxis::kPosZ : UpAxis::kNegZ;
+    case 0:
+      return positive ? UpAxis::kPosX : UpAxis::kNegX;
+    case 1:
+      return positive ? UpAxis::kPosY : UpAxis::kNegY;
+    default:
+      return positive ? UpAxis::kPosZ : UpAxis::kNegZ;
   }
 }
 
@@ -64,12 +73,24 @@ UpAxis nearest_axis(const Eigen::Vector3d& d) {
 Eigen::Matrix3d rotation_to_y_up(UpAxis up) {
   Eigen::Matrix3d r;
   switch (up) {
-    case UpAxis::kPosY: r.setIdentity(); break;
-    case UpAxis::kNegY: r << 1, 0, 0, 0, -1, 0, 0, 0, -1; break;   // 180° about x
-    case UpAxis::kPosZ: r << 1, 0, 0, 0, 0, 1, 0, -1, 0; break;    // (x, z, -y)
-    case UpAxis::kNegZ: r << 1, 0, 0, 0, 0, -1, 0, 1, 0; break;    // (x, -z, y)
-    case UpAxis::kPosX: r << 0, -1, 0, 1, 0, 0, 0, 0, 1; break;    // (-y, x, z)
-    case UpAxis::kNegX: r << 0, 1, 0, -1, 0, 0, 0, 0, 1; break;    // (y, -x, z)
+    case UpAxis::kPosY:
+      r.setIdentity();
+      break;
+    case UpAxis::kNegY:
+      r << 1, 0, 0, 0, -1, 0, 0, 0, -1;
+      break;  // 180° about x
+    case UpAxis::kPosZ:
+      r << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+      break;  // (x, z, -y)
+    case UpAxis::kNegZ:
+      r << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+      break;  // (x, -z, y)
+    case UpAxis::kPosX:
+      r << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+      break;  // (-y, x, z)
+    case UpAxis::kNegX:
+      r << 0, 1, 0, -1, 0, 0, 0, 0, 1;
+      break;  // (y, -x, z)
   }
   return r;
 }
@@ -192,8 +213,10 @@ Poses normalize_poses(Poses poses, std::optional<UpAxis> up) {
     if (highest >= lowest) extents.push_back(highest - lowest);
   }
   if (!extents.empty()) {
-    const auto k = static_cast<std::size_t>(kHeightPercentile * static_cast<double>(extents.size() - 1));
-    std::nth_element(extents.begin(), extents.begin() + static_cast<std::ptrdiff_t>(k), extents.end());
+    const auto k =
+        static_cast<std::size_t>(kHeightPercentile * static_cast<double>(extents.size() - 1));
+    std::nth_element(extents.begin(), extents.begin() + static_cast<std::ptrdiff_t>(k),
+                     extents.end());
     poses.body_height = extents[k];
   }
   poses.unit_guess = guess_unit(poses.body_height);
@@ -227,12 +250,18 @@ std::optional<UpAxis> parse_up_axis(std::string_view text) {
 
 std::string_view to_string(LengthUnit unit) {
   switch (unit) {
-    case LengthUnit::kMetre: return "m";
-    case LengthUnit::kCentimetre: return "cm";
-    case LengthUnit::kMillimetre: return "mm";
-    case LengthUnit::kInch: return "inch";
-    case LengthUnit::kCmuUnit: return "CMU unit (1/0.45 inch)";
-    case LengthUnit::kUnknown: break;
+    case LengthUnit::kMetre:
+      return "m";
+    case LengthUnit::kCentimetre:
+      return "cm";
+    case LengthUnit::kMillimetre:
+      return "mm";
+    case LengthUnit::kInch:
+      return "inch";
+    case LengthUnit::kCmuUnit:
+      return "CMU unit (1/0.45 inch)";
+    case LengthUnit::kUnknown:
+      break;
   }
   return "unknown";
 }

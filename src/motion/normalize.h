@@ -5,7 +5,7 @@
 #include <optional>
 #include <string_view>
 
-#include "motion/poses.h"
+#include "dyncomic/motion/poses.h"
 
 namespace dyncomic {
 

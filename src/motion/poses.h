@@ -16,7 +16,14 @@ enum class UpAxis : std::uint8_t { kPosX, kNegX, kPosY, kNegY, kPosZ, kNegZ };
 
 // Coarse guess of the file's length unit from the body height; shown to the
 // user, never used by the method (every threshold is relative to body height).
-enum class LengthUnit : std::uint8_t { kUnknown, kMetre, kCentimetre, kMillimetre, kInch, kCmuUnit };
+enum class LengthUnit : std::uint8_t {
+  kUnknown,
+  kMetre,
+  kCentimetre,
+  kMillimetre,
+  kInch,
+  kCmuUnit
+};
 
 struct Poses {
   std::string source;                    // file name, for captions and messages
@@ -31,11 +38,11 @@ struct Poses {
   // 1 where that link's length changes over the motion (a helper link); the
   // other non-bones are roots and zero-length links (coincident joints).
   std::vector<std::uint8_t> is_helper_link;
-  std::vector<int> subject;              // index of the subject (ROOT) each joint belongs to
+  std::vector<int> subject;  // index of the subject (ROOT) each joint belongs to
 
   int frame_count = 0;
-  double frame_time = 0;                 // seconds per frame
-  int first_source_frame = 0;            // file frame of frame 0 (after a --frames selection)
+  double frame_time = 0;       // seconds per frame
+  int first_source_frame = 0;  // file frame of frame 0 (after a --frames selection)
   // frame_count × joint_count positions, frame after frame:
   // positions[f * joint_count + j], in `units` of the file's length.
   std::vector<Eigen::Vector3d> positions;
@@ -43,8 +50,8 @@ struct Poses {
   // What these positions are: the file's own axes ("file" space) or y-up
   // ("normalized" space, what the method uses). Lengths stay in file units.
   bool y_up = false;
-  UpAxis file_up = UpAxis::kPosY;        // the up axis the file uses (detected or --up)
-  double body_height = 0;                // standing height, file units (> 0 once normalized)
+  UpAxis file_up = UpAxis::kPosY;  // the up axis the file uses (detected or --up)
+  double body_height = 0;          // standing height, file units (> 0 once normalized)
   LengthUnit unit_guess = LengthUnit::kUnknown;
 
   int joint_count() const { return static_cast<int>(joint_names.size()); }
@@ -56,7 +63,8 @@ struct Poses {
     return {positions.data() + static_cast<std::size_t>(f) * width, width};
   }
   const Eigen::Vector3d& at(int f, int j) const {
-    return positions[static_cast<std::size_t>(f) * joint_names.size() + static_cast<std::size_t>(j)];
+    return positions[static_cast<std::size_t>(f) * joint_names.size() +
+                     static_cast<std::size_t>(j)];
   }
 };
 

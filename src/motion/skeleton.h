@@ -23,12 +23,12 @@ enum class Channel : std::uint8_t {
 // "End Site" (as in the file and in ../shared/data/reference/*.ref.json).
 struct Joint {
   std::string name;
-  int parent = -1;                          // index into Skeleton::joints; -1 for a root
+  int parent = -1;                                   // index into Skeleton::joints; -1 for a root
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // from the parent, file units
-  std::vector<Channel> channels;            // in file order; 0, 3 or 6 of them
-  int first_channel = 0;                    // index of channels[0] in a frame's values
+  std::vector<Channel> channels;                     // in file order; 0, 3 or 6 of them
+  int first_channel = 0;                             // index of channels[0] in a frame's values
   bool is_end_site = false;
-  int line = 0;                             // 1-based line of its ROOT/JOINT/End Site keyword
+  int line = 0;  // 1-based line of its ROOT/JOINT/End Site keyword
 };
 
 // All joints of all subjects (several ROOTs are several subjects), flattened

@@ -1,11 +1,11 @@
-#include "render/background_sheet.h"
+#include "dyncomic/render/background_sheet.h"
 
 #include <filesystem>
 
 #include <poppler.h>
 
-#include "common/error.h"
-#include "common/str_cat.h"
+#include "dyncomic/common/error.h"
+#include "dyncomic/common/str_cat.h"
 
 namespace dyncomic {
 
@@ -15,7 +15,8 @@ struct BackgroundPainter::Impl {
   double width = 0, height = 0;  // points
 };
 
-BackgroundPainter::BackgroundPainter(const BackgroundSheet& sheet) : impl_(std::make_unique<Impl>()) {
+BackgroundPainter::BackgroundPainter(const BackgroundSheet& sheet)
+    : impl_(std::make_unique<Impl>()) {
   GError* error = nullptr;
   const std::string absolute = std::filesystem::absolute(sheet.pdf).string();
   gchar* uri = g_filename_to_uri(absolute.c_str(), nullptr, &error);
@@ -26,7 +27,8 @@ BackgroundPainter::BackgroundPainter(const BackgroundSheet& sheet) : impl_(std::
   if (impl_->document == nullptr) {
     const std::string reason = error != nullptr ? error->message : "unknown error";
     if (error != nullptr) g_error_free(error);
-    throw InputError(sheet.where, str_cat("cannot read the background PDF ", sheet.pdf, ": ", reason));
+    throw InputError(sheet.where,
+                     str_cat("cannot read the background PDF ", sheet.pdf, ": ", reason));
   }
   const int pages = poppler_document_get_n_pages(impl_->document);
   if (sheet.page > pages) {

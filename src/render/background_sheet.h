@@ -6,7 +6,7 @@
 
 #include <cairo.h>
 
-#include "layout/comic_template.h"
+#include "dyncomic/layout/comic_template.h"
 
 namespace dyncomic {
 

@@ -1,14 +1,14 @@
-#include "render/comic_renderer.h"
+#include "dyncomic/render/comic_renderer.h"
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 
-#include "common/str_cat.h"
-#include "render/document_renderer.h"
-#include "snapshot/body_model.h"
-#include "snapshot/snapshot_builder.h"
+#include "dyncomic/common/str_cat.h"
+#include "dyncomic/render/document_renderer.h"
+#include "dyncomic/snapshot/body_model.h"
+#include "dyncomic/snapshot/snapshot_builder.h"
 
 namespace dyncomic {
 namespace {
@@ -16,7 +16,8 @@ namespace {
 constexpr std::string_view kEnDash = "\xE2\x80\x93";
 
 std::string replace_all(std::string text, std::string_view key, std::string_view value) {
-  for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
+  for (std::size_t at = text.find(key); at != std::string::npos;
+       at = text.find(key, at + value.size()))
     text.replace(at, key.size(), value);
   return text;
 }
@@ -33,7 +34,8 @@ std::string format_seconds(double seconds, int decimals) {
   if (seconds < 60) {
     std::snprintf(text, sizeof text, "%.*f", decimals, seconds);
   } else {
-    const double rounded = std::round(seconds * std::pow(10.0, decimals)) / std::pow(10.0, decimals);
+    const double rounded =
+        std::round(seconds * std::pow(10.0, decimals)) / std::pow(10.0, decimals);
     const int minutes = static_cast<int>(rounded / 60);
     const double rest = rounded - 60.0 * minutes;
     std::snprintf(text, sizeof text, "%d:%0*.*f", minutes, decimals + 3, decimals, rest);
@@ -55,8 +57,8 @@ std::string caption_text(const std::string& format, const Poses& poses, FrameRan
   const double start = first * poses.frame_time;
   const double end = (last + 1) * poses.frame_time;
   const std::string start_text = format_seconds(start), end_text = format_seconds(end);
-  std::string text = replace_all(format, "{frames}",
-                                 str_cat("frames ", std::to_string(first), kEnDash, std::to_string(last)));
+  std::string text = replace_all(
+      format, "{frames}", str_cat("frames ", std::to_string(first), kEnDash, std::to_string(last)));
   text = replace_all(text, "{first}", std::to_string(first));
   text = replace_all(text, "{last}", std::to_string(last));
   // "1.00–2.00 s", or "1:02.50–1:04.00" once minutes show (no unit needed).
@@ -92,9 +94,11 @@ ComicDocument make_comic_document(std::span<const ComicSection> sections, const 
       std::optional<FrameRange> span;
       for (const RowLayout& row : page.rows) {
         for (const PanelPlacement& placement : row.panels) {
-          const Snapshot& snapshot = tree.nodes.at(static_cast<std::size_t>(placement.node)).snapshot;
-          out.panels.push_back({placement.panel, placement.caption, make_scene(poses, body, snapshot),
-                                caption_text(layout.caption, poses, placement.frames, ++panel_number)});
+          const Snapshot& snapshot =
+              tree.nodes.at(static_cast<std::size_t>(placement.node)).snapshot;
+          out.panels.push_back(
+              {placement.panel, placement.caption, make_scene(poses, body, snapshot),
+               caption_text(layout.caption, poses, placement.frames, ++panel_number)});
           span = span ? FrameRange{span->first, placement.frames.last} : placement.frames;
         }
       }

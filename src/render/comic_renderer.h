@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "compose/page_layout.h"
-#include "layout/comic_template.h"
-#include "layout/layout.h"
-#include "motion/poses.h"
-#include "render/comic_document.h"
-#include "render/output_format.h"
-#include "tree/snapshot_tree.h"
+#include "dyncomic/compose/page_layout.h"
+#include "dyncomic/layout/comic_template.h"
+#include "dyncomic/layout/layout.h"
+#include "dyncomic/motion/poses.h"
+#include "dyncomic/render/comic_document.h"
+#include "dyncomic/render/output_format.h"
+#include "dyncomic/tree/snapshot_tree.h"
 
 namespace dyncomic {
 
@@ -34,7 +34,7 @@ struct ComicSection {
   const Poses* poses = nullptr;
   const SnapshotTree* tree = nullptr;
   const PageLayout* plan = nullptr;
-  std::string name;            // outline entry and {motion}; empty: the motion's name
+  std::string name;  // outline entry and {motion}; empty: the motion's name
 };
 
 // The document render_comic draws (exposed for tests): pages, panels with

@@ -1,15 +1,15 @@
-#include "render/document_renderer.h"
+#include "dyncomic/render/document_renderer.h"
 
 #include <algorithm>
 #include <memory>
 
-#include "common/str_cat.h"
-#include "render/background_sheet.h"
-#include "render/font_face.h"
-#include "render/panel_painter.h"
-#include "render/render_surface.h"
-#include "render/shaped_text.h"
-#include "render/text_box.h"
+#include "dyncomic/common/str_cat.h"
+#include "dyncomic/render/background_sheet.h"
+#include "dyncomic/render/font_face.h"
+#include "dyncomic/render/panel_painter.h"
+#include "dyncomic/render/render_surface.h"
+#include "dyncomic/render/shaped_text.h"
+#include "dyncomic/render/text_box.h"
 
 namespace dyncomic {
 namespace {
@@ -20,7 +20,8 @@ constexpr double kBandGap = 8;
 constexpr double kCaptionGap = 1.5;
 
 std::string replace_all(std::string text, std::string_view key, std::string_view value) {
-  for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size()))
+  for (std::size_t at = text.find(key); at != std::string::npos;
+       at = text.find(key, at + value.size()))
     text.replace(at, key.size(), value);
   return text;
 }
@@ -88,7 +89,8 @@ void paint_page(cairo_t* cr, const ComicDocument& document, int index, const Lay
                 const ComicTemplate& look, const BackgroundPainter* background) {
   const DocumentPage& page = document.pages[static_cast<std::size_t>(index)];
   const PageGeometry& g = layout.geometry;
-  cairo_set_source_rgba(cr, look.page_color.r, look.page_color.g, look.page_color.b, look.page_color.a);
+  cairo_set_source_rgba(cr, look.page_color.r, look.page_color.g, look.page_color.b,
+                        look.page_color.a);
   cairo_paint(cr);
   if (background != nullptr) background->paint(cr, layout.media_width(), layout.media_height());
   // Everything else is placed on the trim page.
@@ -98,7 +100,8 @@ void paint_page(cairo_t* cr, const ComicDocument& document, int index, const Lay
   paint_band(cr, layout.header, {g.margin_left, g.margin_top, g.content_width(), g.header_height},
              look.header_font, values, document, layout);
   paint_band(cr, layout.footer,
-             {g.margin_left, g.height - g.margin_bottom - g.footer_height, g.content_width(), g.footer_height},
+             {g.margin_left, g.height - g.margin_bottom - g.footer_height, g.content_width(),
+              g.footer_height},
              look.footer_font, values, document, layout);
   for (const PanelContent& panel : page.panels) {
     paint_panel(cr, panel.scene, panel.panel, look);

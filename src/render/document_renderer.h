@@ -3,10 +3,10 @@
 
 #include <string>
 
-#include "layout/comic_template.h"
-#include "layout/layout.h"
-#include "render/comic_document.h"
-#include "render/output_format.h"
+#include "dyncomic/layout/comic_template.h"
+#include "dyncomic/layout/layout.h"
+#include "dyncomic/render/comic_document.h"
+#include "dyncomic/render/output_format.h"
 
 namespace dyncomic {
 

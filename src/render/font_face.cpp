@@ -1,4 +1,4 @@
-#include "render/font_face.h"
+#include "dyncomic/render/font_face.h"
 
 #include <map>
 #include <memory>
@@ -11,8 +11,8 @@
 
 #include FT_TRUETYPE_TABLES_H
 
-#include "common/error.h"
-#include "common/str_cat.h"
+#include "dyncomic/common/error.h"
+#include "dyncomic/common/str_cat.h"
 
 namespace dyncomic {
 namespace {

@@ -7,9 +7,8 @@
 #include <string_view>
 
 #include <cairo.h>
-#include <hb.h>
-
 #include <ft2build.h>
+#include <hb.h>
 #include FT_FREETYPE_H
 
 namespace dyncomic {
@@ -21,10 +20,10 @@ struct FontFace {
   std::string path;
   int index = 0;
   FT_Face ft = nullptr;
-  hb_font_t* hb = nullptr;                  // scaled to units_per_em: positions in font units
+  hb_font_t* hb = nullptr;  // scaled to units_per_em: positions in font units
   cairo_font_face_t* cairo = nullptr;
   double units_per_em = 1000;
-  double ascender = 0.8, descender = 0.2;   // per em, both positive (typographic, from hhea/OS/2)
+  double ascender = 0.8, descender = 0.2;  // per em, both positive (typographic, from hhea/OS/2)
 
   // Whether the face has a glyph for `c`.
   bool has_glyph(char32_t c) const;

@@ -1,12 +1,11 @@
-#include "render/output_format.h"
+#include "dyncomic/render/output_format.h"
 
 #include <algorithm>
 #include <cctype>
 #include <string>
-
 #include <sys/stat.h>
 
-#include "common/ascii.h"
+#include "dyncomic/common/ascii.h"
 
 namespace dyncomic {
 
@@ -18,7 +17,8 @@ std::optional<OutputFormat> parse_output_format(std::string_view name) {
   return std::nullopt;
 }
 
-std::optional<OutputFormat> choose_output_format(std::string_view path, std::string_view requested) {
+std::optional<OutputFormat> choose_output_format(std::string_view path,
+                                                 std::string_view requested) {
   if (!requested.empty()) return parse_output_format(requested);
   if (path == "-") return OutputFormat::kPdf;
   return output_format_for_path(path);

@@ -30,7 +30,7 @@ std::optional<std::int64_t> file_timestamp(const std::string& path);
 
 struct RenderOptions {
   OutputFormat format = OutputFormat::kPdf;
-  double dpi = 150;     // PNG only: pixels per inch
+  double dpi = 150;  // PNG only: pixels per inch
   // The document's date (PDF CreationDate/ModDate), seconds since 1970 UTC.
   // $SOURCE_DATE_EPOCH, when set, wins; without either the date is
   // 1970-01-01, so that output depends on nothing but its inputs.

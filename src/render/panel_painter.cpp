@@ -1,11 +1,11 @@
-#include "render/panel_painter.h"
+#include "dyncomic/render/panel_painter.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <vector>
 
-#include "render/polyline.h"
+#include "dyncomic/render/polyline.h"
 
 namespace dyncomic {
 namespace {
@@ -101,9 +101,11 @@ void paint_pose(cairo_t* cr, const Scene2D::KeyPose& pose, const SceneTransform&
     far = std::min(far, bone.depth);
   }
   // Far limbs first, so nearer ones cross over them.
-  std::stable_sort(bones.begin(), bones.end(),
-                   [](const Scene2D::Bone* a, const Scene2D::Bone* b) { return a->depth < b->depth; });
-  const double head_radius = pose.head ? pose.head_radius * to_page.scale * look.figure.head_scale : 0;
+  std::stable_sort(bones.begin(), bones.end(), [](const Scene2D::Bone* a, const Scene2D::Bone* b) {
+    return a->depth < b->depth;
+  });
+  const double head_radius =
+      pose.head ? pose.head_radius * to_page.scale * look.figure.head_scale : 0;
   const Eigen::Vector2d head = pose.head ? to_page.apply(*pose.head) : Eigen::Vector2d::Zero();
 
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
@@ -113,7 +115,8 @@ void paint_pose(cairo_t* cr, const Scene2D::KeyPose& pose, const SceneTransform&
   if (halo > 0) {
     set_color(cr, fill);
     cairo_set_line_width(cr, limb_width + 2 * halo);
-    for (const Scene2D::Bone* bone : bones) move_line(cr, to_page.apply(bone->from), to_page.apply(bone->to));
+    for (const Scene2D::Bone* bone : bones)
+      move_line(cr, to_page.apply(bone->from), to_page.apply(bone->to));
     cairo_stroke(cr);
     if (head_radius > 0) {
       cairo_arc(cr, head.x(), head.y(), head_radius + halo, 0, 2 * std::numbers::pi);
@@ -136,8 +139,7 @@ void paint_pose(cairo_t* cr, const Scene2D::KeyPose& pose, const SceneTransform&
 }
 
 void paint_ground(cairo_t* cr, const Scene2D& scene, const SceneTransform& to_page,
-                  const Rect& inner, const ComicTemplate& look,
-                  const std::vector<PoseBox>& boxes) {
+                  const Rect& inner, const ComicTemplate& look, const std::vector<PoseBox>& boxes) {
   if (!scene.ground_y || look.ground.style == GroundStyle::kNone) return;
   const double y = to_page.apply({0, *scene.ground_y}).y();
   if (look.ground.style == GroundStyle::kLine) {
@@ -168,8 +170,8 @@ void paint_ground(cairo_t* cr, const Scene2D& scene, const SceneTransform& to_pa
 
 // The point `distance` back from the polyline's end, and the index of the
 // first vertex after it.
-std::pair<Eigen::Vector2d, std::size_t> point_back_from_end(const std::vector<Eigen::Vector2d>& line,
-                                                            double distance) {
+std::pair<Eigen::Vector2d, std::size_t> point_back_from_end(
+    const std::vector<Eigen::Vector2d>& line, double distance) {
   for (std::size_t i = line.size() - 1; i > 0; --i) {
     const double segment = (line[i] - line[i - 1]).norm();
     if (segment >= distance && segment > 0) {
@@ -197,7 +199,8 @@ std::vector<std::vector<Eigen::Vector2d>> split_by_length(const std::vector<Eige
   for (std::size_t i = 1; i < line.size(); ++i) {
     Eigen::Vector2d from = line[i - 1];
     double segment = (line[i] - from).norm();
-    while (piece + 1 < pieces.size() && walked + segment >= total * static_cast<double>(piece + 1) / steps) {
+    while (piece + 1 < pieces.size() &&
+           walked + segment >= total * static_cast<double>(piece + 1) / steps) {
       const double t = (total * static_cast<double>(piece + 1) / steps - walked) / segment;
       const Eigen::Vector2d cut = from + (line[i] - from) * t;
       pieces[piece].push_back(cut);
@@ -233,7 +236,8 @@ void paint_trajectory(cairo_t* cr, const Scene2D::Trajectory& trajectory,
   // A point-like path (standing still): a dot says "stays here".
   if (length < 2 * width) {
     set_color(cr, fill);
-    cairo_arc(cr, line.back().x(), line.back().y(), width * 1.6 + kTrajectoryHalo, 0, 2 * std::numbers::pi);
+    cairo_arc(cr, line.back().x(), line.back().y(), width * 1.6 + kTrajectoryHalo, 0,
+              2 * std::numbers::pi);
     cairo_fill(cr);
     set_color(cr, style.color);
     cairo_arc(cr, line.back().x(), line.back().y(), width * 1.6, 0, 2 * std::numbers::pi);
@@ -255,7 +259,8 @@ void paint_trajectory(cairo_t* cr, const Scene2D::Trajectory& trajectory,
   stroke_polyline(cr, line);
 
   set_color(cr, style.color);
-  if (!style.dash.empty()) cairo_set_dash(cr, style.dash.data(), static_cast<int>(style.dash.size()), 0);
+  if (!style.dash.empty())
+    cairo_set_dash(cr, style.dash.data(), static_cast<int>(style.dash.size()), 0);
   if (taper) {
     // Wider with time: thin where the duration starts, full where it ends.
     const auto pieces = split_by_length(line, kTaperSteps);
@@ -275,7 +280,8 @@ void paint_trajectory(cairo_t* cr, const Scene2D::Trajectory& trajectory,
   }
   cairo_set_dash(cr, nullptr, 0, 0);
   // Start: a small dot, so the line's two ends are told apart even in grey.
-  cairo_arc(cr, page.front().x(), page.front().y(), width * (taper ? 0.9 : 1.1), 0, 2 * std::numbers::pi);
+  cairo_arc(cr, page.front().x(), page.front().y(), width * (taper ? 0.9 : 1.1), 0,
+            2 * std::numbers::pi);
   cairo_fill(cr);
   if (arrow && base != tip) {
     const Eigen::Vector2d along = (tip - base).normalized();
@@ -326,7 +332,8 @@ void paint_panel(cairo_t* cr, const Scene2D& scene, const Rect& panel, const Com
   for (const Scene2D::KeyPose& pose : scene.key_poses) {
     boxes.push_back(pose_box(pose, to_page));
     const PoseBox& b = boxes.back();
-    if (b.min.x() <= b.max.x()) figure_size = std::max({figure_size, b.max.x() - b.min.x(), b.max.y() - b.min.y()});
+    if (b.min.x() <= b.max.x())
+      figure_size = std::max({figure_size, b.max.x() - b.min.x(), b.max.y() - b.min.y()});
   }
   const double limb_width = std::clamp(figure_size * kMaxLimbWidthPerFigure, kMinLimbWidth,
                                        std::max(look.figure.width, kMinLimbWidth));
@@ -336,7 +343,8 @@ void paint_panel(cairo_t* cr, const Scene2D& scene, const Rect& panel, const Com
   paint_ground(cr, scene, to_page, inner, look, boxes);
   for (std::size_t i = 0; i < scene.key_poses.size(); ++i) {
     paint_pose(cr, scene.key_poses[i], to_page, look,
-               ghost_strength(i, scene.key_poses.size(), look.figure.ghost_lightest), limb_width, halo);
+               ghost_strength(i, scene.key_poses.size(), look.figure.ghost_lightest), limb_width,
+               halo);
   }
   // Arrowheads shrink with the panel, never beyond a third of its height.
   const double cue_scale = std::min(1.0, inner.h / (3 * look.cue_size));
@@ -351,7 +359,9 @@ void paint_panel(cairo_t* cr, const Scene2D& scene, const Rect& panel, const Com
     // never touch across the gutter.
     const Rect stroke = inset(panel, look.panel.frame_width / 2);
     ComicTemplate::Panel p = look.panel;
-    rounded_rect(cr, stroke, p.frame == FrameStyle::kRounded ? std::max(0.0, p.corner_radius - p.frame_width / 2) : 0);
+    rounded_rect(
+        cr, stroke,
+        p.frame == FrameStyle::kRounded ? std::max(0.0, p.corner_radius - p.frame_width / 2) : 0);
     set_color(cr, p.frame_color);
     cairo_set_line_width(cr, p.frame_width);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_MITER);

@@ -1,19 +1,19 @@
 // Drawing one panel: the snapshot picture of a duration (§4, Fig. 1 of the paper).
 #pragma once
 
-#include <cairo.h>
 #include <Eigen/Core>
+#include <cairo.h>
 
-#include "compose/page_layout.h"
-#include "layout/comic_template.h"
-#include "snapshot/scene2d.h"
+#include "dyncomic/compose/page_layout.h"
+#include "dyncomic/layout/comic_template.h"
+#include "dyncomic/snapshot/scene2d.h"
 
 namespace dyncomic {
 
 // Scene coordinates (x right, y up) → page points (y down): uniform scale,
 // the scene's bounds centred in the rectangle.
 struct SceneTransform {
-  double scale = 1;               // points per scene unit
+  double scale = 1;  // points per scene unit
   Eigen::Vector2d scene_center = Eigen::Vector2d::Zero();
   Eigen::Vector2d page_center = Eigen::Vector2d::Zero();
 

@@ -1,4 +1,4 @@
-#include "render/polyline.h"
+#include "dyncomic/render/polyline.h"
 
 #include <algorithm>
 #include <utility>

@@ -1,7 +1,4 @@
-#include "render/render_surface.h"
-
-#include <cairo-pdf.h>
-#include <cairo-svg.h>
+#include "dyncomic/render/render_surface.h"
 
 #include <cerrno>
 #include <charconv>
@@ -11,8 +8,11 @@
 #include <map>
 #include <stdexcept>
 
-#include "common/error.h"
-#include "common/str_cat.h"
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+
+#include "dyncomic/common/error.h"
+#include "dyncomic/common/str_cat.h"
 
 namespace dyncomic {
 namespace {
@@ -53,8 +53,8 @@ void finish_stream_surface(cairo_t* cr, cairo_surface_t* surface, const char* fo
 std::string render_pdf(const SurfaceRequest& request, const RenderOptions& options,
                        const std::function<void(cairo_t*, int)>& paint) {
   std::string bytes;
-  cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(append_bytes, &bytes,
-                                                                 request.page_width, request.page_height);
+  cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(
+      append_bytes, &bytes, request.page_width, request.page_height);
   const std::string date = iso_date(document_timestamp(options));
   if (!request.title.empty())
     cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, request.title.c_str());
@@ -83,9 +83,10 @@ std::string render_pdf(const SurfaceRequest& request, const RenderOptions& optio
                            ? ids[static_cast<std::size_t>(entry.parent)]
                            : CAIRO_PDF_OUTLINE_ROOT;
     const std::string link = str_cat("page=", std::to_string(entry.page + 1));
-    ids.push_back(cairo_pdf_surface_add_outline(
-        surface, parent, entry.label.c_str(), link.c_str(),
-        entry.parent < 0 ? CAIRO_PDF_OUTLINE_FLAG_OPEN : static_cast<cairo_pdf_outline_flags_t>(0)));
+    ids.push_back(cairo_pdf_surface_add_outline(surface, parent, entry.label.c_str(), link.c_str(),
+                                                entry.parent < 0
+                                                    ? CAIRO_PDF_OUTLINE_FLAG_OPEN
+                                                    : static_cast<cairo_pdf_outline_flags_t>(0)));
   }
   finish_stream_surface(cr, surface, "PDF");
   return bytes;
@@ -129,10 +130,17 @@ void add_svg_title(std::string& svg, const std::string& title) {
   std::string escaped;
   for (const char c : title) {
     switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      default: escaped += c;
+      case '&':
+        escaped += "&amp;";
+        break;
+      case '<':
+        escaped += "&lt;";
+        break;
+      case '>':
+        escaped += "&gt;";
+        break;
+      default:
+        escaped += c;
     }
   }
   svg.insert(end + 1, str_cat("\n<title>", escaped, "</title>"));
@@ -187,8 +195,8 @@ std::string render_png(const SurfaceRequest& request, const RenderOptions& optio
                              std::to_string(request.pages),
                              " pages) is too large; lower --dpi, show fewer frames, or write PDF"));
   }
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width),
-                                                        static_cast<int>(height));
+  cairo_surface_t* surface = cairo_image_surface_create(
+      CAIRO_FORMAT_ARGB32, static_cast<int>(width), static_cast<int>(height));
   check(cairo_surface_status(surface), "creating the PNG image");
   cairo_t* cr = cairo_create(surface);
   paint_stacked_pages(cr, surface, request, scale, paint);

@@ -7,17 +7,17 @@
 
 #include <cairo.h>
 
-#include "render/comic_document.h"
-#include "render/output_format.h"
+#include "dyncomic/render/comic_document.h"
+#include "dyncomic/render/output_format.h"
 
 namespace dyncomic {
 
 struct SurfaceRequest {
   double page_width = 0, page_height = 0;  // points
   int pages = 1;
-  std::string title;                       // PDF metadata (and the SVG's <title>)
+  std::string title;  // PDF metadata (and the SVG's <title>)
   std::string subject;
-  std::vector<OutlineEntry> outline;       // PDF only
+  std::vector<OutlineEntry> outline;  // PDF only
 };
 
 // Calls `paint(cr, page)` for every page on a fresh context whose origin is

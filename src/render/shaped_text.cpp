@@ -1,4 +1,4 @@
-#include "render/shaped_text.h"
+#include "dyncomic/render/shaped_text.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,8 +6,8 @@
 #include <set>
 #include <utility>
 
-#include "common/error.h"
-#include "common/str_cat.h"
+#include "dyncomic/common/error.h"
+#include "dyncomic/common/str_cat.h"
 
 namespace dyncomic {
 namespace {
@@ -128,8 +128,9 @@ std::vector<Item> itemize(std::string_view text, const FontFace& primary, std::s
       if (face == nullptr) {
         throw InputError(
             {std::string(origin), 0, 0},
-            str_cat("no installed font has a glyph for ", describe(d.c, text.substr(d.offset, d.length)),
-                    " in \"", text, "\" (the template's font ", primary.path,
+            str_cat("no installed font has a glyph for ",
+                    describe(d.c, text.substr(d.offset, d.length)), " in \"", text,
+                    "\" (the template's font ", primary.path,
                     " lacks it and fontconfig found none; install a font for this script, "
                     "such as fonts-noto-cjk for Japanese, Chinese and Korean)"));
       }

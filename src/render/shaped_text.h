@@ -7,26 +7,26 @@
 
 #include <cairo.h>
 
-#include "layout/color.h"
-#include "render/font_face.h"
+#include "dyncomic/layout/color.h"
+#include "dyncomic/render/font_face.h"
 
 namespace dyncomic {
 
 // A stretch of a line drawn with one face.
 struct GlyphRun {
   const FontFace* face = nullptr;
-  std::string utf8;                           // the run's text (for the PDF's text layer)
-  std::vector<cairo_glyph_t> glyphs;          // x, y in points from the line's origin (baseline)
+  std::string utf8;                            // the run's text (for the PDF's text layer)
+  std::vector<cairo_glyph_t> glyphs;           // x, y in points from the line's origin (baseline)
   std::vector<cairo_text_cluster_t> clusters;  // glyphs ↔ bytes of utf8
-  bool backward = false;                      // right-to-left run
+  bool backward = false;                       // right-to-left run
 };
 
 struct ShapedLine {
   std::vector<GlyphRun> runs;
-  double size = 0;      // points
-  double width = 0;     // advance width, points
-  double ascent = 0;    // above the baseline, points (largest of the faces used)
-  double descent = 0;   // below the baseline, points
+  double size = 0;     // points
+  double width = 0;    // advance width, points
+  double ascent = 0;   // above the baseline, points (largest of the faces used)
+  double descent = 0;  // below the baseline, points
 };
 
 // Shapes `utf8` at `size` points with `primary`, taking characters it lacks

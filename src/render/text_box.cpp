@@ -1,9 +1,9 @@
-#include "render/text_box.h"
+#include "dyncomic/render/text_box.h"
 
 #include <algorithm>
 
-#include "render/font_face.h"
-#include "render/shaped_text.h"
+#include "dyncomic/render/font_face.h"
+#include "dyncomic/render/shaped_text.h"
 
 namespace dyncomic {
 namespace {
@@ -46,8 +46,8 @@ FittedText draw_text_box(cairo_t* cr, std::string_view text, const Rect& box, co
     const ShapedLine line = shape_line(fitted.lines[i], face, fitted.size, origin);
     // The line box holds ascent + descent of the primary face, centred in the line height.
     const double em_box = (face.ascender + face.descender) * fitted.size;
-    const double baseline = top + line_height * static_cast<double>(i) + (line_height - em_box) / 2 +
-                            face.ascender * fitted.size;
+    const double baseline = top + line_height * static_cast<double>(i) +
+                            (line_height - em_box) / 2 + face.ascender * fitted.size;
     double x = box.x;
     if (font.align == TextAlign::kCenter) x += (box.w - line.width) / 2;
     if (font.align == TextAlign::kRight) x += box.w - line.width;

@@ -5,9 +5,9 @@
 
 #include <cairo.h>
 
-#include "compose/page_layout.h"
-#include "layout/comic_template.h"
-#include "render/text_fitting.h"
+#include "dyncomic/compose/page_layout.h"
+#include "dyncomic/layout/comic_template.h"
+#include "dyncomic/render/text_fitting.h"
 
 namespace dyncomic {
 

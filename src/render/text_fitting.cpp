@@ -1,4 +1,4 @@
-#include "render/text_fitting.h"
+#include "dyncomic/render/text_fitting.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +24,8 @@ char32_t code_point(std::string_view s, std::size_t at) {
   const auto lead = static_cast<unsigned char>(s[at]);
   const std::size_t n = std::min(sequence_length(lead), s.size() - at);
   char32_t c = n == 1 ? lead : n == 2 ? (lead & 0x1Fu) : n == 3 ? (lead & 0x0Fu) : (lead & 0x07u);
-  for (std::size_t k = 1; k < n; ++k) c = (c << 6) | (static_cast<unsigned char>(s[at + k]) & 0x3Fu);
+  for (std::size_t k = 1; k < n; ++k)
+    c = (c << 6) | (static_cast<unsigned char>(s[at + k]) & 0x3Fu);
   return c;
 }
 
@@ -52,8 +53,8 @@ std::vector<Piece> split_pieces(std::string_view paragraph) {
   bool space = false;
   bool open = false;  // the last piece can still grow
   for (std::size_t i = 0; i < paragraph.size();) {
-    const std::size_t n = std::min(sequence_length(static_cast<unsigned char>(paragraph[i])),
-                                   paragraph.size() - i);
+    const std::size_t n =
+        std::min(sequence_length(static_cast<unsigned char>(paragraph[i])), paragraph.size() - i);
     const char32_t c = code_point(paragraph, i);
     const std::string_view bytes = paragraph.substr(i, n);
     i += n;
@@ -139,7 +140,8 @@ class Fitter {
   }
 
   bool fits(const std::vector<std::string>& lines, double size) {
-    if (static_cast<double>(lines.size()) * size * box_.line_spacing > box_.height + 1e-9) return false;
+    if (static_cast<double>(lines.size()) * size * box_.line_spacing > box_.height + 1e-9)
+      return false;
     return std::all_of(lines.begin(), lines.end(),
                        [&](const std::string& l) { return width(l) * size <= box_.width + 1e-9; });
   }

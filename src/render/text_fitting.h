@@ -13,16 +13,16 @@
 namespace dyncomic {
 
 struct TextBox {
-  double width = 0, height = 0;   // points
-  double max_size = 8;            // the template's size, points
-  double min_size = 4;            // no smaller: below this print is unreadable
-  double line_spacing = 1.15;     // line height / font size
+  double width = 0, height = 0;  // points
+  double max_size = 8;           // the template's size, points
+  double min_size = 4;           // no smaller: below this print is unreadable
+  double line_spacing = 1.15;    // line height / font size
 };
 
 struct FittedText {
-  double size = 0;                // points, in [min_size, max_size]
+  double size = 0;  // points, in [min_size, max_size]
   std::vector<std::string> lines;
-  bool truncated = false;         // even at min_size it did not fit: the last line ends in "…"
+  bool truncated = false;  // even at min_size it did not fit: the last line ends in "…"
 };
 
 // The advance width of a string at 1 pt.

@@ -1,16 +1,16 @@
-#include "render/timebar_renderer.h"
+#include "dyncomic/render/timebar_renderer.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
-#include "compose/timebar.h"
-#include "render/panel_painter.h"
-#include "render/render_surface.h"
-#include "render/text_box.h"
-#include "snapshot/body_model.h"
-#include "snapshot/snapshot_builder.h"
+#include "dyncomic/compose/timebar.h"
+#include "dyncomic/render/panel_painter.h"
+#include "dyncomic/render/render_surface.h"
+#include "dyncomic/render/text_box.h"
+#include "dyncomic/snapshot/body_model.h"
+#include "dyncomic/snapshot/snapshot_builder.h"
 
 namespace dyncomic {
 namespace {
@@ -38,8 +38,8 @@ void set_color(cairo_t* cr, const Color& c, double alpha = 1) {
 // The smallest "nice" step (1, 2, 5 × 10^k seconds; or minutes) whose ticks
 // are at least kMinTickSpacing apart on a bar of `points_per_second`.
 double tick_step(double points_per_second) {
-  static constexpr double kSteps[] = {0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 15, 30,
-                                      60, 120, 300, 600, 900, 1800, 3600};
+  static constexpr double kSteps[] = {0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1,   2,    5,   10,
+                                      15,   30,   60,   120, 300, 600, 900, 1800, 3600};
   for (const double step : kSteps) {
     if (step * points_per_second >= kMinTickSpacing) return step;
   }
@@ -76,7 +76,8 @@ TimebarGeometry timebar_geometry(const TimebarFigure& figure) {
   }
   double x = g.bar_x;
   for (const TimebarPanel& panel : figure.panels) {
-    g.panels.push_back({x + kPanelInset, y, std::max(panel.width - 2 * kPanelInset, 1.0), figure.panel_height});
+    g.panels.push_back(
+        {x + kPanelInset, y, std::max(panel.width - 2 * kPanelInset, 1.0), figure.panel_height});
     x += panel.width;
   }
   y += figure.panel_height + kLinkHeight;
@@ -126,7 +127,8 @@ std::string render_timebar(const TimebarFigure& figure, const ComicTemplate& loo
       cairo_set_line_width(cr, 0.5);
       cairo_stroke(cr);
     }
-    for (std::size_t i = 0; i < figure.panels.size(); ++i) paint_panel(cr, figure.panels[i].scene, g.panels[i], look);
+    for (std::size_t i = 0; i < figure.panels.size(); ++i)
+      paint_panel(cr, figure.panels[i].scene, g.panels[i], look);
 
     // The axis, panel boundaries above it, time ticks and labels below.
     set_color(cr, look.timebar.axis);
@@ -138,7 +140,8 @@ std::string render_timebar(const TimebarFigure& figure, const ComicTemplate& loo
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
     cairo_set_line_width(cr, std::max(0.4, look.timebar.axis_width * 0.75));
     for (std::size_t i = 0; i <= figure.panels.size(); ++i) {
-      const double frame = i < figure.panels.size() ? figure.panels[i].frames.first : figure.frame_count;
+      const double frame =
+          i < figure.panels.size() ? figure.panels[i].frames.first : figure.frame_count;
       const double x = timebar_axis_x(g, figure, frame);
       cairo_move_to(cr, x, g.axis_y - kBoundaryTick);
       cairo_line_to(cr, x, g.axis_y);
@@ -184,7 +187,8 @@ TimebarFigure make_timebar_figure(const Poses& poses, const SnapshotTree& tree, 
   const BodyModel body = make_body_model(poses);
   for (std::size_t i = 0; i < comic.cut.nodes.size(); ++i) {
     const SnapshotNode& node = tree.nodes.at(static_cast<std::size_t>(comic.cut.nodes[i]));
-    figure.panels.push_back({make_scene(poses, body, node.snapshot), node.snapshot.range, comic.widths.at(i)});
+    figure.panels.push_back(
+        {make_scene(poses, body, node.snapshot), node.snapshot.range, comic.widths.at(i)});
   }
   return figure;
 }

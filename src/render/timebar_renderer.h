@@ -6,30 +6,30 @@
 #include <string>
 #include <vector>
 
-#include "compose/page_layout.h"
-#include "layout/comic_template.h"
-#include "motion/poses.h"
-#include "render/output_format.h"
-#include "snapshot/scene2d.h"
-#include "tree/snapshot_tree.h"
+#include "dyncomic/compose/page_layout.h"
+#include "dyncomic/layout/comic_template.h"
+#include "dyncomic/motion/poses.h"
+#include "dyncomic/render/output_format.h"
+#include "dyncomic/snapshot/scene2d.h"
+#include "dyncomic/tree/snapshot_tree.h"
 
 namespace dyncomic {
 
 struct TimebarPanel {
   Scene2D scene;
-  FrameRange frames;       // 0-based frames of the poses
-  double width = 0;        // on the bar, points (the widths sum to the bar width)
+  FrameRange frames;  // 0-based frames of the poses
+  double width = 0;   // on the bar, points (the widths sum to the bar width)
 };
 
 struct TimebarFigure {
   std::vector<TimebarPanel> panels;  // in time order, tiling all frames
   int frame_count = 0;
-  double frame_time = 0;             // seconds per frame
-  int first_source_frame = 0;        // file frame of frame 0 (a --frames selection)
-  double width = 0;                  // the whole figure, points
-  double panel_height = 0;           // points
-  std::string title;                 // drawn above the bar when not empty; the PDF title
-  std::string text_origin;           // named in messages about the title's text
+  double frame_time = 0;       // seconds per frame
+  int first_source_frame = 0;  // file frame of frame 0 (a --frames selection)
+  double width = 0;            // the whole figure, points
+  double panel_height = 0;     // points
+  std::string title;           // drawn above the bar when not empty; the PDF title
+  std::string text_origin;     // named in messages about the title's text
 };
 
 // Margin around the figure, points (3 mm): room for the frame strokes and labels.
@@ -38,9 +38,9 @@ inline constexpr double kTimebarMargin = 3 * 72.0 / 25.4;
 // Where everything of the figure goes, points (y down).
 struct TimebarGeometry {
   double page_width = 0, page_height = 0;
-  double bar_x = 0, bar_width = 0;   // the axis spans [bar_x, bar_x + bar_width]
+  double bar_x = 0, bar_width = 0;  // the axis spans [bar_x, bar_x + bar_width]
   double title_y = 0, title_height = 0;
-  double axis_y = 0;                 // the axis line
+  double axis_y = 0;  // the axis line
   double labels_y = 0, labels_height = 0;
   std::vector<Rect> panels;
 };

@@ -1,4 +1,4 @@
-#include "snapshot/body_model.h"
+#include "dyncomic/snapshot/body_model.h"
 
 #include <algorithm>
 #include <cassert>
@@ -6,8 +6,8 @@
 #include <limits>
 #include <string>
 
-#include "common/ascii.h"
-#include "snapshot/frame_subsample.h"
+#include "dyncomic/common/ascii.h"
+#include "dyncomic/snapshot/frame_subsample.h"
 
 namespace dyncomic {
 namespace {
@@ -101,7 +101,8 @@ BodyModel make_body_model(const Poses& poses) {
       for (int j : body.points) low = std::min(low, poses.at(f, j).y());
       lowest.push_back(low);
     }
-    const auto k = static_cast<std::size_t>(kFloorPercentile * static_cast<double>(lowest.size() - 1));
+    const auto k =
+        static_cast<std::size_t>(kFloorPercentile * static_cast<double>(lowest.size() - 1));
     std::nth_element(lowest.begin(), lowest.begin() + static_cast<std::ptrdiff_t>(k), lowest.end());
     body.floor_height = lowest[k];
   }

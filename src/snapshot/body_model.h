@@ -12,7 +12,7 @@
 #include <array>
 #include <vector>
 
-#include "motion/poses.h"
+#include "dyncomic/motion/poses.h"
 
 namespace dyncomic {
 

@@ -1,8 +1,8 @@
-#include "snapshot/frame_subsample.h"
+#include "dyncomic/snapshot/frame_subsample.h"
 
 #include <cassert>
 
-#include "motion/frame_sampling.h"
+#include "dyncomic/motion/frame_sampling.h"
 
 namespace dyncomic {
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "snapshot/frame_range.h"
+#include "dyncomic/snapshot/frame_range.h"
 
 namespace dyncomic {
 

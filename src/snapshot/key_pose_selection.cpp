@@ -1,4 +1,4 @@
-#include "snapshot/key_pose_selection.h"
+#include "dyncomic/snapshot/key_pose_selection.h"
 
 #include <algorithm>
 #include <cmath>

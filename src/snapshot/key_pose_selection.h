@@ -4,10 +4,10 @@
 #include <span>
 #include <vector>
 
-#include "motion/poses.h"
-#include "snapshot/body_model.h"
-#include "snapshot/frame_range.h"
-#include "snapshot/pose_distance.h"
+#include "dyncomic/motion/poses.h"
+#include "dyncomic/snapshot/body_model.h"
+#include "dyncomic/snapshot/frame_range.h"
+#include "dyncomic/snapshot/pose_distance.h"
 
 namespace dyncomic {
 

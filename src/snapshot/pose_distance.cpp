@@ -1,4 +1,4 @@
-#include "snapshot/pose_distance.h"
+#include "dyncomic/snapshot/pose_distance.h"
 
 #include <algorithm>
 #include <cassert>
@@ -65,8 +65,7 @@ double aligned_squared_distance(const PoseClouds& a, int i, const PoseClouds& b,
     across += px * qz - pz * qx;
     vertical += p[2 * points + k] * q[2 * points + k];
   }
-  const double squared =
-      a.norms[i] + b.norms[j] - 2.0 * (std::hypot(along, across) + vertical);
+  const double squared = a.norms[i] + b.norms[j] - 2.0 * (std::hypot(along, across) + vertical);
   return std::max(squared, 0.0);
 }
 

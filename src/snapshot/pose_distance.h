@@ -16,8 +16,8 @@
 #include <span>
 #include <vector>
 
-#include "motion/poses.h"
-#include "snapshot/body_model.h"
+#include "dyncomic/motion/poses.h"
+#include "dyncomic/snapshot/body_model.h"
 
 namespace dyncomic {
 

@@ -1,4 +1,4 @@
-#include "snapshot/scene2d.h"
+#include "dyncomic/snapshot/scene2d.h"
 
 #include <algorithm>
 

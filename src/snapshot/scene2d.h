@@ -33,8 +33,8 @@ struct Scene2D {
   };
 
   std::array<Trajectory, 2> trajectories;
-  std::vector<KeyPose> key_poses;             // in time order
-  std::optional<double> ground_y;             // floor line height, for views that are not from above
+  std::vector<KeyPose> key_poses;  // in time order
+  std::optional<double> ground_y;  // floor line height, for views that are not from above
   Eigen::Vector2d min = Eigen::Vector2d::Zero();  // bounds of everything above, with a margin
   Eigen::Vector2d max = Eigen::Vector2d::Zero();
 

@@ -1,4 +1,4 @@
-#include "snapshot/segmentation.h"
+#include "dyncomic/snapshot/segmentation.h"
 
 #include <algorithm>
 #include <cassert>
@@ -8,7 +8,7 @@
 #include <set>
 #include <tuple>
 
-#include "snapshot/body_model.h"
+#include "dyncomic/snapshot/body_model.h"
 
 namespace dyncomic {
 namespace {
@@ -48,8 +48,8 @@ std::vector<double> raw_speed(const Poses& poses, const BodyModel& body) {
   const int frames = poses.frame_count;
   std::vector<double> speed(static_cast<std::size_t>(frames), 0.0);
   if (frames < 2) return speed;
-  const int half = std::max(1, static_cast<int>(std::lround(kVelocityHalfSpanSeconds /
-                                                            poses.frame_time)));
+  const int half =
+      std::max(1, static_cast<int>(std::lround(kVelocityHalfSpanSeconds / poses.frame_time)));
   const double scale = 1.0 / (poses.body_height * poses.frame_time);
   std::vector<Eigen::Vector3d> moves(static_cast<std::size_t>(body.point_count()));
   for (int f = 0; f < frames; ++f) {
@@ -64,7 +64,8 @@ std::vector<double> raw_speed(const Poses& poses, const BodyModel& body) {
     }
     travel.y() = 0;
     double sum = 0;
-    for (int k = 0; k < body.point_count(); ++k) sum += body.weights[k] * (moves[k] - travel).norm();
+    for (int k = 0; k < body.point_count(); ++k)
+      sum += body.weights[k] * (moves[k] - travel).norm();
     speed[f] = sum * scale / (hi - lo);
   }
   return speed;
@@ -232,9 +233,8 @@ std::vector<FrameRange> segment_monotonic(const Poses& poses) {
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
                    sorted.end());
   const double tempo_frames = sorted[sorted.size() / 2];
-  const int min_frames = std::max(absolute_min_frames,
-                                  static_cast<int>(std::lround(kMinSegmentTempoFraction *
-                                                               tempo_frames)));
+  const int min_frames = std::max(
+      absolute_min_frames, static_cast<int>(std::lround(kMinSegmentTempoFraction * tempo_frames)));
 
   // 3. Minimum duration: while some segment is too short, take the shortest
   // (earliest on ties) and remove its less significant bounding cut.

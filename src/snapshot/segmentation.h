@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "motion/poses.h"
-#include "snapshot/frame_range.h"
+#include "dyncomic/motion/poses.h"
+#include "dyncomic/snapshot/frame_range.h"
 
 namespace dyncomic {
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "snapshot/frame_range.h"
+#include "dyncomic/snapshot/frame_range.h"
 
 namespace dyncomic {
 

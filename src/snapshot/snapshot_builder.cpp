@@ -1,4 +1,4 @@
-#include "snapshot/snapshot_builder.h"
+#include "dyncomic/snapshot/snapshot_builder.h"
 
 #include <algorithm>
 #include <cassert>
@@ -10,10 +10,10 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
-#include "snapshot/frame_subsample.h"
-#include "snapshot/key_pose_selection.h"
-#include "snapshot/trajectory_selection.h"
-#include "snapshot/view_selection.h"
+#include "dyncomic/snapshot/frame_subsample.h"
+#include "dyncomic/snapshot/key_pose_selection.h"
+#include "dyncomic/snapshot/trajectory_selection.h"
+#include "dyncomic/snapshot/view_selection.h"
 
 namespace dyncomic {
 namespace {
@@ -92,8 +92,8 @@ struct ScreenBasis {
 ScreenBasis screen_basis(const Snapshot& snapshot) {
   ScreenBasis basis;
   basis.toward_eye = snapshot.view_direction.normalized();
-  Eigen::Vector3d up = snapshot.screen_up - snapshot.screen_up.dot(basis.toward_eye) *
-                                                basis.toward_eye;
+  Eigen::Vector3d up =
+      snapshot.screen_up - snapshot.screen_up.dot(basis.toward_eye) * basis.toward_eye;
   basis.up = up.norm() > 1e-9 ? up.normalized()
                               : screen_up_for(basis.toward_eye, Eigen::Vector3d(0, 0, -1));
   basis.right = basis.up.cross(basis.toward_eye);
@@ -181,8 +181,8 @@ Snapshot make_snapshot(const Poses& poses, FrameRange range, const SnapshotConte
   Snapshot snapshot;
   snapshot.range = range;
   snapshot.trajectory_joints = select_trajectory_joints(poses, body, range);
-  snapshot.key_frames = select_key_frames(poses, body, range, context.key_frame_pool,
-                                          context.clouds);
+  snapshot.key_frames =
+      select_key_frames(poses, body, range, context.key_frame_pool, context.clouds);
   const ViewContent content =
       view_content(poses, body, range, snapshot.trajectory_joints, snapshot.key_frames);
   const ViewChoice choice =
@@ -266,7 +266,8 @@ Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& sn
     const int joint = snapshot.trajectory_joints[t];
     std::vector<Eigen::Vector2d> points;
     points.reserve(static_cast<std::size_t>(range.size()));
-    for (int f = range.first; f <= range.last; ++f) points.push_back(basis.project(poses.at(f, joint)));
+    for (int f = range.first; f <= range.last; ++f)
+      points.push_back(basis.project(poses.at(f, joint)));
     Scene2D::Trajectory& trajectory = scene.trajectories[t];
     trajectory.joint = joint;
     for (std::size_t i : simplify(points, tolerance)) {

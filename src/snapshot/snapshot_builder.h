@@ -3,12 +3,12 @@
 
 #include <span>
 
-#include "motion/poses.h"
-#include "snapshot/body_model.h"
-#include "snapshot/frame_range.h"
-#include "snapshot/pose_distance.h"
-#include "snapshot/scene2d.h"
-#include "snapshot/snapshot.h"
+#include "dyncomic/motion/poses.h"
+#include "dyncomic/snapshot/body_model.h"
+#include "dyncomic/snapshot/frame_range.h"
+#include "dyncomic/snapshot/pose_distance.h"
+#include "dyncomic/snapshot/scene2d.h"
+#include "dyncomic/snapshot/snapshot.h"
 
 namespace dyncomic {
 

@@ -1,9 +1,9 @@
-#include "snapshot/trajectory_selection.h"
+#include "dyncomic/snapshot/trajectory_selection.h"
 
 #include <algorithm>
 #include <cassert>
 
-#include "snapshot/frame_subsample.h"
+#include "dyncomic/snapshot/frame_subsample.h"
 
 namespace dyncomic {
 namespace {
@@ -105,7 +105,8 @@ TrajectoryClusters cluster_trajectories(const Poses& poses, std::span<const int>
       break;
     }
     if (!changed && iteration > 0) break;
-    for (int c = 0; c < 2; ++c) centres[c] = weighted_mean(trajectories, result.members[c], weights);
+    for (int c = 0; c < 2; ++c)
+      centres[c] = weighted_mean(trajectories, result.members[c], weights);
   }
 
   for (int c = 0; c < 2; ++c) {

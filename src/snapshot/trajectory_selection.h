@@ -5,9 +5,9 @@
 #include <span>
 #include <vector>
 
-#include "motion/poses.h"
-#include "snapshot/body_model.h"
-#include "snapshot/frame_range.h"
+#include "dyncomic/motion/poses.h"
+#include "dyncomic/snapshot/body_model.h"
+#include "dyncomic/snapshot/frame_range.h"
 
 namespace dyncomic {
 

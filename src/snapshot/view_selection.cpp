@@ -1,4 +1,4 @@
-#include "snapshot/view_selection.h"
+#include "dyncomic/snapshot/view_selection.h"
 
 #include <algorithm>
 #include <cmath>

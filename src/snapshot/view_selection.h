@@ -40,8 +40,8 @@ inline constexpr double kViewGridStepDegrees = 10.0;
 // What the view is chosen for, in world space (y-up).
 struct ViewContent {
   std::vector<std::vector<Eigen::Vector3d>> trajectories;  // polylines
-  std::vector<std::vector<Eigen::Vector3d>> figures;       // point sets, one per key pose and subject
-  Eigen::Vector3d travel = Eigen::Vector3d::Zero();        // net displacement over the duration
+  std::vector<std::vector<Eigen::Vector3d>> figures;  // point sets, one per key pose and subject
+  Eigen::Vector3d travel = Eigen::Vector3d::Zero();   // net displacement over the duration
 };
 
 // The sampled directions: latitudes 0°, 10°, …, 80° × longitudes 0°, 10°, …,
@@ -49,8 +49,7 @@ struct ViewContent {
 std::vector<Eigen::Vector3d> view_grid();
 
 // The score of Eq. 2 as read above, in body-height units.
-double view_score(const ViewContent& content, const Eigen::Vector3d& direction,
-                  double body_height);
+double view_score(const ViewContent& content, const Eigen::Vector3d& direction, double body_height);
 
 // The best grid direction for `content`; with `cone_axis`, only directions
 // within 90° of it are considered (n*_entire of §4.3). `screen_up` of the

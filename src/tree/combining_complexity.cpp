@@ -1,4 +1,4 @@
-#include "tree/combining_complexity.h"
+#include "dyncomic/tree/combining_complexity.h"
 
 #include <algorithm>
 #include <cassert>
@@ -10,7 +10,7 @@
 
 #include <Eigen/Dense>
 
-#include "snapshot/frame_subsample.h"
+#include "dyncomic/snapshot/frame_subsample.h"
 
 namespace dyncomic {
 namespace {
@@ -73,22 +73,22 @@ Nearest nearest_both_ways(const PoseClouds& clouds, std::span<const int> rows,
   const int column_count = static_cast<int>(columns.size());
   for (int r0 = 0; r0 < row_count; r0 += kRowBlock) {
     const int rn = std::min(kRowBlock, row_count - r0);
-    const Gathered a = gather(clouds, rows.subspan(static_cast<std::size_t>(r0),
-                                                   static_cast<std::size_t>(rn)));
+    const Gathered a =
+        gather(clouds, rows.subspan(static_cast<std::size_t>(r0), static_cast<std::size_t>(rn)));
     for (int c0 = 0; c0 < column_count; c0 += kColumnBlock) {
       const int cn = std::min(kColumnBlock, column_count - c0);
-      const Gathered b = gather(clouds, columns.subspan(static_cast<std::size_t>(c0),
-                                                        static_cast<std::size_t>(cn)));
+      const Gathered b = gather(
+          clouds, columns.subspan(static_cast<std::size_t>(c0), static_cast<std::size_t>(cn)));
       // A, B and C of pose_distance.h for every pair, as three products.
       const RowMatrix along = a.horizontal * b.horizontal.transpose();
       const RowMatrix across = a.horizontal * b.turned.transpose();
       const RowMatrix vertical = a.vertical * b.vertical.transpose();
       for (int i = 0; i < rn; ++i) {
         for (int j = 0; j < cn; ++j) {
-          const double squared = std::max(
-              a.norms[i] + b.norms[j] -
-                  2.0 * (std::hypot(along(i, j), across(i, j)) + vertical(i, j)),
-              0.0);
+          const double squared =
+              std::max(a.norms[i] + b.norms[j] -
+                           2.0 * (std::hypot(along(i, j), across(i, j)) + vertical(i, j)),
+                       0.0);
           if (squared < result.row_min[r0 + i])
             result.row_min[r0 + i] = squared, result.row_arg[r0 + i] = c0 + j;
           if (squared < result.column_min[c0 + j])
@@ -122,9 +122,10 @@ RowMatrix squared_distances(const PoseClouds& clouds, std::span<const int> rows,
   RowMatrix d = a.vertical * b.vertical.transpose();
   for (Eigen::Index i = 0; i < d.rows(); ++i)
     for (Eigen::Index j = 0; j < d.cols(); ++j)
-      d(i, j) = std::max(a.norms[static_cast<std::size_t>(i)] + b.norms[static_cast<std::size_t>(j)] -
-                             2.0 * (std::hypot(along(i, j), across(i, j)) + d(i, j)),
-                         0.0);
+      d(i, j) =
+          std::max(a.norms[static_cast<std::size_t>(i)] + b.norms[static_cast<std::size_t>(j)] -
+                       2.0 * (std::hypot(along(i, j), across(i, j)) + d(i, j)),
+                   0.0);
   return d;
 }
 

@@ -3,8 +3,8 @@
 
 #include <Eigen/Core>
 
-#include "snapshot/frame_range.h"
-#include "snapshot/pose_distance.h"
+#include "dyncomic/snapshot/frame_range.h"
+#include "dyncomic/snapshot/pose_distance.h"
 
 namespace dyncomic {
 
@@ -17,8 +17,8 @@ inline constexpr double kLengthWeight = 0.01;  // w3
 // Eq. 7 and 8's spreads (§5.2). σ1 applies to C_pose in pose distance units
 // (pose_distance.h), whose scale is calibrated so that σ1 = 0.03 spreads
 // C'pose over [0, 1] (docs/method.md); σ2 = 1 applies to C_length in seconds.
-inline constexpr double kPoseSigma = 0.03;    // σ1
-inline constexpr double kLengthSigma = 1.0;   // σ2, per second
+inline constexpr double kPoseSigma = 0.03;   // σ1
+inline constexpr double kLengthSigma = 1.0;  // σ2, per second
 
 // C'plane (Eq. 3 and 6; Eq. 3 is printed garbled, we read it as DESIGN §3.4
 // does): the angle between the two view directions over 90°, capped at 1.
@@ -71,9 +71,9 @@ struct CombiningComplexity {
   double raw_pose = 0;                     // C_pose, pose distance units
   double total = 0;                        // w1 C'plane + w2 C'pose + w3 C'length
 };
-CombiningComplexity combining_complexity(const Eigen::Vector3d& view_a, FrameRange a,
-                                         const Eigen::Vector3d& view_b, FrameRange b,
-                                         const PoseClouds& clouds, double frame_time,
-                                         PoseComplexityMethod method = PoseComplexityMethod::kSampled);
+CombiningComplexity combining_complexity(
+    const Eigen::Vector3d& view_a, FrameRange a, const Eigen::Vector3d& view_b, FrameRange b,
+    const PoseClouds& clouds, double frame_time,
+    PoseComplexityMethod method = PoseComplexityMethod::kSampled);
 
 }  // namespace dyncomic

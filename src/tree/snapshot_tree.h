@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "snapshot/snapshot.h"
+#include "dyncomic/snapshot/snapshot.h"
 
 namespace dyncomic {
 
@@ -19,7 +19,7 @@ struct SnapshotNode {
   // Its normalised terms, kept for calibration and the tree JSON.
   double plane_term = 0, pose_term = 0, length_term = 0;  // C'plane, C'pose, C'length
   double raw_pose_complexity = 0;  // C_pose of Eq. 4 (pose distance units), before Eq. 7
-  double aspect = 1;                    // natural panel width / height of its picture
+  double aspect = 1;               // natural panel width / height of its picture
 
   bool is_leaf() const { return children[0] < 0; }
 };

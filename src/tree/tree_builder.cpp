@@ -1,4 +1,4 @@
-#include "tree/tree_builder.h"
+#include "dyncomic/tree/tree_builder.h"
 
 #include <cassert>
 #include <cmath>
@@ -6,10 +6,10 @@
 #include <queue>
 #include <vector>
 
-#include "snapshot/body_model.h"
-#include "snapshot/pose_distance.h"
-#include "snapshot/segmentation.h"
-#include "snapshot/snapshot_builder.h"
+#include "dyncomic/snapshot/body_model.h"
+#include "dyncomic/snapshot/pose_distance.h"
+#include "dyncomic/snapshot/segmentation.h"
+#include "dyncomic/snapshot/snapshot_builder.h"
 
 namespace dyncomic {
 namespace {

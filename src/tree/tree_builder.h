@@ -1,9 +1,9 @@
 // Building the snapshot tree bottom-up by combining complexity (§5.2).
 #pragma once
 
-#include "motion/poses.h"
-#include "tree/combining_complexity.h"
-#include "tree/snapshot_tree.h"
+#include "dyncomic/motion/poses.h"
+#include "dyncomic/tree/combining_complexity.h"
+#include "dyncomic/tree/snapshot_tree.h"
 
 namespace dyncomic {
 

@@ -1,4 +1,4 @@
-#include "tree/tree_json.h"
+#include "dyncomic/tree/tree_json.h"
 
 #include <algorithm>
 

@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "motion/poses.h"
-#include "tree/snapshot_tree.h"
+#include "dyncomic/motion/poses.h"
+#include "dyncomic/tree/snapshot_tree.h"
 
 namespace dyncomic {
 

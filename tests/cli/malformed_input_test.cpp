@@ -12,7 +12,8 @@ namespace dyncomic {
 namespace {
 
 std::filesystem::path temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("dyncomic-test-" + name + "-" + std::to_string(::getpid()));
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("dyncomic-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   return dir;
 }
@@ -49,13 +50,16 @@ TEST(MalformedInput, AFailedRunLeavesAnExistingOutputUntouched) {
   const auto dir = temp_dir("clobber");
   write_file(dir / "bad.bvh", testing::valid_with("Frames: 2", "Frames: x"));
   write_file(dir / "out.csv", "precious\n");
-  const auto result = testing::run_dyncomic({"poses", (dir / "bad.bvh").string(), "-o", (dir / "out.csv").string()});
+  const auto result = testing::run_dyncomic(
+      {"poses", (dir / "bad.bvh").string(), "-o", (dir / "out.csv").string()});
   EXPECT_EQ(result.exit_code, 1);
   std::ifstream kept(dir / "out.csv");
   std::string content((std::istreambuf_iterator<char>(kept)), std::istreambuf_iterator<char>());
   EXPECT_EQ(content, "precious\n");
   // Nothing else is left behind (no temporary file).
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 2);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir),
+                          std::filesystem::directory_iterator()),
+            2);
   std::filesystem::remove_all(dir);
 }
 
@@ -65,16 +69,18 @@ TEST(MalformedInput, ATruncatedFileKeepsItsFramesAndWarns) {
   write_file(path, testing::valid_with("Frames: 2", "Frames: 40"));
   const auto result = testing::run_dyncomic({"info", "--json", path.string()});
   EXPECT_EQ(result.exit_code, 0);
-  EXPECT_EQ(result.err, path.string() +
-                            ":20: warning: the file ends after 2 of the 40 frames declared; keeping "
-                            "the complete frames\n");
+  EXPECT_EQ(result.err,
+            path.string() +
+                ":20: warning: the file ends after 2 of the 40 frames declared; keeping "
+                "the complete frames\n");
   EXPECT_NE(result.out.find("\"frames\": 2"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
 TEST(MalformedInput, DeepNestingAndLyingCountsNeitherCrashNorAllocate) {
   const auto dir = temp_dir("absurd");
-  std::string deep = "HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n";
+  std::string deep =
+      "HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n";
   for (int i = 1; i < 200000; ++i) deep += "JOINT J" + std::to_string(i) + "\n{\nOFFSET 0 1 0\n";
   for (int i = 0; i < 200000; ++i) deep += "}\n";
   deep += "MOTION\nFrames: 1\nFrame Time: 1\n1 2 3\n";
@@ -83,10 +89,12 @@ TEST(MalformedInput, DeepNestingAndLyingCountsNeitherCrashNorAllocate) {
   EXPECT_EQ(nested.exit_code, 0) << nested.err;
 
   // Twenty million declared frames of a skeleton without channels.
-  std::string empty_frames = "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n CHANNELS 0\n End Site\n {\n OFFSET 0 1 0\n }\n}\n"
-                             "MOTION\nFrames: 2000000000\nFrame Time: 0.01\n";
+  std::string empty_frames =
+      "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n CHANNELS 0\n End Site\n {\n OFFSET 0 1 0\n }\n}\n"
+      "MOTION\nFrames: 2000000000\nFrame Time: 0.01\n";
   write_file(dir / "lying.bvh", empty_frames);
-  const auto lying = testing::run_dyncomic({"poses", (dir / "lying.bvh").string(), "-o", (dir / "out.json").string()}, "", 60);
+  const auto lying = testing::run_dyncomic(
+      {"poses", (dir / "lying.bvh").string(), "-o", (dir / "out.json").string()}, "", 60);
   EXPECT_EQ(lying.exit_code, 1);
   EXPECT_NE(lying.err.find("lying.bvh: too large: 2000000000 frames of 2 joints exceed the limit"),
             std::string::npos)

@@ -72,14 +72,16 @@ std::filesystem::path find_source(const std::string& name) {
 
 TEST(PosesCommand, FileSpaceMatchesEveryReference) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
-  for (const auto& entry : std::filesystem::directory_iterator(testing::shared_data_dir() / "reference")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(testing::shared_data_dir() / "reference")) {
     SCOPED_TRACE(entry.path().filename().string());
     const auto reference = json::parse(std::ifstream(entry.path()));
     const auto source = find_source(reference["source"]);
     const auto result = run_dyncomic({"poses", source.string(), "--space", "file"});
     ASSERT_EQ(result.exit_code, 0) << result.err;
     const auto poses = json::parse(result.out);
-    const double height = json::parse(run_dyncomic({"info", "--json", source.string()}).out)["height"];
+    const double height =
+        json::parse(run_dyncomic({"info", "--json", source.string()}).out)["height"];
     EXPECT_EQ(poses["joints"], reference["joints"]);
     ASSERT_EQ(poses["frames"].size(), reference["frame_count"].get<std::size_t>());
     double worst = 0;
@@ -96,7 +98,8 @@ TEST(PosesCommand, FileSpaceMatchesEveryReference) {
 }
 
 TEST(PosesCommand, SelectsFramesAndWritesCsv) {
-  const auto dir = std::filesystem::temp_directory_path() / ("dyncomic-poses-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("dyncomic-poses-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto out = (dir / "walk.csv").string();
   const auto result = run_dyncomic({"poses", kExample, "--frames", "100:130", "--every", "10",
@@ -113,7 +116,8 @@ TEST(PosesCommand, SelectsFramesAndWritesCsv) {
   // 1 + 26 joints × 3 columns after frame and time.
   EXPECT_EQ(std::count(lines[2].begin(), lines[2].end(), ','), 1 + 26 * 3);
 
-  const auto json_result = run_dyncomic({"poses", kExample, "--frames", "5:6", "--space", "normalized"});
+  const auto json_result =
+      run_dyncomic({"poses", kExample, "--frames", "5:6", "--space", "normalized"});
   const auto poses = json::parse(json_result.out);
   EXPECT_EQ(poses["frames"], json::array({5, 6}));
   EXPECT_EQ(poses["up_axis"], "y");
@@ -171,11 +175,13 @@ TEST(CommandLine, HelpAndVersion) {
 // A degenerate but valid motion (one joint, no bones) goes through every
 // stage: one leaf, one panel.
 TEST(CommandLine, ALoneJointMakesAOnePanelComic) {
-  const auto dir = std::filesystem::temp_directory_path() / ("dyncomic-lone-" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("dyncomic-lone-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto path = (dir / "one.bvh").string();
-  std::ofstream(path) << "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n}\n"
-                         "MOTION\nFrames: 3\nFrame Time: 0.1\n0 0 0\n1 0 0\n2 0 0\n";
+  std::ofstream(path)
+      << "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n}\n"
+         "MOTION\nFrames: 3\nFrame Time: 0.1\n0 0 0\n1 0 0\n2 0 0\n";
   EXPECT_EQ(run_dyncomic({"info", path}).exit_code, 0);
   const auto tree = run_dyncomic({"tree", path});
   EXPECT_EQ(tree.exit_code, 0) << tree.err;

@@ -1,14 +1,13 @@
 // Where a command's output may go: never onto its own input, never replacing
 // a device or a FIFO, always whole or not at all.
 #include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <sys/stat.h>
 #include <thread>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -42,19 +41,22 @@ TEST(Output, OntoTheInputMotionIsRefusedAndTheMotionKept) {
   fs::create_hard_link(motion, dir / "hard.bvh");
   fs::create_symlink(motion, dir / "link.bvh");
   // Every spelling of the same file: the name itself, a detour, a hard link, a symbolic link.
-  for (const fs::path& output : {motion, dir / "." / "walk.bvh", dir / "hard.bvh", dir / "link.bvh"}) {
+  for (const fs::path& output :
+       {motion, dir / "." / "walk.bvh", dir / "hard.bvh", dir / "link.bvh"}) {
     SCOPED_TRACE(output.string());
     const auto result =
         testing::run_dyncomic({"comic", motion.string(), "-o", output.string(), "--format", "pdf"});
     EXPECT_EQ(result.exit_code, 2);
     EXPECT_EQ(result.err, "dyncomic: -o " + output.string() + ": that is the input " +
-                              motion.string() + ", which writing would destroy; choose another "
+                              motion.string() +
+                              ", which writing would destroy; choose another "
                               "output file\n");
     EXPECT_EQ(read_file(motion), original);
   }
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"comic", motion.string(), "--plan", motion.string()},
-        std::vector<std::string>{"timebar", motion.string(), "-o", motion.string(), "--format", "svg"},
+        std::vector<std::string>{"timebar", motion.string(), "-o", motion.string(), "--format",
+                                 "svg"},
         std::vector<std::string>{"poses", motion.string(), "-o", motion.string()},
         std::vector<std::string>{"tree", motion.string(), "--json", motion.string()}}) {
     SCOPED_TRACE(args[0]);
@@ -73,11 +75,13 @@ TEST(Output, PlanAndDrawingCannotShareAFile) {
   const std::string out = (dir / "out.pdf").string();
   auto result = testing::run_dyncomic({"comic", kExample, "-o", out, "--plan", out});
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_EQ(result.err, "dyncomic: -o " + out + " and --plan " + out + " are one file: give each its own\n");
+  EXPECT_EQ(result.err,
+            "dyncomic: -o " + out + " and --plan " + out + " are one file: give each its own\n");
   EXPECT_FALSE(fs::exists(out));
   result = testing::run_dyncomic({"comic", kExample, "-o", "-", "--plan", "-", "--format", "svg"});
   EXPECT_EQ(result.exit_code, 2);
-  EXPECT_EQ(result.err, "dyncomic: -o - and --plan -: only one of them can go to standard output\n");
+  EXPECT_EQ(result.err,
+            "dyncomic: -o - and --plan -: only one of them can go to standard output\n");
   fs::remove_all(dir);
 }
 
@@ -137,7 +141,8 @@ TEST(Output, ALinkToAFileStaysALinkAndAReplacedFileKeepsItsMode) {
 TEST(Output, AMissingFolderIsAClearError) {
   const auto result = testing::run_dyncomic({"demo", "-o", "/nonexistent-dyncomic/out.pdf"});
   EXPECT_EQ(result.exit_code, 1);
-  EXPECT_EQ(result.err, "/nonexistent-dyncomic/out.pdf: cannot create output: No such file or directory\n");
+  EXPECT_EQ(result.err,
+            "/nonexistent-dyncomic/out.pdf: cannot create output: No such file or directory\n");
 }
 
 }  // namespace

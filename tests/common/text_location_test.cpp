@@ -1,4 +1,4 @@
-#include "common/text_location.h"
+#include "dyncomic/common/text_location.h"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <vector>
 
-#include "compose/row_wrapping.h"
+#include "dyncomic/compose/row_wrapping.h"
 
 namespace dyncomic::testing {
 

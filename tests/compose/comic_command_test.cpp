@@ -8,9 +8,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "dyncomic/compose/length.h"
+#include "dyncomic/layout/resources.h"
+
 #include "brute_force.h"
-#include "compose/length.h"
-#include "layout/resources.h"
 #include "support/run_command.h"
 #include "support/shared_data.h"
 
@@ -184,7 +185,8 @@ TEST(ComicCommand, TimebarIsOneRowAsLongAsTheBar) {
   // the layout's margins, header, one row of panels with captions, footer.
   const Layout layout = load_layout(kDefaultLayout);
   const PageGeometry& page = layout.geometry;
-  EXPECT_NEAR(strip["page"]["width"].get<double>(), bar + page.margin_left + page.margin_right, 1e-9);
+  EXPECT_NEAR(strip["page"]["width"].get<double>(), bar + page.margin_left + page.margin_right,
+              1e-9);
   EXPECT_NEAR(strip["page"]["height"].get<double>(),
               page.margin_top + page.header_height + page.panel_height + page.caption_height +
                   page.footer_height + page.margin_bottom,

@@ -1,4 +1,4 @@
-#include "compose/complexity_cuts.h"
+#include "dyncomic/compose/complexity_cuts.h"
 
 #include <algorithm>
 #include <random>

@@ -2,8 +2,8 @@
 // as gtest expectations, for synthetic and real trees alike.
 #pragma once
 
-#include "compose/page_layout.h"
-#include "tree/snapshot_tree.h"
+#include "dyncomic/compose/page_layout.h"
+#include "dyncomic/tree/snapshot_tree.h"
 
 namespace dyncomic::testing {
 

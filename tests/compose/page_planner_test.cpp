@@ -1,4 +1,4 @@
-#include "compose/page_planner.h"
+#include "dyncomic/compose/page_planner.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "dyncomic/compose/complexity_cuts.h"
+#include "dyncomic/compose/panel_width.h"
+#include "dyncomic/compose/row_wrapping.h"
+
 #include "brute_force.h"
-#include "compose/complexity_cuts.h"
-#include "compose/panel_width.h"
-#include "compose/row_wrapping.h"
 #include "layout_checks.h"
 #include "synthetic_tree.h"
 
@@ -242,7 +243,6 @@ TEST(PagePlanner, FitOnALargerPageNeverGivesFewerPanels) {
     EXPECT_GT(counts.back().back(), counts.front().front());
   }
 }
-
 
 TEST(PagePlanner, OneRowPageGivesTheRootOrANearRootCut) {
   const SnapshotTree tree = walk_tree();

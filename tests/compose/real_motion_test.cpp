@@ -10,25 +10,26 @@
 
 #include <gtest/gtest.h>
 
-#include "compose/complexity_cuts.h"
-#include "compose/page_planner.h"
-#include "compose/panel_width.h"
-#include "compose/row_wrapping.h"
-#include "compose/timebar.h"
+#include "dyncomic/compose/complexity_cuts.h"
+#include "dyncomic/compose/page_planner.h"
+#include "dyncomic/compose/panel_width.h"
+#include "dyncomic/compose/row_wrapping.h"
+#include "dyncomic/compose/timebar.h"
+#include "dyncomic/motion/bvh_reader.h"
+#include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/normalize.h"
+#include "dyncomic/tree/tree_builder.h"
+
 #include "layout_checks.h"
-#include "motion/bvh_reader.h"
-#include "motion/forward_kinematics.h"
-#include "motion/normalize.h"
 #include "support/shared_data.h"
 #include "synthetic_tree.h"
-#include "tree/tree_builder.h"
 
 namespace dyncomic {
 namespace {
 
 using testing::expect_valid_layout;
-using testing::panels_in_order;
 using testing::neighbours;
+using testing::panels_in_order;
 using Mode = PlanRequest::Mode;
 
 struct RealTree {
@@ -189,7 +190,6 @@ TEST(RealMotions, ALargerPageNeverGivesFewerPanels) {
     }
   }
 }
-
 
 TEST(RealMotions, TimebarsAreLocallyOptimalAndShorterBarsShowFewerPanels) {
   DYNCOMIC_REQUIRE_SHARED_DATA();

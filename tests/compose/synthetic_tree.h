@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "compose/cut.h"
-#include "tree/snapshot_tree.h"
+#include "dyncomic/compose/cut.h"
+#include "dyncomic/tree/snapshot_tree.h"
 
 namespace dyncomic::testing {
 

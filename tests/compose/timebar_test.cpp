@@ -1,4 +1,4 @@
-#include "compose/timebar.h"
+#include "dyncomic/compose/timebar.h"
 
 #include <algorithm>
 #include <numeric>
@@ -6,20 +6,19 @@
 
 #include <gtest/gtest.h>
 
-#include "compose/complexity_cuts.h"
-#include "compose/panel_width.h"
+#include "dyncomic/compose/complexity_cuts.h"
+#include "dyncomic/compose/panel_width.h"
+
 #include "synthetic_tree.h"
 
 namespace dyncomic {
 namespace {
 
+using testing::neighbours;
 using testing::random_tree;
 using testing::tiles_all_frames;
 using testing::tree_from_merges;
 using testing::walk_tree;
-using testing::neighbours;
-
-
 
 TEST(Timebar, ShorterBarGivesFewerPanelsCoveringEveryFrame) {
   // §6.2, Figure 4: a long bar shows the detailed comic, a short one two

@@ -1,4 +1,4 @@
-#include "layout/color.h"
+#include "dyncomic/layout/color.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
-#include "layout/layout.h"
-
-#include <gtest/gtest.h>
+#include "dyncomic/layout/layout.h"
 
 #include <string>
 
-#include "common/error.h"
-#include "layout/resources.h"
+#include <gtest/gtest.h>
+
+#include "dyncomic/common/error.h"
+#include "dyncomic/layout/resources.h"
 
 namespace dyncomic {
 namespace {
@@ -56,7 +56,8 @@ TEST(ParseLayout, ReadsEveryPart) {
 }
 
 TEST(ParseLayout, ExplicitSizeAndDefaults) {
-  const Layout layout = parse_layout(R"(<layout><page width="8in" height="4in"/></layout>)", "dir/strip.xml");
+  const Layout layout =
+      parse_layout(R"(<layout><page width="8in" height="4in"/></layout>)", "dir/strip.xml");
   EXPECT_EQ(layout.name, "strip");  // from the file name
   EXPECT_DOUBLE_EQ(layout.geometry.width, 576);
   EXPECT_DOUBLE_EQ(layout.geometry.height, 288);
@@ -72,7 +73,8 @@ TEST(ParseLayout, SizeAsWidthByHeight) {
 }
 
 TEST(ParseLayout, OrientationSwapsGivenSides) {
-  const Layout portrait = parse_layout(R"(<layout><page width="11in" height="8.5in" orientation="portrait"/></layout>)", "t.xml");
+  const Layout portrait = parse_layout(
+      R"(<layout><page width="11in" height="8.5in" orientation="portrait"/></layout>)", "t.xml");
   EXPECT_DOUBLE_EQ(portrait.geometry.width, 612);
   EXPECT_DOUBLE_EQ(portrait.geometry.height, 792);
 }
@@ -84,7 +86,8 @@ TEST(ParseLayout, ErrorsAreLocated) {
     const char* message;
   };
   const Case cases[] = {
-      {"<layout>\n  <page size=\"A4\">\n</layout>", "t.xml:3:3: malformed XML: Start-end tags mismatch"},
+      {"<layout>\n  <page size=\"A4\">\n</layout>",
+       "t.xml:3:3: malformed XML: Start-end tags mismatch"},
       {"<layout>\n  <pages/>\n</layout>",
        "t.xml:2:3: unknown element <pages> in <layout> (expected <page>, <margins>, <panels>, "
        "<caption>, <header>, <footer>)"},
@@ -104,7 +107,8 @@ TEST(ParseLayout, ErrorsAreLocated) {
       {"<layout><page size=\"A4\" orientation=\"sideways\"/></layout>",
        "t.xml:1:25: 'sideways' is no valid orientation (expected one of: portrait, landscape)"},
       {"<layout><panels rows=\"many\"/></layout>", "t.xml:1:17: 'many' is no whole number"},
-      {"<layout><panels rows=\"0\"/></layout>", "t.xml:1:17: '0' is out of range (expected 1 to 1000)"},
+      {"<layout><panels rows=\"0\"/></layout>",
+       "t.xml:1:17: '0' is out of range (expected 1 to 1000)"},
       {"<layout><panels height=\"300mm\"/></layout>",
        "t.xml:1:1: one row (panel height + caption band = 864 pt) does not fit the 769 pt left "
        "between margins, header and footer"},
@@ -154,8 +158,10 @@ TEST(ShippedLayouts, SizesAndBands) {
     EXPECT_EQ(layout.geometry.rows_per_page, c.rows);
     EXPECT_FALSE(layout.caption.empty());
   }
-  EXPECT_GT(load_layout("a4-storyboard").geometry.height, load_layout("a4-storyboard").geometry.width);
-  EXPECT_GT(load_layout("letter-landscape").geometry.width, load_layout("letter-landscape").geometry.height);
+  EXPECT_GT(load_layout("a4-storyboard").geometry.height,
+            load_layout("a4-storyboard").geometry.width);
+  EXPECT_GT(load_layout("letter-landscape").geometry.width,
+            load_layout("letter-landscape").geometry.height);
   EXPECT_TRUE(load_layout("figure-strip").header.empty());
 }
 

@@ -1,12 +1,12 @@
-#include "layout/resources.h"
-
-#include <gtest/gtest.h>
+#include "dyncomic/layout/resources.h"
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
-#include "common/error.h"
+#include <gtest/gtest.h>
+
+#include "dyncomic/common/error.h"
 
 namespace dyncomic {
 namespace {
@@ -15,7 +15,8 @@ namespace fs = std::filesystem;
 
 TEST(Resources, ShippedNames) {
   EXPECT_EQ(shipped_names("layouts"),
-            (std::vector<std::string>{"a4-storyboard", "comic-book", "figure-strip", "letter-landscape"}));
+            (std::vector<std::string>{"a4-storyboard", "comic-book", "figure-strip",
+                                      "letter-landscape"}));
   const auto templates = shipped_names("templates");
   for (const char* name : {"blueprint", "classic", "paper"})
     EXPECT_NE(std::find(templates.begin(), templates.end(), name), templates.end()) << name;
@@ -50,7 +51,8 @@ TEST(Resources, PathsAreFiles) {
 TEST(Resources, DataDirOverride) {
   const fs::path dir = fs::temp_directory_path() / "dyncomic-data-dir-test";
   fs::create_directories(dir / "layouts");
-  std::ofstream(dir / "layouts" / "studio.xml") << R"(<layout name="studio"><page size="A3"/></layout>)";
+  std::ofstream(dir / "layouts" / "studio.xml")
+      << R"(<layout name="studio"><page size="A3"/></layout>)";
   ::setenv("DYNCOMIC_DATA_DIR", dir.c_str(), 1);
   EXPECT_EQ(load_layout("studio").name, "studio");
   EXPECT_EQ(load_layout("a4-storyboard").name, "a4-storyboard");  // still found in the source tree

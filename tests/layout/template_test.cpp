@@ -1,13 +1,12 @@
-#include "layout/comic_template.h"
-
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 #include <string>
 
-#include "common/error.h"
-#include "layout/resources.h"
+#include <gtest/gtest.h>
+
+#include "dyncomic/common/error.h"
+#include "dyncomic/layout/comic_template.h"
+#include "dyncomic/layout/resources.h"
 
 namespace dyncomic {
 namespace {

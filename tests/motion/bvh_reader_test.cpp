@@ -1,8 +1,9 @@
-#include "motion/bvh_reader.h"
+#include "dyncomic/motion/bvh_reader.h"
 
 #include <gtest/gtest.h>
 
-#include "common/error.h"
+#include "dyncomic/common/error.h"
+
 #include "motion/malformed_cases.h"
 
 namespace dyncomic {
@@ -61,8 +62,9 @@ TEST(BvhReader, AcceptsTheFormatAsFoundInTheWild) {
       {"keywords_any_case", valid_with("ROOT Hips", "root Hips")},
       {"brace_on_joint_line", valid_with("JOINT Chest\n  {", "JOINT Chest {")},
       {"brace_and_offset_on_one_line", valid_with("{\n    OFFSET 0 10 0", "{ OFFSET 0 10 0")},
-      {"leading_dot_and_exponent", valid_with("Frame Time: 0.033333", "Frame Time: .033333") },
-      {"plus_signs_and_exponents", valid_with("1 0 0 0 0 0 0 90 0", "+1 0E0 0.0e+00 -0 0 0 0 9.0E1 1.2E-16")},
+      {"leading_dot_and_exponent", valid_with("Frame Time: 0.033333", "Frame Time: .033333")},
+      {"plus_signs_and_exponents",
+       valid_with("1 0 0 0 0 0 0 90 0", "+1 0E0 0.0e+00 -0 0 0 0 9.0E1 1.2E-16")},
       {"trailing_spaces", replace_all(kValidBvh, "\n", " \t\n")},
       {"no_final_newline", kValidBvh.substr(0, kValidBvh.size() - 1)},
   };
@@ -92,8 +94,10 @@ TEST(BvhReader, ReadsAnyChannelCountAndOrderOnAnyJoint) {
   // with no channels at all.
   const std::string text =
       "HIERARCHY\nROOT A\n{\n OFFSET 1 2 3\n CHANNELS 3 Yrotation Xrotation Zrotation\n"
-      " JOINT B\n {\n  OFFSET 0 1 0\n  CHANNELS 6 Zrotation Xposition Yrotation Yposition Xrotation Zposition\n"
-      "  JOINT C\n  {\n   OFFSET 0 1 0\n   CHANNELS 0\n   End Site\n   {\n    OFFSET 0 1 0\n   }\n  }\n }\n}\n"
+      " JOINT B\n {\n  OFFSET 0 1 0\n  CHANNELS 6 Zrotation Xposition Yrotation Yposition "
+      "Xrotation Zposition\n"
+      "  JOINT C\n  {\n   OFFSET 0 1 0\n   CHANNELS 0\n   End Site\n   {\n    OFFSET 0 1 0\n   }\n "
+      " }\n }\n}\n"
       "MOTION\nFrames: 1\nFrame Time: 0.01\n1 2 3 4 5 6 7 8 9\n";
   const Motion motion = read_bvh(text, "f.bvh");
   ASSERT_EQ(motion.skeleton.joint_count(), 4);
@@ -144,7 +148,8 @@ TEST(BvhReader, AHugeDeclaredFrameCountAllocatesOnlyWhatIsPresent) {
 TEST(BvhReader, ReadsDeeplyNestedJointsWithoutRecursion) {
   // 200,000 nested joints: a stack overflow for a recursive reader.
   constexpr int kDepth = 200000;
-  std::string text = "HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n";
+  std::string text =
+      "HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n";
   text.reserve(static_cast<std::size_t>(kDepth) * 40);
   for (int i = 1; i < kDepth; ++i) text += "JOINT J" + std::to_string(i) + "\n{\nOFFSET 0 1 0\n";
   for (int i = 0; i < kDepth; ++i) text += "}\n";

@@ -4,9 +4,10 @@
 
 #include <gtest/gtest.h>
 
-#include "motion/bvh_reader.h"
-#include "motion/forward_kinematics.h"
-#include "motion/normalize.h"
+#include "dyncomic/motion/bvh_reader.h"
+#include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/normalize.h"
+
 #include "procedural/procedural_motion.h"
 #include "procedural/shipped_examples.h"
 
@@ -27,7 +28,8 @@ TEST(ShippedExamples, AreWhatTheGeneratorWrites) {
 }
 
 TEST(ProceduralMotion, IsAnUprightFigureInCentimetresWalkingItsPath) {
-  const std::string text = examples::procedural_bvh({examples::WalkPath::kCircle, 6.0, 2.0, 30.0, 2.0});
+  const std::string text =
+      examples::procedural_bvh({examples::WalkPath::kCircle, 6.0, 2.0, 30.0, 2.0});
   const Poses poses = normalize_poses(compute_world_positions(read_bvh(text, "circle.bvh")));
   EXPECT_EQ(poses.frame_count, 240);
   EXPECT_EQ(poses.file_up, UpAxis::kPosY);

@@ -1,9 +1,9 @@
-#include "motion/forward_kinematics.h"
+#include "dyncomic/motion/forward_kinematics.h"
 
 #include <gtest/gtest.h>
 
-#include "common/error.h"
-#include "motion/bvh_reader.h"
+#include "dyncomic/common/error.h"
+#include "dyncomic/motion/bvh_reader.h"
 
 namespace dyncomic {
 namespace {
@@ -15,14 +15,16 @@ constexpr double kTolerance = 1e-9;
 std::string two_joint_bvh(const std::string& rotation_order, const std::string& frame) {
   return "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition " +
          rotation_order +
-         "\n JOINT Chest\n {\n  OFFSET 0 10 0\n  CHANNELS 0\n  End Site\n  {\n   OFFSET 0 5 0\n  }\n"
+         "\n JOINT Chest\n {\n  OFFSET 0 10 0\n  CHANNELS 0\n  End Site\n  {\n   OFFSET 0 5 0\n  "
+         "}\n"
          " }\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n" +
          frame + "\n";
 }
 
 TEST(ForwardKinematics, TranslatesThenRotatesTheRoot) {
   // Rz(90°) turns the child's offset (0, 10, 0) into (-10, 0, 0).
-  const Motion motion = read_bvh(two_joint_bvh("Zrotation Xrotation Yrotation", "1 2 3 90 0 0"), "f");
+  const Motion motion =
+      read_bvh(two_joint_bvh("Zrotation Xrotation Yrotation", "1 2 3 90 0 0"), "f");
   const Poses poses = compute_world_positions(motion);
   ASSERT_EQ(poses.joint_count(), 3);
   EXPECT_TRUE(poses.at(0, 0).isApprox(Eigen::Vector3d(1, 2, 3), kTolerance));
@@ -35,11 +37,13 @@ TEST(ForwardKinematics, ComposesRotationsInTheListedOrder) {
   // Z then X (R = Rz·Rx): Rx(90°) lifts (0,10,0) to (0,0,10), Rz leaves it.
   const Poses zx = compute_world_positions(
       read_bvh(two_joint_bvh("Zrotation Xrotation Yrotation", "0 0 0 90 90 0"), "f"));
-  EXPECT_TRUE(zx.at(0, 1).isApprox(Eigen::Vector3d(0, 0, 10), kTolerance)) << zx.at(0, 1).transpose();
+  EXPECT_TRUE(zx.at(0, 1).isApprox(Eigen::Vector3d(0, 0, 10), kTolerance))
+      << zx.at(0, 1).transpose();
   // X then Z (R = Rx·Rz): Rz(90°) turns it to (-10,0,0), Rx leaves it.
   const Poses xz = compute_world_positions(
       read_bvh(two_joint_bvh("Xrotation Zrotation Yrotation", "0 0 0 90 90 0"), "f"));
-  EXPECT_TRUE(xz.at(0, 1).isApprox(Eigen::Vector3d(-10, 0, 0), kTolerance)) << xz.at(0, 1).transpose();
+  EXPECT_TRUE(xz.at(0, 1).isApprox(Eigen::Vector3d(-10, 0, 0), kTolerance))
+      << xz.at(0, 1).transpose();
 }
 
 TEST(ForwardKinematics, PositionChannelsReplaceTheOffset) {
@@ -62,7 +66,8 @@ TEST(ForwardKinematics, MarksBonesHelperLinksAndPoints) {
   const std::string text =
       "HIERARCHY\nROOT Root\n{\n OFFSET 0 0 0\n CHANNELS 0\n"
       " JOINT Hips\n {\n  OFFSET 0 90 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation "
-      "Xrotation Yrotation\n  JOINT Spine\n  {\n   OFFSET 0 20 0\n   CHANNELS 3 Zrotation Xrotation "
+      "Xrotation Yrotation\n  JOINT Spine\n  {\n   OFFSET 0 20 0\n   CHANNELS 3 Zrotation "
+      "Xrotation "
       "Yrotation\n   JOINT Point\n   {\n    OFFSET 0 0 0\n    CHANNELS 0\n   }\n  }\n }\n}\n"
       "MOTION\nFrames: 3\nFrame Time: 0.1\n0 90 0 0 0 0 0 0 0\n50 90 0 0 0 0 30 0 0\n"
       "100 90 0 0 0 0 60 0 0\n";

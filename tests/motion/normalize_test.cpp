@@ -1,10 +1,11 @@
-#include "motion/normalize.h"
+#include "dyncomic/motion/normalize.h"
 
 #include <gtest/gtest.h>
 
-#include "motion/bvh_reader.h"
-#include "motion/forward_kinematics.h"
-#include "motion/frame_sampling.h"
+#include "dyncomic/motion/bvh_reader.h"
+#include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/frame_sampling.h"
+
 #include "procedural/procedural_motion.h"
 #include "support/shared_data.h"
 
@@ -23,7 +24,8 @@ Poses procedural_turned(const std::string& channels, const std::string& values) 
                "HIERARCHY\nROOT Turn\n{\nOFFSET 0 0 0\nCHANNELS 3 " + channels + "\n");
   text.replace(text.find("ROOT Hips"), 4, "JOINT");
   text.insert(text.find("MOTION"), "}\n");
-  for (std::size_t at = text.find("Frame Time:"); (at = text.find('\n', at)) != std::string::npos;) {
+  for (std::size_t at = text.find("Frame Time:");
+       (at = text.find('\n', at)) != std::string::npos;) {
     if (at + 1 >= text.size()) break;
     text.insert(at + 1, values + " ");
     at += values.size() + 2;
@@ -69,8 +71,8 @@ TEST(Normalize, AnOverrideWins) {
 }
 
 TEST(Normalize, NamesAxesBothWays) {
-  for (UpAxis axis : {UpAxis::kPosX, UpAxis::kNegX, UpAxis::kPosY, UpAxis::kNegY, UpAxis::kPosZ,
-                      UpAxis::kNegZ}) {
+  for (UpAxis axis :
+       {UpAxis::kPosX, UpAxis::kNegX, UpAxis::kPosY, UpAxis::kNegY, UpAxis::kPosZ, UpAxis::kNegZ}) {
     EXPECT_EQ(parse_up_axis(to_string(axis)), axis);
   }
   EXPECT_EQ(parse_up_axis("+Z"), UpAxis::kPosZ);
@@ -88,7 +90,8 @@ TEST(Normalize, ALoneJointGetsAPositiveHeight) {
   EXPECT_EQ(moving.file_up, UpAxis::kPosY);
   EXPECT_DOUBLE_EQ(moving.body_height, 2.0);  // the extent of its path
   const std::string still = text.substr(0, text.find("0 0 0\n1")) + "0 0 0\n0 0 0\n0 0 0\n";
-  EXPECT_DOUBLE_EQ(normalize_poses(compute_world_positions(read_bvh(still, "still.bvh"))).body_height, 1.0);
+  EXPECT_DOUBLE_EQ(
+      normalize_poses(compute_world_positions(read_bvh(still, "still.bvh"))).body_height, 1.0);
 }
 
 TEST(FrameSampling, SpreadsFramesEvenlyWithBothEnds) {
@@ -139,8 +142,7 @@ TEST(NormalizeRealData, GuessesUnitsFromBodyHeight) {
   const Poses cmu = normalize_poses(load(data / "cmu-131/131_01.bvh"));
   EXPECT_EQ(cmu.unit_guess, LengthUnit::kCmuUnit);
   EXPECT_NEAR(cmu.body_height, 24, 3);  // about 1.4 m to the head joint, in 5.64 cm units
-  const Poses bandai =
-      normalize_poses(load(data / "bandai-1/data/dataset-1_walk_normal_001.bvh"));
+  const Poses bandai = normalize_poses(load(data / "bandai-1/data/dataset-1_walk_normal_001.bvh"));
   EXPECT_EQ(bandai.unit_guess, LengthUnit::kCentimetre);
   // Bandai's joint_Root stays at the origin while the body walks away: a
   // helper link, left out of the body.

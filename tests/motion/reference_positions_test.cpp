@@ -5,9 +5,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "motion/bvh_reader.h"
-#include "motion/forward_kinematics.h"
-#include "motion/normalize.h"
+#include "dyncomic/motion/bvh_reader.h"
+#include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/normalize.h"
+
 #include "support/shared_data.h"
 
 namespace dyncomic {

@@ -1,14 +1,15 @@
-#include "render/comic_renderer.h"
+#include "dyncomic/render/comic_renderer.h"
 
 #include <gtest/gtest.h>
 
-#include "compose/page_planner.h"
-#include "layout/resources.h"
-#include "motion/bvh_reader.h"
-#include "motion/forward_kinematics.h"
-#include "motion/normalize.h"
+#include "dyncomic/compose/page_planner.h"
+#include "dyncomic/layout/resources.h"
+#include "dyncomic/motion/bvh_reader.h"
+#include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/normalize.h"
+#include "dyncomic/tree/tree_builder.h"
+
 #include "pdf_inspect.h"
-#include "tree/tree_builder.h"
 
 namespace dyncomic {
 namespace {
@@ -31,12 +32,29 @@ TEST(CaptionText, Placeholders) {
     const char* expected;
   };
   const Case cases[] = {
-      {"{frames}\n{time}", 1 / 120.0, 0, {0, 119}, "frames 0\xE2\x80\x93" "119\n0.00\xE2\x80\x93" "1.00 s"},
+      {"{frames}\n{time}",
+       1 / 120.0,
+       0,
+       {0, 119},
+       "frames 0\xE2\x80\x93"
+       "119\n0.00\xE2\x80\x93"
+       "1.00 s"},
       {"{first}-{last} {start}/{end}", 1 / 60.0, 0, {30, 59}, "30-59 0.50/1.00"},
       // Frames and times as numbered in the file after a --frames selection.
-      {"{frames} {time}", 0.5, 10, {0, 3}, "frames 10\xE2\x80\x93" "13 5.00\xE2\x80\x93" "7.00 s"},
+      {"{frames} {time}",
+       0.5,
+       10,
+       {0, 3},
+       "frames 10\xE2\x80\x93"
+       "13 5.00\xE2\x80\x93"
+       "7.00 s"},
       // From a minute on, minutes and seconds (no unit).
-      {"{time}", 1.0, 0, {59, 61}, "59.00\xE2\x80\x93" "1:02.00"},
+      {"{time}",
+       1.0,
+       0,
+       {59, 61},
+       "59.00\xE2\x80\x93"
+       "1:02.00"},
       {"{duration}", 1 / 30.0, 0, {0, 44}, "1.50 s"},
       {"#{panel} {motion}", 1.0, 0, {0, 0}, "#7 131_03"},
   };
@@ -75,7 +93,8 @@ TEST(RenderComics, OutlinePerMotion) {
   const PageLayout many = plan_pages(tree, layout.geometry, all);
   const PageLayout few = plan_pages(tree, layout.geometry, PlanRequest{});
   ASSERT_GE(many.pages.size(), 2u);
-  const std::vector<ComicSection> sections{{&poses, &tree, &many, "all leaves"}, {&poses, &tree, &few, ""}};
+  const std::vector<ComicSection> sections{{&poses, &tree, &many, "all leaves"},
+                                           {&poses, &tree, &few, ""}};
   const ComicDocument document = make_comic_document(sections, layout, "Two comics");
   EXPECT_EQ(document.pages.size(), many.pages.size() + few.pages.size());
   int top = 0;
@@ -84,7 +103,8 @@ TEST(RenderComics, OutlinePerMotion) {
   EXPECT_EQ(document.outline.front().label, "all leaves");
 
   RenderOptions options;
-  const testing::PdfInfo info = testing::read_pdf(render_comics(sections, layout, load_template("classic"), "Two comics", options));
+  const testing::PdfInfo info = testing::read_pdf(
+      render_comics(sections, layout, load_template("classic"), "Two comics", options));
   EXPECT_EQ(info.pages.size(), document.pages.size());
   ASSERT_GE(info.outline.size(), 3u);
   EXPECT_EQ(info.outline[0], "all leaves");

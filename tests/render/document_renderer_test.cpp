@@ -1,18 +1,18 @@
-#include "render/document_renderer.h"
-
-#include <gtest/gtest.h>
-
-#include <cairo-pdf.h>
-#include <pugixml.hpp>
+#include "dyncomic/render/document_renderer.h"
 
 #include <cmath>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
-#include "common/error.h"
-#include "layout/resources.h"
+#include <cairo-pdf.h>
+#include <gtest/gtest.h>
+#include <pugixml.hpp>
+
+#include "dyncomic/common/error.h"
+#include "dyncomic/layout/resources.h"
+
 #include "pdf_inspect.h"
 #include "synthetic_scene.h"
 
@@ -22,7 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::PdfInfo;
 
-constexpr const char* kJapaneseTitle = "\xE6\xAD\xA9\xE3\x81\x84\xE3\x81\xA6\xE6\x89\x8B\xE3\x82\x92\xE6\x8C\xAF\xE3\x82\x8B";  // 歩いて手を振る
+constexpr const char* kJapaneseTitle =
+    "\xE6\xAD\xA9\xE3\x81\x84\xE3\x81\xA6\xE6\x89\x8B\xE3\x82\x92\xE6\x8C\xAF\xE3\x82\x8B";  // 歩いて手を振る
 
 std::string render(const ComicDocument& document, const Layout& layout, const ComicTemplate& look,
                    OutputFormat format = OutputFormat::kPdf, double dpi = 72) {
@@ -37,7 +38,8 @@ using testing::squeeze;
 
 bool inside(const Rect& inner, const Rect& outer, double slack) {
   return inner.x >= outer.x - slack && inner.y >= outer.y - slack &&
-         inner.x + inner.w <= outer.x + outer.w + slack && inner.y + inner.h <= outer.y + outer.h + slack;
+         inner.x + inner.w <= outer.x + outer.w + slack &&
+         inner.y + inner.h <= outer.y + outer.h + slack;
 }
 
 // The page count and size, each caption's text, ink in every panel, the
@@ -61,10 +63,12 @@ TEST(RenderDocument, PdfReadsBack) {
     EXPECT_NEAR(page.width, 595.276, 0.01);
     EXPECT_NEAR(page.height, 841.89, 0.01);
     EXPECT_NE(page.text.find("Walk test"), std::string::npos);  // header
-    EXPECT_NE(page.text.find("page " + std::to_string(p + 1) + " of " + std::to_string(plan.pages.size())),
+    EXPECT_NE(page.text.find("page " + std::to_string(p + 1) + " of " +
+                             std::to_string(plan.pages.size())),
               std::string::npos);
     for (const PanelContent& panel : document.pages[p].panels) {
-      EXPECT_NE(squeeze(page.text).find(squeeze(panel.caption_text)), std::string::npos) << panel.caption_text;
+      EXPECT_NE(squeeze(page.text).find(squeeze(panel.caption_text)), std::string::npos)
+          << panel.caption_text;
       const Rect inner{panel.panel.x + 4, panel.panel.y + 4, panel.panel.w - 8, panel.panel.h - 8};
       EXPECT_GT(testing::ink_fraction(pdf, static_cast<int>(p), inner, rgb(look.panel.fill)), 0.02);
     }
@@ -77,7 +81,8 @@ TEST(RenderDocument, PdfReadsBack) {
 TEST(RenderDocument, LongCaptionsStayInTheirBoxes) {
   const Layout layout = load_layout("a4-storyboard");
   const ComicTemplate look = load_template("paper");
-  ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 9), "Captions");
+  ComicDocument document =
+      testing::synthetic_document(testing::synthetic_plan(layout, 9), "Captions");
   int k = 0;
   for (PanelContent& panel : document.pages[0].panels) {
     panel.caption_text = std::string("take ") + std::to_string(k++) + ": ";
@@ -87,18 +92,19 @@ TEST(RenderDocument, LongCaptionsStayInTheirBoxes) {
   ASSERT_EQ(info.pages.size(), 1u);
   const PageGeometry& g = layout.geometry;
   std::vector<Rect> allowed{{g.margin_left, g.margin_top, g.content_width(), g.header_height},
-                            {g.margin_left, g.height - g.margin_bottom - g.footer_height, g.content_width(),
-                             g.footer_height}};
+                            {g.margin_left, g.height - g.margin_bottom - g.footer_height,
+                             g.content_width(), g.footer_height}};
   for (const PanelContent& panel : document.pages[0].panels) allowed.push_back(panel.caption);
   ASSERT_GT(info.pages[0].chars.size(), 100u);
   for (const testing::PdfCharBox& c : info.pages[0].chars) {
-    const bool ok = std::any_of(allowed.begin(), allowed.end(), [&](const Rect& r) {
-      return inside(c.box, r, 0.75);
-    });
-    EXPECT_TRUE(ok) << "'" << c.text << "' at " << c.box.x << "," << c.box.y << " " << c.box.w << "x" << c.box.h;
+    const bool ok = std::any_of(allowed.begin(), allowed.end(),
+                                [&](const Rect& r) { return inside(c.box, r, 0.75); });
+    EXPECT_TRUE(ok) << "'" << c.text << "' at " << c.box.x << "," << c.box.y << " " << c.box.w
+                    << "x" << c.box.h;
   }
   // The shortest caption is whole; the longest was cut short.
-  EXPECT_NE(squeeze(info.pages[0].text).find("take0:walkingwalkingwalkingwalking"), std::string::npos);
+  EXPECT_NE(squeeze(info.pages[0].text).find("take0:walkingwalkingwalkingwalking"),
+            std::string::npos);
   EXPECT_NE(info.pages[0].text.find("\xE2\x80\xA6"), std::string::npos);
 }
 
@@ -112,8 +118,8 @@ TEST(RenderDocument, ShippedLooksPassQpdfAndPdffonts) {
       SCOPED_TRACE(layout_name + " × " + template_name);
       const Layout layout = load_layout(layout_name);
       const ComicTemplate look = load_template(template_name);
-      const ComicDocument document =
-          testing::synthetic_document(testing::synthetic_plan(layout, 7), std::string("Look ") + kJapaneseTitle);
+      const ComicDocument document = testing::synthetic_document(
+          testing::synthetic_plan(layout, 7), std::string("Look ") + kJapaneseTitle);
       const std::string pdf = render(document, layout, look);
       const std::string path = testing::write_temp_file(pdf, ".pdf");
       const testing::ToolResult check = testing::run_tool("qpdf --check '" + path + "'");
@@ -135,7 +141,8 @@ TEST(RenderDocument, ShippedLooksPassQpdfAndPdffonts) {
 
 TEST(RenderDocument, JapaneseTitleIsExtractableText) {
   const Layout layout = load_layout("a4-storyboard");
-  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 3), kJapaneseTitle);
+  const ComicDocument document =
+      testing::synthetic_document(testing::synthetic_plan(layout, 3), kJapaneseTitle);
   const PdfInfo info = testing::read_pdf(render(document, layout, load_template("classic")));
   EXPECT_EQ(info.title, kJapaneseTitle);
   ASSERT_EQ(info.pages.size(), 1u);
@@ -150,7 +157,8 @@ TEST(RenderDocument, TextWithoutAnyFontIsAnError) {
     render(document, layout, load_template("paper"));
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::string(e.what()).starts_with("synthetic.bvh: no installed font has a glyph for U+F0000"))
+    EXPECT_TRUE(std::string(e.what()).starts_with(
+        "synthetic.bvh: no installed font has a glyph for U+F0000"))
         << e.what();
   }
 }
@@ -160,7 +168,8 @@ TEST(RenderDocument, TextWithoutAnyFontIsAnError) {
 TEST(RenderDocument, ByteIdentical) {
   const Layout layout = load_layout("letter-landscape");
   const ComicTemplate look = load_template("blueprint");
-  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 8), "Same");
+  const ComicDocument document =
+      testing::synthetic_document(testing::synthetic_plan(layout, 8), "Same");
   for (const OutputFormat format : {OutputFormat::kPdf, OutputFormat::kSvg, OutputFormat::kPng}) {
     EXPECT_EQ(render(document, layout, look, format), render(document, layout, look, format));
   }
@@ -169,11 +178,13 @@ TEST(RenderDocument, ByteIdentical) {
 TEST(RenderDocument, SourceDateEpoch) {
   const Layout layout = load_layout("figure-strip");
   const ComicTemplate look = load_template("paper");
-  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 3), "Dated");
+  const ComicDocument document =
+      testing::synthetic_document(testing::synthetic_plan(layout, 3), "Dated");
   RenderOptions options;
   options.timestamp = 1600000000;
   ::unsetenv("SOURCE_DATE_EPOCH");
-  EXPECT_EQ(testing::read_pdf(render_document(document, layout, look, options)).creation_date, 1600000000);
+  EXPECT_EQ(testing::read_pdf(render_document(document, layout, look, options)).creation_date,
+            1600000000);
   ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
   const std::string first = render_document(document, layout, look, options);
   EXPECT_EQ(testing::read_pdf(first).creation_date, 1700000000);
@@ -184,7 +195,8 @@ TEST(RenderDocument, SourceDateEpoch) {
 // SVG: well-formed XML of the layout's size (pages stacked), and rsvg-convert renders it.
 TEST(RenderDocument, SvgParsesAndRenders) {
   const Layout layout = load_layout("figure-strip");
-  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 9), "Figure");
+  const ComicDocument document =
+      testing::synthetic_document(testing::synthetic_plan(layout, 9), "Figure");
   const std::string svg = render(document, layout, load_template("paper"), OutputFormat::kSvg);
   pugi::xml_document xml;
   ASSERT_TRUE(xml.load_buffer(svg.data(), svg.size())) << svg.substr(0, 200);
@@ -194,10 +206,12 @@ TEST(RenderDocument, SvgParsesAndRenders) {
   EXPECT_NEAR(std::stod(root.attribute("width").value()), layout.media_width(), 0.01);
   EXPECT_NEAR(std::stod(root.attribute("height").value()), layout.media_height() * pages, 0.01);
   EXPECT_STREQ(root.child("title").text().get(), "Figure");
-  if (!testing::have_tool("rsvg-convert")) GTEST_SKIP() << "rsvg-convert (librsvg2-bin) not installed";
+  if (!testing::have_tool("rsvg-convert"))
+    GTEST_SKIP() << "rsvg-convert (librsvg2-bin) not installed";
   const std::string in = testing::write_temp_file(svg, ".svg");
   const std::string out = in + ".png";
-  const testing::ToolResult converted = testing::run_tool("rsvg-convert -o '" + out + "' '" + in + "'");
+  const testing::ToolResult converted =
+      testing::run_tool("rsvg-convert -o '" + out + "' '" + in + "'");
   EXPECT_EQ(converted.exit_code, 0) << converted.output;
   EXPECT_GT(fs::file_size(out), 1000u);
   fs::remove(in);
@@ -207,14 +221,18 @@ TEST(RenderDocument, SvgParsesAndRenders) {
 // PNG: the pixel size the layout and --dpi ask for.
 TEST(RenderDocument, PngHasTheRequestedSize) {
   const Layout layout = load_layout("a4-storyboard");
-  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 4), "Preview");
+  const ComicDocument document =
+      testing::synthetic_document(testing::synthetic_plan(layout, 4), "Preview");
   for (const double dpi : {72.0, 150.0}) {
-    const std::string png = render(document, layout, load_template("classic"), OutputFormat::kPng, dpi);
+    const std::string png =
+        render(document, layout, load_template("classic"), OutputFormat::kPng, dpi);
     ASSERT_GT(png.size(), 24u);
     ASSERT_EQ(png.substr(1, 3), "PNG");
     const auto be32 = [&](std::size_t at) {
-      return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
-             (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+      return (static_cast<unsigned char>(png[at]) << 24) |
+             (static_cast<unsigned char>(png[at + 1]) << 16) |
+             (static_cast<unsigned char>(png[at + 2]) << 8) |
+             static_cast<unsigned char>(png[at + 3]);
     };
     EXPECT_EQ(be32(16), std::lround(layout.media_width() * dpi / 72)) << dpi;
     EXPECT_EQ(be32(20), std::lround(layout.media_height() * dpi / 72)) << dpi;
@@ -224,8 +242,10 @@ TEST(RenderDocument, PngHasTheRequestedSize) {
 // A PNG larger than one image can be is refused, not half-drawn.
 TEST(RenderDocument, HugePngIsAnError) {
   const Layout layout = load_layout("a4-storyboard");
-  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 60), "Many");
-  EXPECT_THROW(render(document, layout, load_template("classic"), OutputFormat::kPng, 1200), InputError);
+  const ComicDocument document =
+      testing::synthetic_document(testing::synthetic_plan(layout, 60), "Many");
+  EXPECT_THROW(render(document, layout, load_template("classic"), OutputFormat::kPng, 1200),
+               InputError);
 }
 
 // Bleed: the output page is the trim page plus bleed, and the page colour
@@ -234,7 +254,8 @@ TEST(RenderDocument, BleedEnlargesThePage) {
   const Layout layout = load_layout("comic-book");
   ASSERT_GT(layout.bleed, 0);
   const ComicTemplate look = load_template("blueprint");
-  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 3), "Bleed");
+  const ComicDocument document =
+      testing::synthetic_document(testing::synthetic_plan(layout, 3), "Bleed");
   const std::string pdf = render(document, layout, look);
   const PdfInfo info = testing::read_pdf(pdf);
   ASSERT_EQ(info.pages.size(), 1u);
@@ -264,7 +285,8 @@ TEST(RenderDocument, BackgroundSheet) {
   const ComicTemplate look = read_template_file((dir / "sheet.xml").string());
   ASSERT_TRUE(look.background);
   const Layout layout = load_layout("a4-storyboard");
-  ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 30), "Sheet");
+  ComicDocument document =
+      testing::synthetic_document(testing::synthetic_plan(layout, 30), "Sheet");
   const std::string pdf = render(document, layout, look);
   const PdfInfo info = testing::read_pdf(pdf);
   ASSERT_GE(info.pages.size(), 2u);
@@ -275,7 +297,8 @@ TEST(RenderDocument, BackgroundSheet) {
   EXPECT_EQ(pdf.find("/Subtype /Image"), std::string::npos) << "the sheet was rasterised";
 
   // A page the sheet does not have is an error at the template's line.
-  std::ofstream(dir / "bad.xml") << "<template>\n  <background pdf=\"sheet.pdf\" page=\"3\"/>\n</template>";
+  std::ofstream(dir / "bad.xml")
+      << "<template>\n  <background pdf=\"sheet.pdf\" page=\"3\"/>\n</template>";
   const ComicTemplate bad = read_template_file((dir / "bad.xml").string());
   try {
     render(document, layout, bad);
@@ -308,7 +331,8 @@ namespace {
 TEST(RenderDocument, StackedPagesKeepTheirContent) {
   const Layout layout = load_layout("figure-strip");
   const ComicTemplate look = load_template("classic");
-  const ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 12), "Stack");
+  const ComicDocument document =
+      testing::synthetic_document(testing::synthetic_plan(layout, 12), "Stack");
   ASSERT_GE(document.pages.size(), 2u);
   RenderOptions options;
   options.format = OutputFormat::kPng;
@@ -336,13 +360,15 @@ TEST(RenderDocument, StackedPagesKeepTheirContent) {
   // Count dark pixels (figures, frames) in the first page's band.
   const auto band_ink = [&](int page) {
     int dark = 0;
-    const int top = static_cast<int>(page * layout.media_height()), bottom = static_cast<int>((page + 1) * layout.media_height());
+    const int top = static_cast<int>(page * layout.media_height()),
+              bottom = static_cast<int>((page + 1) * layout.media_height());
     for (int y = top; y < bottom; ++y)
       for (int x = 0; x < cairo_image_surface_get_width(image); ++x)
         if (data[y * stride + 4 * x + 1] < 80) ++dark;
     return dark;
   };
-  for (int page = 0; page < static_cast<int>(document.pages.size()); ++page) EXPECT_GT(band_ink(page), 500) << page;
+  for (int page = 0; page < static_cast<int>(document.pages.size()); ++page)
+    EXPECT_GT(band_ink(page), 500) << page;
   cairo_surface_destroy(image);
 }
 

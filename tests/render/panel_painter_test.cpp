@@ -1,10 +1,11 @@
-#include "render/panel_painter.h"
-
-#include <gtest/gtest.h>
+#include "dyncomic/render/panel_painter.h"
 
 #include <cmath>
 
-#include "layout/resources.h"
+#include <gtest/gtest.h>
+
+#include "dyncomic/layout/resources.h"
+
 #include "synthetic_scene.h"
 
 namespace dyncomic {
@@ -96,12 +97,13 @@ TEST(PaintPanel, GhostsEarlierPoses) {
   const Scene2D scene = testing::walking_scene(120, 3);
   const PanelImage image(scene, look);
   std::vector<double> heads;
-  for (const Scene2D::KeyPose& pose : scene.key_poses) heads.push_back(luminance(image.at_scene(*pose.head)));
+  for (const Scene2D::KeyPose& pose : scene.key_poses)
+    heads.push_back(luminance(image.at_scene(*pose.head)));
   ASSERT_EQ(heads.size(), 3u);
-  EXPECT_LT(heads[2], 0.05);         // black
+  EXPECT_LT(heads[2], 0.05);  // black
   EXPECT_GT(heads[1], heads[2] + 0.2);
   EXPECT_GT(heads[0], heads[1] + 0.2);
-  EXPECT_LT(heads[0], 0.95);         // still visible
+  EXPECT_LT(heads[0], 0.95);  // still visible
 }
 
 // Both trajectories appear, each in its own colour, and the ground line.

@@ -1,7 +1,5 @@
 #include "pdf_inspect.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -9,11 +7,12 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <cairo.h>
-#include <poppler.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <cairo.h>
+#include <gtest/gtest.h>
+#include <poppler.h>
 
 namespace dyncomic::testing {
 namespace {
@@ -129,7 +128,8 @@ double ink_fraction(const std::string& pdf, int page_index, const Rect& rect, un
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) {
       const unsigned char* px = data + y * stride + 4 * x;  // B G R X
-      if (std::abs(px[2] - br) > 48 || std::abs(px[1] - bg) > 48 || std::abs(px[0] - bb) > 48) ++inked;
+      if (std::abs(px[2] - br) > 48 || std::abs(px[1] - bg) > 48 || std::abs(px[0] - bb) > 48)
+        ++inked;
     }
   }
   cairo_surface_destroy(surface);
@@ -144,8 +144,9 @@ PdfRaster::PdfRaster(const std::string& pdf, double dpi) : scale_(dpi / 72.0) {
     PopplerPage* page = poppler_document_get_page(document.doc, i);
     double w = 0, h = 0;
     poppler_page_get_size(page, &w, &h);
-    cairo_surface_t* surface = cairo_image_surface_create(
-        CAIRO_FORMAT_RGB24, static_cast<int>(std::ceil(w * scale_)), static_cast<int>(std::ceil(h * scale_)));
+    cairo_surface_t* surface =
+        cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(std::ceil(w * scale_)),
+                                   static_cast<int>(std::ceil(h * scale_)));
     cairo_t* cr = cairo_create(surface);
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
@@ -164,7 +165,8 @@ PdfRaster::~PdfRaster() {
 
 double PdfRaster::ink(int page, const Rect& rect, unsigned background) const {
   auto* surface = static_cast<cairo_surface_t*>(images_.at(static_cast<std::size_t>(page)));
-  const int width = cairo_image_surface_get_width(surface), height = cairo_image_surface_get_height(surface);
+  const int width = cairo_image_surface_get_width(surface),
+            height = cairo_image_surface_get_height(surface);
   const int x0 = std::clamp(static_cast<int>(std::ceil(rect.x * scale_)), 0, width);
   const int y0 = std::clamp(static_cast<int>(std::ceil(rect.y * scale_)), 0, height);
   const int x1 = std::clamp(static_cast<int>((rect.x + rect.w) * scale_), 0, width);
@@ -177,7 +179,8 @@ double PdfRaster::ink(int page, const Rect& rect, unsigned background) const {
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
       const unsigned char* px = data + y * stride + 4 * x;
-      if (std::abs(px[2] - br) > 48 || std::abs(px[1] - bg) > 48 || std::abs(px[0] - bb) > 48) ++inked;
+      if (std::abs(px[2] - br) > 48 || std::abs(px[1] - bg) > 48 || std::abs(px[0] - bb) > 48)
+        ++inked;
     }
   }
   return static_cast<double>(inked) / (static_cast<double>(x1 - x0) * (y1 - y0));
@@ -234,7 +237,8 @@ std::vector<PdfFont> pdf_fonts(const std::string& pdf_path) {
       while (!s.empty() && s.back() == ' ') s.pop_back();
       return s;
     };
-    fonts.push_back({trim(line.substr(0, type_at)), trim(line.substr(type_at, encoding_at - type_at)),
+    fonts.push_back({trim(line.substr(0, type_at)),
+                     trim(line.substr(type_at, encoding_at - type_at)),
                      line.substr(emb_at, 3) == "yes"});
   }
   return fonts;

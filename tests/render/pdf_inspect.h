@@ -5,14 +5,14 @@
 #include <string>
 #include <vector>
 
-#include "compose/page_layout.h"
-#include "layout/color.h"
+#include "dyncomic/compose/page_layout.h"
+#include "dyncomic/layout/color.h"
 
 namespace dyncomic::testing {
 
 struct PdfCharBox {
-  std::string text;     // one character (UTF-8)
-  Rect box;             // points, y down
+  std::string text;  // one character (UTF-8)
+  Rect box;          // points, y down
 };
 
 struct PdfPageInfo {
@@ -24,7 +24,7 @@ struct PdfPageInfo {
 struct PdfInfo {
   std::vector<PdfPageInfo> pages;
   std::string title, creator;
-  long long creation_date = -1;   // seconds since 1970
+  long long creation_date = -1;      // seconds since 1970
   std::vector<std::string> outline;  // every entry's title, depth first
 };
 

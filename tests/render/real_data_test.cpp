@@ -1,20 +1,21 @@
 // Issue 5, "What must hold", on real motion capture: every motion of
 // ../shared/data/cmu-* and a sample of bandai-1, with every shipped layout ×
 // template, read back as a user's tools would.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
 
-#include "compose/page_planner.h"
-#include "layout/resources.h"
-#include "motion/bvh_reader.h"
-#include "motion/forward_kinematics.h"
-#include "motion/normalize.h"
+#include <gtest/gtest.h>
+
+#include "dyncomic/compose/page_planner.h"
+#include "dyncomic/layout/resources.h"
+#include "dyncomic/motion/bvh_reader.h"
+#include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/normalize.h"
+#include "dyncomic/render/comic_renderer.h"
+#include "dyncomic/tree/tree_builder.h"
+
 #include "pdf_inspect.h"
-#include "render/comic_renderer.h"
 #include "support/shared_data.h"
-#include "tree/tree_builder.h"
 
 namespace dyncomic {
 namespace {
@@ -66,7 +67,8 @@ TEST(RealData, EveryMotionEveryLayoutEveryTemplate) {
           EXPECT_EQ(check.exit_code, 0) << check.output;
           for (const testing::PdfFont& font : testing::pdf_fonts(path)) {
             EXPECT_TRUE(font.embedded) << font.name;
-            EXPECT_EQ(font.type.find("Type 3"), std::string::npos) << font.name << ": " << font.type;
+            EXPECT_EQ(font.type.find("Type 3"), std::string::npos)
+                << font.name << ": " << font.type;
           }
           fs::remove(path);
         }
@@ -80,13 +82,15 @@ TEST(RealData, EveryMotionEveryLayoutEveryTemplate) {
           const std::string text = squeeze(info.pages[p].text);
           for (const RowLayout& row : plan.pages[p].rows) {
             for (const PanelPlacement& panel : row.panels) {
-              const std::string caption = caption_text(layout.caption, poses, panel.frames, ++panel_number);
+              const std::string caption =
+                  caption_text(layout.caption, poses, panel.frames, ++panel_number);
               EXPECT_NE(text.find(squeeze(caption)), std::string::npos) << caption;
               // Ink inside the panel, away from its frame: the picture is drawn.
               const Rect inner{panel.panel.x + layout.bleed + 5, panel.panel.y + layout.bleed + 5,
                                panel.panel.w - 10, panel.panel.h - 10};
               EXPECT_GT(raster.ink(static_cast<int>(p), inner, rgb(look.panel.fill)), 0.005)
-                  << "panel " << panel_number << " (frames " << panel.frames.first << "-" << panel.frames.last << ")";
+                  << "panel " << panel_number << " (frames " << panel.frames.first << "-"
+                  << panel.frames.last << ")";
             }
           }
         }

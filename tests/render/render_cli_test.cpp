@@ -1,14 +1,14 @@
 // `dyncomic demo` and `dyncomic timebar` run as a user runs them.
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "layout/resources.h"
+#include "dyncomic/layout/resources.h"
+
 #include "pdf_inspect.h"
 #include "support/run_command.h"
 #include "support/shared_data.h"
@@ -71,15 +71,18 @@ TEST_F(RenderCli, DemoToStandardOutputAndPng) {
   EXPECT_EQ(png.out.substr(1, 3), "PNG");
   // A4 at 30 dpi: 248 × 351 pixels per page.
   const auto be32 = [&](std::size_t at) {
-    return (static_cast<unsigned char>(png.out[at]) << 24) | (static_cast<unsigned char>(png.out[at + 1]) << 16) |
-           (static_cast<unsigned char>(png.out[at + 2]) << 8) | static_cast<unsigned char>(png.out[at + 3]);
+    return (static_cast<unsigned char>(png.out[at]) << 24) |
+           (static_cast<unsigned char>(png.out[at + 1]) << 16) |
+           (static_cast<unsigned char>(png.out[at + 2]) << 8) |
+           static_cast<unsigned char>(png.out[at + 3]);
   };
   EXPECT_EQ(be32(16), 248);
   EXPECT_EQ(be32(20) % 351, 0);
 }
 
 TEST_F(RenderCli, JapaneseTitle) {
-  const std::string title = "\xE6\xAD\xA9\xE3\x81\x84\xE3\x81\xA6\xE6\x89\x8B\xE3\x82\x92\xE6\x8C\xAF\xE3\x82\x8B";
+  const std::string title =
+      "\xE6\xAD\xA9\xE3\x81\x84\xE3\x81\xA6\xE6\x89\x8B\xE3\x82\x92\xE6\x8C\xAF\xE3\x82\x8B";
   ASSERT_EQ(run_dyncomic({"demo", "-o", path("ja.pdf"), "--title", title}).exit_code, 0);
   const testing::PdfInfo info = testing::read_pdf(read(path("ja.pdf")));
   EXPECT_EQ(info.title, title);
@@ -90,17 +93,21 @@ TEST_F(RenderCli, JapaneseTitle) {
 // A malformed layout or template: exit 1, "file:line:col: message", and no
 // output file — an existing one stays as it was.
 TEST_F(RenderCli, MalformedLayoutOrTemplate) {
-  const std::string layout = write("bad-layout.xml", "<layout>\n  <page size=\"A4\" colour=\"red\"/>\n</layout>\n");
-  const std::string look = write("bad-template.xml", "<template>\n<figure width=\"thick\"/>\n</template>\n");
+  const std::string layout =
+      write("bad-layout.xml", "<layout>\n  <page size=\"A4\" colour=\"red\"/>\n</layout>\n");
+  const std::string look =
+      write("bad-template.xml", "<template>\n<figure width=\"thick\"/>\n</template>\n");
   const auto bad_layout = run_dyncomic({"demo", "-o", path("x.pdf"), "--layout", layout});
   EXPECT_EQ(bad_layout.exit_code, 1);
-  EXPECT_TRUE(bad_layout.err.starts_with(layout + ":2:19: unknown attribute 'colour' on <page>")) << bad_layout.err;
+  EXPECT_TRUE(bad_layout.err.starts_with(layout + ":2:19: unknown attribute 'colour' on <page>"))
+      << bad_layout.err;
   EXPECT_FALSE(fs::exists(path("x.pdf")));
 
   const std::string existing = write("keep.pdf", "old bytes");
   const auto bad_template = run_dyncomic({"demo", "-o", existing, "--template", look});
   EXPECT_EQ(bad_template.exit_code, 1);
-  EXPECT_TRUE(bad_template.err.starts_with(look + ":2:9: 'thick' is no length")) << bad_template.err;
+  EXPECT_TRUE(bad_template.err.starts_with(look + ":2:9: 'thick' is no length"))
+      << bad_template.err;
   EXPECT_EQ(read(existing), "old bytes");
   // Nothing else was left behind (no temporary file).
   EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 3);
@@ -129,23 +136,29 @@ TEST_F(RenderCli, TimebarOnRealData) {
   EXPECT_NEAR(info.pages[0].width, 180 * 72 / 25.4, 0.01);
   // Time labels under the axis, ending in seconds.
   EXPECT_TRUE(std::regex_search(info.pages[0].text, std::regex("[0-9] ?s"))) << info.pages[0].text;
-  const auto svg = run_dyncomic({"timebar", motion, "-o", path("bar.svg"), "--width", "120mm", "--template", "paper"});
+  const auto svg = run_dyncomic(
+      {"timebar", motion, "-o", path("bar.svg"), "--width", "120mm", "--template", "paper"});
   ASSERT_EQ(svg.exit_code, 0) << svg.err;
   EXPECT_NE(read(path("bar.svg")).find("width=\"340.157"), std::string::npos);
 }
 
 // A bad motion: exit 1, the file and line of the problem, no output.
 TEST_F(RenderCli, TimebarBadMotion) {
-  const std::string motion = write("broken.bvh",
-                                   "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n"
-                                   "}\nMOTION\nFrames: 2\nFrame Time: 0.0333\n0 0 0\n0 0\n");
+  const std::string motion =
+      write("broken.bvh",
+            "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition Zposition\n"
+            "}\nMOTION\nFrames: 2\nFrame Time: 0.0333\n0 0 0\n0 0\n");
   const auto result = run_dyncomic({"timebar", motion, "-o", path("bar.pdf")});
   EXPECT_EQ(result.exit_code, 1);
-  EXPECT_TRUE(std::regex_search(result.err, std::regex("^" + std::regex_replace(motion, std::regex("[.]"), "[.]") + ":[0-9]+")))
+  EXPECT_TRUE(std::regex_search(
+      result.err,
+      std::regex("^" + std::regex_replace(motion, std::regex("[.]"), "[.]") + ":[0-9]+")))
       << result.err;
   EXPECT_FALSE(fs::exists(path("bar.pdf")));
-  EXPECT_EQ(run_dyncomic({"timebar", motion, "-o", path("bar.pdf"), "--width", "12qq"}).exit_code, 2);
-  EXPECT_EQ(run_dyncomic({"timebar", motion, "-o", path("bar.pdf"), "--width", "5mm"}).exit_code, 2);
+  EXPECT_EQ(run_dyncomic({"timebar", motion, "-o", path("bar.pdf"), "--width", "12qq"}).exit_code,
+            2);
+  EXPECT_EQ(run_dyncomic({"timebar", motion, "-o", path("bar.pdf"), "--width", "5mm"}).exit_code,
+            2);
 }
 
 // `dyncomic comic -o`: the pages drawn are the pages planned. The plan
@@ -176,8 +189,8 @@ void expect_pdf_follows_plan(const std::string& pdf, const nlohmann::json& plan,
 
 TEST_F(RenderCli, ComicDrawsThePagesItPlans) {
   const std::string example = std::string(DYNCOMIC_SOURCE_DIR) + "/examples/walk_and_wave.bvh";
-  const auto result = run_dyncomic({"comic", example, "-o", path("walk.pdf"), "--plan", path("walk.json"),
-                                    "--panels", "12", "--template", "paper"});
+  const auto result = run_dyncomic({"comic", example, "-o", path("walk.pdf"), "--plan",
+                                    path("walk.json"), "--panels", "12", "--template", "paper"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   EXPECT_EQ(result.err, "wrote " + path("walk.pdf") + ": 1 page, 12 panels (panels)\n");
   const auto plan = nlohmann::json::parse(read(path("walk.json")));
@@ -197,8 +210,9 @@ TEST_F(RenderCli, ComicOnRealDataInEveryLayout) {
   const std::string motion = (testing::shared_data_dir() / "cmu-131" / "131_03.bvh").string();
   for (const char* layout : {"a4-storyboard", "letter-landscape", "figure-strip", "comic-book"}) {
     SCOPED_TRACE(layout);
-    const auto result = run_dyncomic({"comic", motion, "--layout", layout, "--fit", "-o", path("c.pdf"),
-                                      "--plan", path("c.json"), "--template", "blueprint"});
+    const auto result =
+        run_dyncomic({"comic", motion, "--layout", layout, "--fit", "-o", path("c.pdf"), "--plan",
+                      path("c.json"), "--template", "blueprint"});
     ASSERT_EQ(result.exit_code, 0) << result.err;
     const auto plan = nlohmann::json::parse(read(path("c.json")));
     const double bleed = load_layout(layout).bleed;  // comic-book: 1/8 in
@@ -208,17 +222,25 @@ TEST_F(RenderCli, ComicOnRealDataInEveryLayout) {
 
 TEST_F(RenderCli, ComicWritesSvgAndPng) {
   const std::string example = std::string(DYNCOMIC_SOURCE_DIR) + "/examples/walk_and_wave.bvh";
-  ASSERT_EQ(run_dyncomic({"comic", example, "-o", path("w.svg"), "--layout", "figure-strip"}).exit_code, 0);
+  ASSERT_EQ(
+      run_dyncomic({"comic", example, "-o", path("w.svg"), "--layout", "figure-strip"}).exit_code,
+      0);
   const std::string svg = read(path("w.svg"));
   EXPECT_TRUE(svg.starts_with("<?xml")) << svg.substr(0, 40);
   if (testing::have_tool("rsvg-convert")) {
-    EXPECT_EQ(testing::run_tool("rsvg-convert -o '" + path("w.svg.png") + "' '" + path("w.svg") + "'").exit_code, 0);
+    EXPECT_EQ(
+        testing::run_tool("rsvg-convert -o '" + path("w.svg.png") + "' '" + path("w.svg") + "'")
+            .exit_code,
+        0);
   }
-  ASSERT_EQ(run_dyncomic({"comic", example, "-o", path("w.png"), "--dpi", "36", "--panels", "3"}).exit_code, 0);
+  ASSERT_EQ(run_dyncomic({"comic", example, "-o", path("w.png"), "--dpi", "36", "--panels", "3"})
+                .exit_code,
+            0);
   const std::string png = read(path("w.png"));
   ASSERT_GT(png.size(), 24u);
   const auto be32 = [&](std::size_t at) {
-    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+    return (static_cast<unsigned char>(png[at]) << 24) |
+           (static_cast<unsigned char>(png[at + 1]) << 16) |
            (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
   };
   EXPECT_EQ(be32(16), 298);  // A4 at 36 dpi: 8.27 in × 36
@@ -242,10 +264,13 @@ TEST_F(RenderCli, ComicFailuresLeaveNoOutput) {
   const std::string layout = write("bad.xml", "<layout>\n  <panels height=\"-4mm\"/>\n</layout>\n");
   const auto bad_layout = run_dyncomic({"comic", example, "-o", path("x.pdf"), "--layout", layout});
   EXPECT_EQ(bad_layout.exit_code, 1);
-  EXPECT_TRUE(std::regex_search(bad_layout.err, std::regex("^" + std::regex_replace(layout, std::regex("[.]"), "[.]") + ":2:[0-9]+: ")))
+  EXPECT_TRUE(std::regex_search(
+      bad_layout.err,
+      std::regex("^" + std::regex_replace(layout, std::regex("[.]"), "[.]") + ":2:[0-9]+: ")))
       << bad_layout.err;
   EXPECT_FALSE(fs::exists(path("x.pdf")));
-  const std::string motion = write("broken.bvh", "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n}\nMOTION\nFrames: x\n");
+  const std::string motion =
+      write("broken.bvh", "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n}\nMOTION\nFrames: x\n");
   const std::string existing = write("keep.pdf", "old bytes");
   const auto bad_motion = run_dyncomic({"comic", motion, "-o", existing, "--plan", path("p.json")});
   EXPECT_EQ(bad_motion.exit_code, 1);

@@ -1,9 +1,9 @@
-#include "render/shaped_text.h"
+#include "dyncomic/render/shaped_text.h"
 
 #include <gtest/gtest.h>
 
-#include "common/error.h"
-#include "layout/resources.h"
+#include "dyncomic/common/error.h"
+#include "dyncomic/layout/resources.h"
 
 namespace dyncomic {
 namespace {
@@ -13,7 +13,10 @@ const FontFace& comic_neue() {
 }
 
 TEST(ShapeLine, LatinInTheShippedFont) {
-  const ShapedLine line = shape_line("frames 12\xE2\x80\x93" "240", comic_neue(), 10, "test");
+  const ShapedLine line = shape_line(
+      "frames 12\xE2\x80\x93"
+      "240",
+      comic_neue(), 10, "test");
   ASSERT_EQ(line.runs.size(), 1u);
   EXPECT_EQ(line.runs[0].face, &comic_neue());
   EXPECT_EQ(line.runs[0].glyphs.size(), 13u);
@@ -64,15 +67,21 @@ TEST(ShapeLine, MissingGlyphIsAnError) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     const std::string message = e.what();
-    EXPECT_TRUE(message.starts_with("--title: no installed font has a glyph for U+F0000")) << message;
+    EXPECT_TRUE(message.starts_with("--title: no installed font has a glyph for U+F0000"))
+        << message;
   }
 }
 
 TEST(ShapeLine, InvalidUtf8BecomesReplacementCharacter) {
-  const ShapedLine line = shape_line("a\xFF" "b", comic_neue(), 10, "test");
+  const ShapedLine line = shape_line(
+      "a\xFF"
+      "b",
+      comic_neue(), 10, "test");
   std::string text;
   for (const GlyphRun& run : line.runs) text += run.utf8;
-  EXPECT_EQ(text, "a\xEF\xBF\xBD" "b");
+  EXPECT_EQ(text,
+            "a\xEF\xBF\xBD"
+            "b");
 }
 
 }  // namespace

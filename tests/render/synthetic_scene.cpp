@@ -18,7 +18,8 @@ Scene2D::KeyPose figure(double x, double phase, int frame) {
   const Vector2d hip(x, hip_y);
   const Vector2d neck(x + 0.05, hip_y + 0.55);
   const Vector2d head(x + 0.07, hip_y + 0.68);
-  const auto limb = [&](Vector2d root, double angle, double bend, double l1, double l2, double depth) {
+  const auto limb = [&](Vector2d root, double angle, double bend, double l1, double l2,
+                        double depth) {
     const Vector2d knee = root + l1 * Vector2d(std::sin(angle), -std::cos(angle));
     const Vector2d foot = knee + l2 * Vector2d(std::sin(angle - bend), -std::cos(angle - bend));
     pose.bones.push_back({root, knee, depth});
@@ -29,7 +30,8 @@ Scene2D::KeyPose figure(double x, double phase, int frame) {
   pose.bones.push_back({neck, head - Vector2d(0, 0.1), 0.0});
   const double swing = 0.45 * std::sin(phase);
   limb(hip, swing, 0.1 + 0.4 * std::max(0.0, std::sin(phase + 1.2)), 0.47, 0.47, 0.1);
-  limb(hip, -swing, 0.1 + 0.4 * std::max(0.0, std::sin(phase + 1.2 + std::numbers::pi)), 0.47, 0.47, -0.1);
+  limb(hip, -swing, 0.1 + 0.4 * std::max(0.0, std::sin(phase + 1.2 + std::numbers::pi)), 0.47, 0.47,
+       -0.1);
   limb(neck, -0.6 * swing, -0.3, 0.3, 0.28, 0.12);
   limb(neck, 0.6 * swing, -0.3, 0.3, 0.28, -0.12);
   pose.head = head;
@@ -49,16 +51,18 @@ Scene2D walking_scene(int frames, int poses, double distance, double turn) {
     for (int f = 0; f < frames; ++f) {
       const double t = frames > 1 ? static_cast<double>(f) / (frames - 1) : 0;
       const double phase = 2 * std::numbers::pi * 2.5 * t;
-      const Vector2d p = k == 0 ? Vector2d(path_x(t) + 0.2 * std::sin(phase), 1.0 + 0.06 * std::cos(phase))
-                                : Vector2d(path_x(t) + 0.25 * std::sin(phase + 1),
-                                           0.04 + 0.12 * std::max(0.0, std::sin(phase)));
+      const Vector2d p =
+          k == 0 ? Vector2d(path_x(t) + 0.2 * std::sin(phase), 1.0 + 0.06 * std::cos(phase))
+                 : Vector2d(path_x(t) + 0.25 * std::sin(phase + 1),
+                            0.04 + 0.12 * std::max(0.0, std::sin(phase)));
       trajectory.points.push_back(p + Vector2d(0, path_y(t)));
       trajectory.frames.push_back(f);
     }
   }
   for (int i = 0; i < poses; ++i) {
     const double t = poses > 1 ? static_cast<double>(i) / (poses - 1) : 0.5;
-    Scene2D::KeyPose pose = figure(path_x(t), 2 * std::numbers::pi * 2.5 * t, static_cast<int>(t * (frames - 1)));
+    Scene2D::KeyPose pose =
+        figure(path_x(t), 2 * std::numbers::pi * 2.5 * t, static_cast<int>(t * (frames - 1)));
     for (Scene2D::Bone& b : pose.bones) {
       b.from.y() += path_y(t);
       b.to.y() += path_y(t);
@@ -150,9 +154,10 @@ ComicDocument synthetic_document(const PageLayout& plan, const std::string& titl
       for (const PanelPlacement& p : row.panels) {
         char caption[96];
         std::snprintf(caption, sizeof caption, "frames %d\xE2\x80\x93%d\n%.2f\xE2\x80\x93%.2f s",
-                      p.frames.first, p.frames.last, p.frames.first / 120.0, (p.frames.last + 1) / 120.0);
-        out.panels.push_back({p.panel, p.caption, walking_scene(120, 3, 2.0, p.node % 3 == 2 ? 0.8 : 0.0),
-                              caption});
+                      p.frames.first, p.frames.last, p.frames.first / 120.0,
+                      (p.frames.last + 1) / 120.0);
+        out.panels.push_back(
+            {p.panel, p.caption, walking_scene(120, 3, 2.0, p.node % 3 == 2 ? 0.8 : 0.0), caption});
       }
     }
     document.pages.push_back(std::move(out));

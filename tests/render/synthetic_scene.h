@@ -4,10 +4,10 @@
 
 #include <string>
 
-#include "compose/page_layout.h"
-#include "layout/layout.h"
-#include "render/comic_document.h"
-#include "snapshot/scene2d.h"
+#include "dyncomic/compose/page_layout.h"
+#include "dyncomic/layout/layout.h"
+#include "dyncomic/render/comic_document.h"
+#include "dyncomic/snapshot/scene2d.h"
 
 namespace dyncomic::testing {
 

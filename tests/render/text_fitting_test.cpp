@@ -1,4 +1,4 @@
-#include "render/text_fitting.h"
+#include "dyncomic/render/text_fitting.h"
 
 #include <gtest/gtest.h>
 
@@ -35,17 +35,31 @@ TEST(FitText, Table) {
       {"shrinks more", "abcdefghijk abcdefghijk", box, 7.25, {"abcdefghijk", "abcdefghijk"}, false},
       // A word too long for a line is cut between characters: at 5.25 pt a
       // line holds 15 characters, and three lines are 19.7 pt high.
-      {"cuts a long word", "abcdefghijklmnopqrstuvwxyz0123456789ABCD", box, 5.25,
-       {"abcdefghijklmno", "pqrstuvwxyz0123", "456789ABCD"}, false},
+      {"cuts a long word",
+       "abcdefghijklmnopqrstuvwxyz0123456789ABCD",
+       box,
+       5.25,
+       {"abcdefghijklmno", "pqrstuvwxyz0123", "456789ABCD"},
+       false},
       // Too much text: five lines at 4 pt are 25 pt high; the four that fit
       // are kept, the last ending in "…" (20 characters, just 40 pt).
-      {"truncates with ellipsis", "aaaa bbbb cccc dddd eeee ffff gggg hhhh iiii jjjj kkkk llll mmmm nnnn oooo pppp qqqq",
-       box, 4,
-       {"aaaa bbbb cccc dddd", "eeee ffff gggg hhhh", "iiii jjjj kkkk llll", "mmmm nnnn oooo pppp\xE2\x80\xA6"},
+      {"truncates with ellipsis",
+       "aaaa bbbb cccc dddd eeee ffff gggg hhhh iiii jjjj kkkk llll mmmm nnnn oooo pppp qqqq",
+       box,
+       4,
+       {"aaaa bbbb cccc dddd", "eeee ffff gggg hhhh", "iiii jjjj kkkk llll",
+        "mmmm nnnn oooo pppp\xE2\x80\xA6"},
        true},
       // CJK breaks between any two characters.
-      {"breaks CJK", "\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9",
-       box, 8, {"\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9\xE3\x81\x8F", "\xE6\xAD\xA9"}, false},
+      {"breaks CJK",
+       "\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9\xE3"
+       "\x81\x8F\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9",
+       box,
+       8,
+       {"\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9\xE3\x81\x8F\xE6\xAD\xA9\xE3"
+        "\x81\x8F\xE6\xAD\xA9\xE3\x81\x8F",
+        "\xE6\xAD\xA9"},
+       false},
       {"empty", "", box, 8, {""}, false},
   };
   for (const Case& c : cases) {
@@ -70,7 +84,8 @@ TEST(FitText, AlwaysInsideTheBox) {
         const FittedText fitted = fit_text(text, box, half_em);
         SCOPED_TRACE(text + " in " + std::to_string(width) + "x" + std::to_string(height));
         ASSERT_FALSE(fitted.lines.empty());
-        EXPECT_LE(static_cast<double>(fitted.lines.size()) * fitted.size * box.line_spacing, height + 1e-9);
+        EXPECT_LE(static_cast<double>(fitted.lines.size()) * fitted.size * box.line_spacing,
+                  height + 1e-9);
         for (const std::string& line : fitted.lines) {
           // A single character wider than the box is the one exception (kept, clipped).
           if (half_em(line) > 1) {

@@ -1,10 +1,11 @@
-#include "snapshot/key_pose_selection.h"
+#include "dyncomic/snapshot/key_pose_selection.h"
 
 #include <algorithm>
 
 #include <gtest/gtest.h>
 
-#include "snapshot/body_model.h"
+#include "dyncomic/snapshot/body_model.h"
+
 #include "snapshot/test_poses.h"
 
 namespace dyncomic {
@@ -20,7 +21,8 @@ using testing::set_figure;
 // threshold kKeyPoseMinDistanceFraction is 8%), 0.2 and 2.6 are 23% apart,
 // 1.2 and 2.6 16% (pose_distance in the figure's terms).
 Poses blocks(const std::vector<double>& spreads, const std::vector<double>& knees = {}) {
-  Poses poses = blank_poses(figure_names(), figure_parents(), 10 * static_cast<int>(spreads.size()));
+  Poses poses =
+      blank_poses(figure_names(), figure_parents(), 10 * static_cast<int>(spreads.size()));
   for (int f = 0; f < poses.frame_count; ++f)
     set_figure(poses, f, Eigen::Vector3d(0.05 * f, 0.95, 0), spreads[f / 10],
                knees.empty() ? 0.0 : knees[f / 10]);

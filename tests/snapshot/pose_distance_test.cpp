@@ -1,14 +1,14 @@
-#include "snapshot/pose_distance.h"
+#include "dyncomic/snapshot/pose_distance.h"
 
 #include <cmath>
 #include <numbers>
 #include <random>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
+#include "dyncomic/snapshot/body_model.h"
 
-#include "snapshot/body_model.h"
 #include "snapshot/test_poses.h"
 #include "support/shared_data.h"
 
@@ -83,7 +83,8 @@ TEST(PoseDistance, IsTheBestAlignmentAmongAllTurns) {
     const BodyModel body = make_body_model(poses);
     auto centroid = [&](int f) {
       Eigen::Vector3d c = Eigen::Vector3d::Zero();
-      for (int k = 0; k < body.point_count(); ++k) c += body.weights[k] * poses.at(f, body.points[k]);
+      for (int k = 0; k < body.point_count(); ++k)
+        c += body.weights[k] * poses.at(f, body.points[k]);
       c.y() = 0;
       return c;
     };
@@ -121,8 +122,8 @@ TEST(PoseDistance, LeavesHelperJointsOut) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   // bandai-1's joint_Root stays at the origin while the body walks away: it
   // is no body point, so it neither counts in distances nor gets a weight.
-  const auto path = ::dyncomic::testing::shared_data_dir() /
-                    "bandai-1/data/dataset-1_walk_normal_001.bvh";
+  const auto path =
+      ::dyncomic::testing::shared_data_dir() / "bandai-1/data/dataset-1_walk_normal_001.bvh";
   const Poses poses = testing::normalized_from_file(path);
   ASSERT_EQ(poses.joint_names[0], "joint_Root");
   const BodyModel body = make_body_model(poses);

@@ -1,4 +1,4 @@
-#include "snapshot/segmentation.h"
+#include "dyncomic/snapshot/segmentation.h"
 
 #include <cmath>
 #include <numbers>
@@ -69,7 +69,8 @@ TEST(Segmentation, SameCutsAtAnyFrameRateAndUnit) {
   poses.body_height *= 100.0;
   const std::vector<FrameRange> segments = segment_monotonic(poses);
   ASSERT_EQ(segments.size(), turns.size() - 1);
-  for (std::size_t k = 0; k + 1 < segments.size(); ++k) EXPECT_NEAR(segments[k].last, turns[k + 1], 6);
+  for (std::size_t k = 0; k + 1 < segments.size(); ++k)
+    EXPECT_NEAR(segments[k].last, turns[k + 1], 6);
 }
 
 TEST(Segmentation, StillStretchWithJitterStaysOneSegment) {
@@ -79,7 +80,8 @@ TEST(Segmentation, StillStretchWithJitterStaysOneSegment) {
     set_figure(poses, f, Eigen::Vector3d(0, 0.95, 0), 0.3);
     for (int j = 0; j < poses.joint_count(); ++j)
       testing::position(poses, f, j) +=
-          0.001 * Eigen::Vector3d(std::sin(f * 2.1 + j), std::sin(f * 3.7 + 2 * j), std::sin(f * 5.3 + 3 * j));
+          0.001 * Eigen::Vector3d(std::sin(f * 2.1 + j), std::sin(f * 3.7 + 2 * j),
+                                  std::sin(f * 5.3 + 3 * j));
   }
   const std::vector<FrameRange> segments = segment_monotonic(poses);
   ASSERT_EQ(segments.size(), 1u);
@@ -121,7 +123,8 @@ TEST(Segmentation, CutsWhereTwoSubjectsTouchAndPart) {
   for (int f = 0; f < poses.frame_count; ++f) {
     double nearest = 1e9;
     for (int a = 0; a < 10; ++a)
-      for (int b = 10; b < 20; ++b) nearest = std::min(nearest, (poses.at(f, a) - poses.at(f, b)).norm());
+      for (int b = 10; b < 20; ++b)
+        nearest = std::min(nearest, (poses.at(f, a) - poses.at(f, b)).norm());
     if (nearest <= reach) {
       if (first_touch < 0) first_touch = f;
       last_touch = f;
@@ -162,8 +165,8 @@ TEST(Segmentation, LongStillStartOfARealDanceIsOneSegment) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   // dance-short_normal_001 stands still for its first 9 seconds (the speed
   // stays below 0.04 body heights per second until frame 270).
-  const auto path = ::dyncomic::testing::shared_data_dir() /
-                    "bandai-1/data/dataset-1_dance-short_normal_001.bvh";
+  const auto path =
+      ::dyncomic::testing::shared_data_dir() / "bandai-1/data/dataset-1_dance-short_normal_001.bvh";
   const Poses poses = testing::normalized_from_file(path);
   const std::vector<double> speed = smoothed_body_speed(poses);
   for (int f = 0; f < 260; ++f) ASSERT_LT(speed[f], 0.04) << f;

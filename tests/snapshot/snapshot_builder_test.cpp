@@ -1,14 +1,14 @@
-#include "snapshot/snapshot_builder.h"
+#include "dyncomic/snapshot/snapshot_builder.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
+#include "dyncomic/snapshot/segmentation.h"
 
-#include "snapshot/segmentation.h"
 #include "snapshot/test_poses.h"
 #include "support/shared_data.h"
 
@@ -102,7 +102,8 @@ TEST(MakeScene, SimplifiesTrajectoriesWithinTolerance) {
   Poses poses = blank_poses(figure_names(), figure_parents(), 240);
   for (int f = 0; f < 240; ++f) {
     const double a = f / 240.0 * 2 * std::numbers::pi;
-    set_figure(poses, f, Eigen::Vector3d(2 * std::cos(a), 0.95, 2 * std::sin(a)), 0.3 + 0.2 * std::sin(8 * a));
+    set_figure(poses, f, Eigen::Vector3d(2 * std::cos(a), 0.95, 2 * std::sin(a)),
+               0.3 + 0.2 * std::sin(8 * a));
   }
   Snapshot snapshot;
   snapshot.range = {0, 239};
@@ -116,8 +117,10 @@ TEST(MakeScene, SimplifiesTrajectoriesWithinTolerance) {
   // The unsimplified projection, as make_scene documents it.
   Eigen::Vector3d low = Eigen::Vector3d::Constant(1e9), high = -low;
   for (int j : {0, 4})
-    for (int f = 0; f < 240; ++f) low = low.cwiseMin(poses.at(f, j)), high = high.cwiseMax(poses.at(f, j));
-  for (int j : body.points) low = low.cwiseMin(poses.at(239, j)), high = high.cwiseMax(poses.at(239, j));
+    for (int f = 0; f < 240; ++f)
+      low = low.cwiseMin(poses.at(f, j)), high = high.cwiseMax(poses.at(f, j));
+  for (int j : body.points)
+    low = low.cwiseMin(poses.at(239, j)), high = high.cwiseMax(poses.at(239, j));
   const Eigen::Vector3d centre = 0.5 * (low + high);
   const Eigen::Vector3d right = snapshot.screen_up.cross(snapshot.view_direction);
   const double tolerance = kSceneToleranceFraction * poses.body_height;
@@ -147,7 +150,8 @@ TEST(MakeSnapshot, RealMotionsGiveValidSnapshotsAndScenes) {
   for (const char* name : {"cmu-131/131_03.bvh", "cmu-cc/005_02.bvh", "zup/131_02_zup.bvh",
                            "bandai-1/data/dataset-1_kick_normal_001.bvh"}) {
     SCOPED_TRACE(name);
-    const Poses poses = testing::normalized_from_file(::dyncomic::testing::shared_data_dir() / name);
+    const Poses poses =
+        testing::normalized_from_file(::dyncomic::testing::shared_data_dir() / name);
     const BodyModel body = make_body_model(poses);
     const std::vector<int> pool = pool_of(poses);
     SnapshotContext context;
@@ -195,8 +199,8 @@ TEST(MakeScene, DrawsNoHelperJointsAndNoFaceRig) {
   // cmu-cc: the Character Creator head carries jaw, eyes, teeth and tongue
   // joints; the head disc stands for them all.
   {
-    const Poses poses = testing::normalized_from_file(::dyncomic::testing::shared_data_dir() /
-                                                      "cmu-cc/002_01.bvh");
+    const Poses poses =
+        testing::normalized_from_file(::dyncomic::testing::shared_data_dir() / "cmu-cc/002_01.bvh");
     const BodyModel body = make_body_model(poses);
     ASSERT_GE(body.head, 0);
     EXPECT_EQ(poses.joint_names[body.head], "CC_Base_Head");

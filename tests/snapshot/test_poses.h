@@ -7,10 +7,11 @@
 #include <string>
 #include <vector>
 
-#include "motion/bvh_reader.h"
-#include "motion/forward_kinematics.h"
-#include "motion/normalize.h"
-#include "motion/poses.h"
+#include "dyncomic/motion/bvh_reader.h"
+#include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/normalize.h"
+#include "dyncomic/motion/poses.h"
+
 #include "procedural/procedural_motion.h"
 
 namespace dyncomic::testing {
@@ -18,8 +19,8 @@ namespace dyncomic::testing {
 // A skeleton of `names` with `parents` (parents[j] < j), every non-root link a
 // bone, `frame_count` frames of `frame_time` seconds, all positions zero,
 // normalised (y-up) with the given body height. Fill positions with at().
-inline Poses blank_poses(std::vector<std::string> names, std::vector<int> parents,
-                         int frame_count, double frame_time = 1.0 / 60, double body_height = 1.7) {
+inline Poses blank_poses(std::vector<std::string> names, std::vector<int> parents, int frame_count,
+                         double frame_time = 1.0 / 60, double body_height = 1.7) {
   Poses poses;
   poses.source = "synthetic";
   const auto joints = names.size();
@@ -47,8 +48,8 @@ inline Eigen::Vector3d& position(Poses& poses, int f, int j) {
 //   0 hips, 1 spine, 2 head, 3/4 left arm (elbow, hand), 5/6 right arm,
 //   7/8 left leg (knee, foot), 9 right foot (straight leg).
 inline std::vector<std::string> figure_names() {
-  return {"hips", "spine", "head", "l_elbow", "l_hand", "r_elbow", "r_hand", "l_knee", "l_foot",
-          "r_foot"};
+  return {"hips",    "spine",  "head",   "l_elbow", "l_hand",
+          "r_elbow", "r_hand", "l_knee", "l_foot",  "r_foot"};
 }
 inline std::vector<int> figure_parents() { return {-1, 0, 1, 1, 3, 1, 5, 0, 7, 0}; }
 inline void set_figure(Poses& poses, int f, const Eigen::Vector3d& root, double arm_spread,

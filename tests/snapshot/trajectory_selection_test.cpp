@@ -1,4 +1,4 @@
-#include "snapshot/trajectory_selection.h"
+#include "dyncomic/snapshot/trajectory_selection.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "snapshot/body_model.h"
+#include "dyncomic/snapshot/body_model.h"
+
 #include "snapshot/test_poses.h"
 #include "support/shared_data.h"
 
@@ -39,8 +40,8 @@ TwoGroups two_groups() {
       position(g.poses, f, j) = Eigen::Vector3d(0.01 * f + 0.3 * j + (0.4 + 0.01 * j) * std::cos(t),
                                                 1.0 + (0.4 + 0.01 * j) * std::sin(t), 0.05 * j);
     for (int j : bobbing)
-      position(g.poses, f, j) =
-          Eigen::Vector3d(0.01 * f + 0.3 * j, 1.0 + (0.05 + 0.005 * j) * std::sin(3 * t), -0.05 * j);
+      position(g.poses, f, j) = Eigen::Vector3d(
+          0.01 * f + 0.3 * j, 1.0 + (0.05 + 0.005 * j) * std::sin(3 * t), -0.05 * j);
   }
   return g;
 }
@@ -76,7 +77,8 @@ TEST(TrajectorySelection, RepresentativeIsTheMemberNearestItsClusterMean) {
   // the mean radius 0.457, nearest to joint 6's 0.46.
   const TwoGroups g = two_groups();
   const TrajectoryClusters clusters = cluster_all(g);
-  const int c = std::count(g.circling.begin(), g.circling.end(), clusters.representatives[0]) ? 0 : 1;
+  const int c =
+      std::count(g.circling.begin(), g.circling.end(), clusters.representatives[0]) ? 0 : 1;
   EXPECT_EQ(clusters.representatives[c], 6);
 }
 
@@ -117,10 +119,11 @@ TEST(TrajectorySelection, ARigidlyTranslatingBodyStillGetsTwoTrajectories) {
 
 TEST(TrajectorySelection, RealMotionsGetTwoDistinctBodyPoints) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
-  for (const char* name : {"cmu-131/131_02.bvh", "cmu-cc/005_02.bvh",
-                           "bandai-1/data/dataset-1_walk_normal_001.bvh"}) {
+  for (const char* name :
+       {"cmu-131/131_02.bvh", "cmu-cc/005_02.bvh", "bandai-1/data/dataset-1_walk_normal_001.bvh"}) {
     SCOPED_TRACE(name);
-    const Poses poses = testing::normalized_from_file(::dyncomic::testing::shared_data_dir() / name);
+    const Poses poses =
+        testing::normalized_from_file(::dyncomic::testing::shared_data_dir() / name);
     const BodyModel body = make_body_model(poses);
     const std::array<int, 2> joints =
         select_trajectory_joints(poses, body, {0, poses.frame_count - 1});

@@ -1,11 +1,10 @@
-#include "snapshot/view_selection.h"
+#include "dyncomic/snapshot/view_selection.h"
 
 #include <cmath>
 #include <numbers>
 
-#include <gtest/gtest.h>
-
 #include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
 namespace dyncomic {
 namespace {
@@ -67,7 +66,8 @@ TEST(ScreenUp, TopViewKeepsTheWholeMotionsLeftAndRight) {
   // The whole motion seen from +x (travel along -z reads left to right):
   // from above, screen up is -x, so screen right (up × n) stays -z.
   const Eigen::Vector3d entire = Eigen::Vector3d::UnitX();
-  const Eigen::Vector3d up = top_view_screen_up(entire, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  const Eigen::Vector3d up =
+      top_view_screen_up(entire, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   EXPECT_TRUE(up.isApprox(-Eigen::Vector3d::UnitX()));
   const Eigen::Vector3d side_right = Eigen::Vector3d::UnitY().cross(entire);
   const Eigen::Vector3d top_right = up.cross(Eigen::Vector3d::UnitY());
@@ -95,11 +95,11 @@ ViewContent figure_and_path(const Eigen::Vector3d& path) {
 }
 
 TEST(ChooseView, SideOnToAStraightPathAndReadingLeftToRight) {
-  for (const Eigen::Vector3d& path : {Eigen::Vector3d(3, 0, 0), Eigen::Vector3d(0, 0, -3),
-                                     Eigen::Vector3d(2, 0, 2)}) {
+  for (const Eigen::Vector3d& path :
+       {Eigen::Vector3d(3, 0, 0), Eigen::Vector3d(0, 0, -3), Eigen::Vector3d(2, 0, 2)}) {
     SCOPED_TRACE(path.transpose());
-    const ViewChoice view = choose_view(figure_and_path(path), 1.7, std::nullopt,
-                                        Eigen::Vector3d(0, 0, -1));
+    const ViewChoice view =
+        choose_view(figure_and_path(path), 1.7, std::nullopt, Eigen::Vector3d(0, 0, -1));
     EXPECT_NEAR(view.direction.dot(path.normalized()), 0.0, std::sin(15 * kDegree));
     EXPECT_LE(elevation_degrees(view.direction), 20.0);
     // Travel runs to the right on the screen.
@@ -110,7 +110,7 @@ TEST(ChooseView, SideOnToAStraightPathAndReadingLeftToRight) {
 TEST(ChooseView, StaysWithinNinetyDegreesOfTheConeAxis) {
   const ViewContent content = figure_and_path(Eigen::Vector3d(3, 0, 0));
   for (const Eigen::Vector3d& axis : {Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(1, 0, 0),
-                                     Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0.3, 0.5, 0.8)}) {
+                                      Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0.3, 0.5, 0.8)}) {
     SCOPED_TRACE(axis.transpose());
     const Eigen::Vector3d a = axis.normalized();
     const ViewChoice view = choose_view(content, 1.7, a, Eigen::Vector3d(0, 0, -1));

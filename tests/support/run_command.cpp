@@ -1,15 +1,14 @@
 #include "support/run_command.h"
 
+#include <cerrno>
+#include <chrono>
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <stdexcept>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <cerrno>
-#include <chrono>
-#include <stdexcept>
 
 extern char** environ;
 
@@ -86,7 +85,8 @@ CommandResult run_dyncomic(const std::vector<std::string>& args, const std::stri
       }
     }
     if (stdin_fd >= 0 && (fds[2].revents & (POLLOUT | POLLERR | POLLHUP))) {
-      const ssize_t put = ::write(stdin_fd, stdin_text.data() + written, stdin_text.size() - written);
+      const ssize_t put =
+          ::write(stdin_fd, stdin_text.data() + written, stdin_text.size() - written);
       if (put > 0) written += static_cast<std::size_t>(put);
       if (put < 0 && errno != EAGAIN) written = stdin_text.size();
       if (written >= stdin_text.size()) {

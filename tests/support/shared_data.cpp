@@ -19,7 +19,8 @@ std::vector<std::filesystem::path> shared_bvh_files(const std::string& relative)
   std::error_code error;
   if (!std::filesystem::exists(dir, error)) return files;
   for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".bvh") files.push_back(entry.path());
+    if (entry.is_regular_file() && entry.path().extension() == ".bvh")
+      files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   return files;

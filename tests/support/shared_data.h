@@ -24,9 +24,10 @@ std::filesystem::path test_source_dir();
 }  // namespace dyncomic::testing
 
 // Skips the current test, with the reason, unless ../shared/data is present.
-#define DYNCOMIC_REQUIRE_SHARED_DATA()                                                  \
-  do {                                                                                  \
-    if (::dyncomic::testing::shared_data_dir().empty())                                 \
-      GTEST_SKIP() << "real-data test skipped: " DYNCOMIC_SHARED_DATA " is absent "    \
-                      "(clone the project beside ../shared to run it)";                 \
+#define DYNCOMIC_REQUIRE_SHARED_DATA()                                  \
+  do {                                                                  \
+    if (::dyncomic::testing::shared_data_dir().empty())                 \
+      GTEST_SKIP() << "real-data test skipped: " DYNCOMIC_SHARED_DATA   \
+                      " is absent "                                     \
+                      "(clone the project beside ../shared to run it)"; \
   } while (0)

@@ -1,11 +1,12 @@
-#include "tree/combining_complexity.h"
+#include "dyncomic/tree/combining_complexity.h"
 
 #include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
-#include "snapshot/body_model.h"
+#include "dyncomic/snapshot/body_model.h"
+
 #include "snapshot/test_poses.h"
 #include "support/shared_data.h"
 
@@ -46,8 +47,8 @@ TEST(CombiningComplexity, WeightsOfEquationNine) {
     testing::set_figure(poses, f, Eigen::Vector3d(0, 0.95, 0.01 * f), f < 30 ? 0.3 : 1.1, 0.01 * f);
   const BodyModel body = make_body_model(poses);
   const PoseClouds clouds = make_pose_clouds(poses, body);
-  const CombiningComplexity c = combining_complexity(at_angle(0), {0, 29}, at_angle(30), {30, 89},
-                                                     clouds, poses.frame_time);
+  const CombiningComplexity c =
+      combining_complexity(at_angle(0), {0, 29}, at_angle(30), {30, 89}, clouds, poses.frame_time);
   EXPECT_NEAR(c.plane, 1.0 / 3, 1e-12);
   EXPECT_NEAR(c.length, 1 - std::exp(-0.5), 1e-12);
   EXPECT_NEAR(c.pose, pose_term(c.raw_pose), 1e-15);
@@ -62,7 +63,8 @@ double brute_force_pose_complexity(const Poses& poses, const BodyModel& body, Fr
     double sum = 0;
     for (int f = from.first; f <= from.last; ++f) {
       double nearest = 1e300;
-      for (int g = to.first; g <= to.last; ++g) nearest = std::min(nearest, pose_distance(poses, body, f, g));
+      for (int g = to.first; g <= to.last; ++g)
+        nearest = std::min(nearest, pose_distance(poses, body, f, g));
       sum += nearest;
     }
     return sum / from.size();
@@ -77,11 +79,14 @@ TEST(PoseComplexity, ExactIsEquationFourAndSampledIsExactOnShortDurations) {
   const BodyModel body = make_body_model(poses);
   const PoseClouds clouds = make_pose_clouds(poses, body);
   for (auto [a, b] : {std::pair<FrameRange, FrameRange>{{0, 33}, {34, 101}},
-                      {{100, 160}, {161, 200}}, {{10, 10}, {11, 90}}}) {
+                      {{100, 160}, {161, 200}},
+                      {{10, 10}, {11, 90}}}) {
     SCOPED_TRACE(a.first);
     const double expected = brute_force_pose_complexity(poses, body, a, b);
-    EXPECT_NEAR(pose_complexity(clouds, a, b, PoseComplexityMethod::kExact), expected, 1e-9 * expected);
-    EXPECT_NEAR(pose_complexity(clouds, a, b, PoseComplexityMethod::kSampled), expected, 1e-9 * expected);
+    EXPECT_NEAR(pose_complexity(clouds, a, b, PoseComplexityMethod::kExact), expected,
+                1e-9 * expected);
+    EXPECT_NEAR(pose_complexity(clouds, a, b, PoseComplexityMethod::kSampled), expected,
+                1e-9 * expected);
   }
   // A duration against itself: every frame finds itself.
   EXPECT_NEAR(pose_complexity(clouds, {0, 99}, {0, 99}, PoseComplexityMethod::kExact), 0.0, 1e-4);
@@ -90,12 +95,13 @@ TEST(PoseComplexity, ExactIsEquationFourAndSampledIsExactOnShortDurations) {
 TEST(PoseComplexity, SampledStaysWithinTwoPercentOnLongDurations) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   // Durations of several hundred frames at 120 fps (well over kPoseQueryFrames).
-  const Poses poses = testing::normalized_from_file(::dyncomic::testing::shared_data_dir() /
-                                                    "cmu-131/131_03.bvh");
+  const Poses poses =
+      testing::normalized_from_file(::dyncomic::testing::shared_data_dir() / "cmu-131/131_03.bvh");
   const BodyModel body = make_body_model(poses);
   const PoseClouds clouds = make_pose_clouds(poses, body);
   for (auto [a, b] : {std::pair<FrameRange, FrameRange>{{0, 499}, {500, 1101}},
-                      {{200, 459}, {460, 899}}, {{0, 150}, {151, 1000}}}) {
+                      {{200, 459}, {460, 899}},
+                      {{0, 150}, {151, 1000}}}) {
     SCOPED_TRACE(a.first);
     const double exact = pose_complexity(clouds, a, b, PoseComplexityMethod::kExact);
     const double sampled = pose_complexity(clouds, a, b, PoseComplexityMethod::kSampled);

@@ -1,4 +1,4 @@
-#include "tree/tree_builder.h"
+#include "dyncomic/tree/tree_builder.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include "snapshot/body_model.h"
-#include "snapshot/segmentation.h"
+#include "dyncomic/snapshot/body_model.h"
+#include "dyncomic/snapshot/segmentation.h"
+#include "dyncomic/tree/tree_json.h"
+
 #include "snapshot/test_poses.h"
 #include "support/shared_data.h"
-#include "tree/tree_json.h"
 
 namespace dyncomic {
 namespace {
@@ -109,7 +110,8 @@ TEST(SnapshotTree, SameInputSameTree) {
   for (const char* name : {"cmu-131/131_03.bvh", "cmu-cc/006_10.bvh",
                            "bandai-1/data/dataset-1_dance-short_normal_001.bvh"}) {
     SCOPED_TRACE(name);
-    const Poses poses = testing::normalized_from_file(::dyncomic::testing::shared_data_dir() / name);
+    const Poses poses =
+        testing::normalized_from_file(::dyncomic::testing::shared_data_dir() / name);
     EXPECT_EQ(snapshot_tree_json(build_snapshot_tree(poses), poses),
               snapshot_tree_json(build_snapshot_tree(poses), poses));
   }
@@ -119,7 +121,8 @@ TEST(SnapshotTree, SingleFrameAndStillMotionsAreOneLeaf) {
   for (int frames : {1, 120}) {
     SCOPED_TRACE(frames);
     Poses poses = testing::blank_poses(testing::figure_names(), testing::figure_parents(), frames);
-    for (int f = 0; f < frames; ++f) testing::set_figure(poses, f, Eigen::Vector3d(0, 0.95, 0), 0.4);
+    for (int f = 0; f < frames; ++f)
+      testing::set_figure(poses, f, Eigen::Vector3d(0, 0.95, 0), 0.4);
     const SnapshotTree tree = build_snapshot_tree(poses);
     check_invariants(tree, poses);
     EXPECT_EQ(tree.nodes.size(), 1u);
@@ -157,7 +160,8 @@ TEST(SnapshotTree, SimilarStrokesCombineFirst) {
   const std::array<int, 2> arms{0, 1}, knees{2, 3};
   EXPECT_TRUE((tree.nodes[4].children == arms && tree.nodes[5].children == knees) ||
               (tree.nodes[4].children == knees && tree.nodes[5].children == arms));
-  EXPECT_GT(*tree.nodes[6].complexity, std::max(*tree.nodes[4].complexity, *tree.nodes[5].complexity));
+  EXPECT_GT(*tree.nodes[6].complexity,
+            std::max(*tree.nodes[4].complexity, *tree.nodes[5].complexity));
 }
 
 TEST(SnapshotTree, AWalkAndWhatFollowsItAreTheRootsChildren) {
@@ -224,8 +228,8 @@ TEST(SnapshotTree, ExactAndSampledPoseComplexityGiveTheSameTreeOnShortMotions) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   // Durations of at most kPoseQueryFrames (128) frames are compared exactly either
   // way; the measured differences on longer ones are in docs/method.md.
-  const Poses poses = testing::normalized_from_file(
-      ::dyncomic::testing::shared_data_dir() / "bandai-1/data/dataset-1_kick_normal_001.bvh");
+  const Poses poses = testing::normalized_from_file(::dyncomic::testing::shared_data_dir() /
+                                                    "bandai-1/data/dataset-1_kick_normal_001.bvh");
   const SnapshotTree sampled = build_snapshot_tree(poses);
   const SnapshotTree exact = build_snapshot_tree(poses, TreeOptions{PoseComplexityMethod::kExact});
   ASSERT_EQ(sampled.nodes.size(), exact.nodes.size());

@@ -1,10 +1,9 @@
 // `dyncomic tree`, run as a user would.
-#include <unistd.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -55,8 +54,8 @@ TEST_F(TreeCommand, PrintsASummary) {
 TEST_F(TreeCommand, WritesTheWholeTreeAsJson) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   const auto out = dir_ / "tree.json";
-  const auto result =
-      run_dyncomic({"tree", motion("bandai-1/data/dataset-1_walk_normal_001.bvh"), "--json", out.string()});
+  const auto result = run_dyncomic(
+      {"tree", motion("bandai-1/data/dataset-1_walk_normal_001.bvh"), "--json", out.string()});
   ASSERT_EQ(result.exit_code, 0) << result.err;
   const auto tree = nlohmann::ordered_json::parse(read_file(out));
   std::vector<std::string> keys;
@@ -165,7 +164,8 @@ TEST_F(TreeCommand, AZUpFileGivesTheTreeOfItsYUpOriginal) {
     const auto& b = detected["nodes"][i];
     for (const char* field : {"first", "last", "children", "trajectory_joints", "key_frames"})
       EXPECT_EQ(a[field], b[field]) << i << " " << field;
-    for (int k = 0; k < 3; ++k) EXPECT_NEAR(a["view"][k].get<double>(), b["view"][k].get<double>(), 1e-6);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR(a["view"][k].get<double>(), b["view"][k].get<double>(), 1e-6);
   }
 }
 
