@@ -3,6 +3,7 @@
 add_executable(dyncomic
   main.cpp
   output.cpp
+  request_errors.cpp
   motion_input.cpp
   option_values.cpp
   render_output.cpp

@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "dyncomic/common/error.h"
+
 namespace dyncomic::cli {
 
 // A command line that parses but makes no sense ("--frames 9:3"). Exit code 2.
@@ -16,6 +18,11 @@ class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// A library RequestError in the words of the command line: its field as the
+// option that set it ("frames" → "--frames 9:3: the first frame is after
+// the last"). Every command's options map here, in one table.
+std::string describe_request_error(const RequestError& error);
 
 void add_info_command(CLI::App& app);
 void add_poses_command(CLI::App& app);

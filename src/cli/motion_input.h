@@ -1,14 +1,11 @@
 // Options shared by every command that reads a motion, and the reading itself.
 #pragma once
 
-#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
 
-#include "dyncomic/motion/motion.h"
-#include "dyncomic/motion/poses.h"
-#include "dyncomic/snapshot/frame_range.h"
+#include "dyncomic/motion/load.h"
 
 namespace dyncomic::cli {
 
@@ -22,14 +19,11 @@ struct MotionInput {
 void add_motion_input(CLI::App& command, MotionInput& input, bool with_up = true,
                       bool with_frames = true);
 
-// Reads the motion (warnings to stderr), computes world positions and, unless
-// `file_space`, normalises them (y-up, body height); then keeps only the
-// --frames selection (renumbered from 0; Poses::first_source_frame says where
-// it starts in the file). Throws InputError / UsageError.
-Poses load_poses(const MotionInput& input, bool file_space = false);
+// The library's options for `input` in `space`. Throws UsageError for an
+// --up or --frames that does not parse.
+LoadOptions load_options(const MotionInput& input, PoseSpace space = PoseSpace::kNormalized);
 
-// Parses "A:B" (inclusive, 0-based; either side may be empty: ":B", "A:")
-// against a motion of `frame_count` frames. Throws UsageError.
-FrameRange parse_frame_selection(const std::string& text, int frame_count);
+// load_motion (motion/load.h) with the warnings on stderr.
+Poses load_poses(const MotionInput& input, PoseSpace space = PoseSpace::kNormalized);
 
 }  // namespace dyncomic::cli

@@ -110,7 +110,7 @@ void run_poses(const PosesOptions& options) {
   const std::string inputs[] = {options.input.path};
   check_output_path("-o", options.output, inputs);
   const bool file_space = options.space == "file";
-  Poses poses = load_poses(options.input, file_space);
+  Poses poses = load_poses(options.input, file_space ? PoseSpace::kFile : PoseSpace::kNormalized);
   if (!file_space) poses.file_up = UpAxis::kPosY;
   std::vector<int> frames;
   for (int f = 0; f < poses.frame_count; f += options.every) frames.push_back(f);

@@ -16,4 +16,13 @@ InputError::InputError(SourceLocation where, std::string message)
       where_(std::move(where)),
       message_(std::move(message)) {}
 
+RequestError::RequestError(std::string field, std::string message)
+    : RequestError(std::move(field), "", std::move(message)) {}
+
+RequestError::RequestError(std::string field, std::string value, std::string message)
+    : std::runtime_error(field + (value.empty() ? "" : " " + value) + ": " + message),
+      field_(std::move(field)),
+      value_(std::move(value)),
+      message_(std::move(message)) {}
+
 }  // namespace dyncomic

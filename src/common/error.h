@@ -1,9 +1,12 @@
 // Errors that the library reports to its callers.
 //
-// Every stage reports bad external input (a motion file, a layout, a template,
-// a command-line value) by throwing `InputError`, which carries where the
-// problem is (file, line, column) and what is wrong. Only `cli/` prints it
-// and turns it into an exit code. Internal invariants use `assert`.
+// Two kinds, and only these two leave the library:
+// - `InputError`: bad external input (a motion file, a layout, a template),
+//   carrying where the problem is (file, line, column) and what is wrong;
+// - `RequestError`: a parameter of a call that cannot be honoured, naming
+//   the parameter.
+// Only `cli/` prints them and turns them into exit codes. Internal
+// invariants use `assert`.
 #pragma once
 
 #include <stdexcept>
@@ -33,6 +36,29 @@ class InputError : public std::runtime_error {
 
  private:
   SourceLocation where_;
+  std::string message_;
+};
+
+// A request the library cannot carry out as asked: a parameter out of its
+// range, or parameters that contradict each other or the data ("panels: 12
+// asked for, the tree has 7 leaves"). field() names the parameter in the
+// library's own terms ("panels", "frames", "timebar_width"); message() says
+// what is wrong and what would be right. The command line maps the field to
+// its option and reports it as bad usage.
+// value() is the offending value as text where one helps ("9:3"), else "";
+// what() is "field value: message".
+class RequestError : public std::runtime_error {
+ public:
+  RequestError(std::string field, std::string message);
+  RequestError(std::string field, std::string value, std::string message);
+
+  const std::string& field() const { return field_; }
+  const std::string& value() const { return value_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string field_;
+  std::string value_;
   std::string message_;
 };
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "dyncomic/compose/page_geometry.h"
-#include "dyncomic/snapshot/frame_range.h"
+#include "dyncomic/common/frame_range.h"
 
 namespace dyncomic {
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "dyncomic/snapshot/frame_range.h"
+#include "dyncomic/common/frame_range.h"
 
 namespace dyncomic {
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "dyncomic/snapshot/frame_range.h"
+#include "dyncomic/common/frame_range.h"
 
 namespace dyncomic {
 

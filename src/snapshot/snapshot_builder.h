@@ -5,7 +5,7 @@
 
 #include "dyncomic/motion/poses.h"
 #include "dyncomic/snapshot/body_model.h"
-#include "dyncomic/snapshot/frame_range.h"
+#include "dyncomic/common/frame_range.h"
 #include "dyncomic/snapshot/pose_distance.h"
 #include "dyncomic/snapshot/scene2d.h"
 #include "dyncomic/snapshot/snapshot.h"

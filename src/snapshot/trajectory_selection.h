@@ -7,7 +7,7 @@
 
 #include "dyncomic/motion/poses.h"
 #include "dyncomic/snapshot/body_model.h"
-#include "dyncomic/snapshot/frame_range.h"
+#include "dyncomic/common/frame_range.h"
 
 namespace dyncomic {
 

@@ -3,7 +3,7 @@
 
 #include <Eigen/Core>
 
-#include "dyncomic/snapshot/frame_range.h"
+#include "dyncomic/common/frame_range.h"
 #include "dyncomic/snapshot/pose_distance.h"
 
 namespace dyncomic {

@@ -1,0 +1,74 @@
+// The one way into the pipeline: a motion file → the poses the method needs.
+//
+// Every caller (the command line, the tests, the benchmarks, programs built
+// on the library) reads motions through here, so the chain read → forward
+// kinematics → normalisation → frame selection is written once. Formats are
+// told apart by the file's extension (or LoadOptions::format).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dyncomic/common/frame_range.h"
+#include "dyncomic/motion/poses.h"
+
+namespace dyncomic {
+
+// Which positions a load returns.
+enum class PoseSpace : std::uint8_t {
+  // y-up, body height measured (Poses::y_up): what snapshot/, tree/ and the
+  // stages after them require.
+  kNormalized,
+  // The file's own axes and units, as forward kinematics gives them.
+  kFile,
+};
+
+struct LoadOptions {
+  // The file's up axis; nullopt: detected from the animated body
+  // (normalize.h). Ignored for PoseSpace::kFile.
+  std::optional<UpAxis> up;
+  // Only these frames of the file (0-based, inclusive; each side optional:
+  // nullopt means the first or the last frame). The up axis and body height
+  // are still judged on the whole motion, so a part is seen the way the
+  // whole is. Poses::first_source_frame says where the part starts.
+  std::optional<int> first_frame, last_frame;
+  PoseSpace space = PoseSpace::kNormalized;
+};
+
+struct LoadedMotion {
+  Poses poses;
+  // One line each, "file:line: warning: ..." (e.g. fewer frame lines than
+  // declared: the complete frames are kept). The caller decides whether to show them.
+  std::vector<std::string> warnings;
+};
+
+// Reads the motion at `path` ("-": standard input) and computes its poses.
+// Throws InputError (file:line[:col]) for malformed input and RequestError
+// ("frames") for a frame selection outside the motion or backwards.
+LoadedMotion load_motion(const std::string& path, const LoadOptions& options = {});
+
+// What a motion file holds, judged on at most kAnalysisFrames evenly spaced
+// frames, so that describing a long capture costs a fraction of loading it
+// (the up axis, body height and helper links agree with load_motion's).
+struct MotionSummary {
+  std::string file;  // as given
+  std::string format;  // "BVH"
+  int subjects = 0, joints = 0, end_sites = 0;
+  int channels = 0;  // animated values per frame (0 where the format stores positions)
+  int frame_count = 0;
+  double frame_time = 0;  // seconds
+  UpAxis up = UpAxis::kPosY;
+  bool up_from_option = false;  // LoadOptions::up was given, not detected
+  double body_height = 0;       // file units
+  LengthUnit unit_guess = LengthUnit::kUnknown;
+  // Links whose length changes over the motion ("joint_Root->Hips"): helpers
+  // the method leaves out of drawing and comparison.
+  std::vector<std::string> helper_links;
+  std::vector<std::string> warnings;
+
+  double duration() const { return frame_count * frame_time; }
+};
+MotionSummary describe_motion(const std::string& path, const LoadOptions& options = {});
+
+}  // namespace dyncomic
