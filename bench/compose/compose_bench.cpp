@@ -23,9 +23,7 @@
 #include "dyncomic/compose/page_planner.h"
 #include "dyncomic/compose/row_wrapping.h"
 #include "dyncomic/compose/timebar.h"
-#include "dyncomic/motion/bvh_reader.h"
-#include "dyncomic/motion/forward_kinematics.h"
-#include "dyncomic/motion/normalize.h"
+#include "dyncomic/motion/load.h"
 #include "dyncomic/tree/tree_builder.h"
 
 namespace dyncomic {
@@ -124,7 +122,7 @@ std::string long_motion_path() {
 const std::optional<SnapshotTree>& long_tree() {
   static const std::optional<SnapshotTree> tree = []() -> std::optional<SnapshotTree> {
     if (!std::filesystem::exists(long_motion_path())) return std::nullopt;
-    const Poses poses = normalize_poses(compute_world_positions(read_bvh_file(long_motion_path())));
+    const Poses poses = load_motion(long_motion_path()).poses;
     return build_snapshot_tree(poses);
   }();
   return tree;

@@ -10,11 +10,11 @@
 
 #include "dyncomic/motion/bvh_reader.h"
 #include "dyncomic/motion/forward_kinematics.h"
-#include "dyncomic/motion/normalize.h"
+#include "dyncomic/motion/load.h"
 
 namespace {
 
-std::string g_text;
+std::string g_path, g_text;
 
 void BM_ReadBvh(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(dyncomic::read_bvh(g_text, "bench.bvh"));
@@ -27,18 +27,15 @@ void BM_ForwardKinematics(benchmark::State& state) {
   state.counters["frames"] = motion.frame_count;
 }
 
-void BM_ReadPoseNormalize(benchmark::State& state) {
-  for (auto _ : state) {
-    dyncomic::Poses poses = dyncomic::normalize_poses(
-        dyncomic::compute_world_positions(dyncomic::read_bvh(g_text, "bench.bvh")));
-    benchmark::DoNotOptimize(poses);
-  }
+// The whole way in: the file read, posed and normalised (motion/load.h).
+void BM_LoadMotion(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(dyncomic::load_motion(g_path));
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * g_text.size()));
 }
 
 BENCHMARK(BM_ReadBvh)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ForwardKinematics)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ReadPoseNormalize)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoadMotion)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
@@ -48,7 +45,8 @@ int main(int argc, char** argv) {
     std::cerr << "usage: motion_bench [benchmark options] LONG.bvh\n";
     return 2;
   }
-  std::ifstream file(argv[1], std::ios::binary);
+  g_path = argv[1];
+  std::ifstream file(g_path, std::ios::binary);
   std::stringstream buffer;
   buffer << file.rdbuf();
   g_text = buffer.str();

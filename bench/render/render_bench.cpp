@@ -15,9 +15,7 @@
 
 #include "dyncomic/compose/page_planner.h"
 #include "dyncomic/layout/resources.h"
-#include "dyncomic/motion/bvh_reader.h"
-#include "dyncomic/motion/forward_kinematics.h"
-#include "dyncomic/motion/normalize.h"
+#include "dyncomic/motion/load.h"
 #include "dyncomic/render/comic_renderer.h"
 #include "dyncomic/tree/tree_builder.h"
 
@@ -102,7 +100,7 @@ int main(int argc, char** argv) {
   }
   using namespace dyncomic;
   auto in = std::make_unique<Input>();
-  in->poses = normalize_poses(compute_world_positions(read_bvh_file(argv[1])));
+  in->poses = load_motion(argv[1]).poses;
   in->tree = build_snapshot_tree(in->poses);
   in->layout = load_layout("a4-storyboard");
   in->look = load_template("classic");

@@ -7,9 +7,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "dyncomic/motion/bvh_reader.h"
-#include "dyncomic/motion/forward_kinematics.h"
-#include "dyncomic/motion/normalize.h"
+#include "dyncomic/motion/load.h"
 #include "dyncomic/snapshot/body_model.h"
 #include "dyncomic/snapshot/segmentation.h"
 #include "dyncomic/snapshot/snapshot_builder.h"
@@ -24,8 +22,7 @@ const Poses& motion(const std::string& name) {
   auto it = cache.find(name);
   if (it == cache.end()) {
     const auto path = std::filesystem::path(DYNCOMIC_SHARED_DATA) / name;
-    it = cache.emplace(name, normalize_poses(compute_world_positions(read_bvh_file(path.string()))))
-             .first;
+    it = cache.emplace(name, load_motion(path.string()).poses).first;
   }
   return it->second;
 }

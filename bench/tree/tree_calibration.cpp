@@ -17,9 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "dyncomic/motion/bvh_reader.h"
-#include "dyncomic/motion/forward_kinematics.h"
-#include "dyncomic/motion/normalize.h"
+#include "dyncomic/motion/load.h"
 #include "dyncomic/snapshot/body_model.h"
 #include "dyncomic/snapshot/pose_distance.h"
 #include "dyncomic/tree/combining_complexity.h"
@@ -77,7 +75,7 @@ int main(int argc, char** argv) {
   double seconds_sampled = 0, seconds_exact = 0;
 
   for (int a = 1; a < argc; ++a) {
-    const Poses poses = normalize_poses(compute_world_positions(read_bvh_file(argv[a])));
+    const Poses poses = load_motion(argv[a]).poses;
     ++files;
     auto t0 = std::chrono::steady_clock::now();
     const SnapshotTree tree = build_snapshot_tree(poses);

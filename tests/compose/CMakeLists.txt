@@ -15,7 +15,7 @@ dyncomic_test_suite(dyncomic_compose_tests
 # The same on the snapshot trees of every motion under ../shared/data.
 dyncomic_test_suite(dyncomic_compose_real_tests
   SOURCES real_motion_test.cpp
-  LIBS dyncomic::pipeline dyncomic_compose_test_support)
+  LIBS dyncomic::pipeline dyncomic_compose_test_support dyncomic_test_motion)
 
 # `dyncomic comic --plan` run as a user runs it.
 dyncomic_test_suite(dyncomic_compose_cli_tests

@@ -15,12 +15,10 @@
 #include "dyncomic/compose/panel_width.h"
 #include "dyncomic/compose/row_wrapping.h"
 #include "dyncomic/compose/timebar.h"
-#include "dyncomic/motion/bvh_reader.h"
-#include "dyncomic/motion/forward_kinematics.h"
-#include "dyncomic/motion/normalize.h"
 #include "dyncomic/tree/tree_builder.h"
 
 #include "layout_checks.h"
+#include "support/motion_files.h"
 #include "support/shared_data.h"
 #include "synthetic_tree.h"
 
@@ -43,7 +41,7 @@ const std::vector<RealTree>& real_trees() {
     std::vector<RealTree> result;
     const auto root = testing::shared_data_dir();
     for (const auto& path : testing::shared_bvh_files()) {
-      const Poses poses = normalize_poses(compute_world_positions(read_bvh_file(path.string())));
+      const Poses poses = testing::load_poses(path);
       result.push_back(
           {std::filesystem::relative(path, root).string(), build_snapshot_tree(poses)});
     }

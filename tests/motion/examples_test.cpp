@@ -4,12 +4,11 @@
 
 #include <gtest/gtest.h>
 
-#include "dyncomic/motion/bvh_reader.h"
-#include "dyncomic/motion/forward_kinematics.h"
 #include "dyncomic/motion/normalize.h"
 
 #include "procedural/procedural_motion.h"
 #include "procedural/shipped_examples.h"
+#include "support/motion_files.h"
 
 namespace dyncomic {
 namespace {
@@ -30,7 +29,7 @@ TEST(ShippedExamples, AreWhatTheGeneratorWrites) {
 TEST(ProceduralMotion, IsAnUprightFigureInCentimetresWalkingItsPath) {
   const std::string text =
       examples::procedural_bvh({examples::WalkPath::kCircle, 6.0, 2.0, 30.0, 2.0});
-  const Poses poses = normalize_poses(compute_world_positions(read_bvh(text, "circle.bvh")));
+  const Poses poses = testing::load_poses_from_text(text, "circle.bvh");
   EXPECT_EQ(poses.frame_count, 240);
   EXPECT_EQ(poses.file_up, UpAxis::kPosY);
   EXPECT_NEAR(poses.body_height, 172, 8);

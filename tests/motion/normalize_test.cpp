@@ -2,19 +2,14 @@
 
 #include <gtest/gtest.h>
 
-#include "dyncomic/motion/bvh_reader.h"
-#include "dyncomic/motion/forward_kinematics.h"
 #include "dyncomic/motion/frame_sampling.h"
 
 #include "procedural/procedural_motion.h"
+#include "support/motion_files.h"
 #include "support/shared_data.h"
 
 namespace dyncomic {
 namespace {
-
-Poses load(const std::filesystem::path& path) {
-  return compute_world_positions(read_bvh_file(path.string()));
-}
 
 // The procedural figure (y-up, cm) wrapped in a root that turns it so that
 // `rotation` (a BVH rotation channel line and values) makes another axis up.
@@ -30,7 +25,7 @@ Poses procedural_turned(const std::string& channels, const std::string& values) 
     text.insert(at + 1, values + " ");
     at += values.size() + 2;
   }
-  return compute_world_positions(read_bvh(text, "turned.bvh"));
+  return testing::load_poses_from_text(text, "turned.bvh", testing::file_space());
 }
 
 TEST(Normalize, DetectsEveryUpAxisFromTheAnimatedBody) {
@@ -86,12 +81,11 @@ TEST(Normalize, ALoneJointGetsAPositiveHeight) {
   const std::string text =
       "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n}\n"
       "MOTION\nFrames: 3\nFrame Time: 0.1\n0 0 0\n1 0 0\n2 0 0\n";
-  const Poses moving = normalize_poses(compute_world_positions(read_bvh(text, "one.bvh")));
+  const Poses moving = testing::load_poses_from_text(text, "one.bvh");
   EXPECT_EQ(moving.file_up, UpAxis::kPosY);
   EXPECT_DOUBLE_EQ(moving.body_height, 2.0);  // the extent of its path
   const std::string still = text.substr(0, text.find("0 0 0\n1")) + "0 0 0\n0 0 0\n0 0 0\n";
-  EXPECT_DOUBLE_EQ(
-      normalize_poses(compute_world_positions(read_bvh(still, "still.bvh"))).body_height, 1.0);
+  EXPECT_DOUBLE_EQ(testing::load_poses_from_text(still, "still.bvh").body_height, 1.0);
 }
 
 TEST(FrameSampling, SpreadsFramesEvenlyWithBothEnds) {
@@ -110,8 +104,8 @@ TEST(FrameSampling, SpreadsFramesEvenlyWithBothEnds) {
 TEST(NormalizeRealData, ZUpCopyNormalisesToItsYUpSource) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   const auto data = testing::shared_data_dir();
-  const Poses source = normalize_poses(load(data / "cmu-131/131_02.bvh"));
-  const Poses turned = normalize_poses(load(data / "zup/131_02_zup.bvh"));
+  const Poses source = testing::load_poses(data / "cmu-131/131_02.bvh");
+  const Poses turned = testing::load_poses(data / "zup/131_02_zup.bvh");
   EXPECT_EQ(source.file_up, UpAxis::kPosY);
   EXPECT_EQ(turned.file_up, UpAxis::kPosZ);
   ASSERT_EQ(turned.joint_count(), source.joint_count() + 1);  // the wrapping root
@@ -130,7 +124,7 @@ TEST(NormalizeRealData, JudgesTheMotionNotTheRestPose) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   for (const auto& path : testing::shared_bvh_files("cmu-cc")) {
     SCOPED_TRACE(path.string());
-    const Poses poses = normalize_poses(load(path));
+    const Poses poses = testing::load_poses(path);
     EXPECT_EQ(poses.file_up, UpAxis::kPosY);
     EXPECT_EQ(poses.unit_guess, LengthUnit::kCentimetre);
   }
@@ -139,10 +133,10 @@ TEST(NormalizeRealData, JudgesTheMotionNotTheRestPose) {
 TEST(NormalizeRealData, GuessesUnitsFromBodyHeight) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   const auto data = testing::shared_data_dir();
-  const Poses cmu = normalize_poses(load(data / "cmu-131/131_01.bvh"));
+  const Poses cmu = testing::load_poses(data / "cmu-131/131_01.bvh");
   EXPECT_EQ(cmu.unit_guess, LengthUnit::kCmuUnit);
   EXPECT_NEAR(cmu.body_height, 24, 3);  // about 1.4 m to the head joint, in 5.64 cm units
-  const Poses bandai = normalize_poses(load(data / "bandai-1/data/dataset-1_walk_normal_001.bvh"));
+  const Poses bandai = testing::load_poses(data / "bandai-1/data/dataset-1_walk_normal_001.bvh");
   EXPECT_EQ(bandai.unit_guess, LengthUnit::kCentimetre);
   // Bandai's joint_Root stays at the origin while the body walks away: a
   // helper link, left out of the body.

@@ -5,10 +5,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "dyncomic/motion/bvh_reader.h"
-#include "dyncomic/motion/forward_kinematics.h"
-#include "dyncomic/motion/normalize.h"
+#include "dyncomic/motion/load.h"
 
+#include "support/motion_files.h"
 #include "support/shared_data.h"
 
 namespace dyncomic {
@@ -31,8 +30,8 @@ TEST(ReferencePositions, MatchEveryReferenceFileWithinATenThousandthOfBodyHeight
     const auto reference = nlohmann::json::parse(std::ifstream(entry.path()));
     const auto source = find_source(reference["source"]);
     ASSERT_FALSE(source.empty());
-    const Poses poses = compute_world_positions(read_bvh_file(source.string()));
-    const double height = normalize_poses(poses).body_height;
+    const Poses poses = testing::load_poses(source, testing::file_space());
+    const double height = testing::load_poses(source).body_height;
     ASSERT_EQ(reference["joints"].size(), static_cast<std::size_t>(poses.joint_count()));
     for (int j = 0; j < poses.joint_count(); ++j)
       EXPECT_EQ(reference["joints"][j].get<std::string>(), poses.joint_names[j]);

@@ -10,4 +10,4 @@ dyncomic_test_suite(dyncomic_render_tests
     comic_renderer_test.cpp
     real_data_test.cpp
     render_cli_test.cpp
-  LIBS dyncomic::render dyncomic_test_cli PkgConfig::POPPLER_GLIB)
+  LIBS dyncomic::render dyncomic_test_motion dyncomic_test_cli PkgConfig::POPPLER_GLIB)

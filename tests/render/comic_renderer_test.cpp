@@ -4,12 +4,10 @@
 
 #include "dyncomic/compose/page_planner.h"
 #include "dyncomic/layout/resources.h"
-#include "dyncomic/motion/bvh_reader.h"
-#include "dyncomic/motion/forward_kinematics.h"
-#include "dyncomic/motion/normalize.h"
 #include "dyncomic/tree/tree_builder.h"
 
 #include "pdf_inspect.h"
+#include "support/motion_files.h"
 
 namespace dyncomic {
 namespace {
@@ -84,7 +82,7 @@ TEST(MotionName, Stem) {
 TEST(RenderComics, OutlinePerMotion) {
   const auto path = find_data_file("examples/walk_and_wave.bvh");
   ASSERT_FALSE(path.empty());
-  const Poses poses = normalize_poses(compute_world_positions(read_bvh_file(path.string())));
+  const Poses poses = testing::load_poses(path);
   const SnapshotTree tree = build_snapshot_tree(poses);
   const Layout layout = load_layout("letter-landscape");
   PlanRequest all;

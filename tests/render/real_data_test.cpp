@@ -8,13 +8,11 @@
 
 #include "dyncomic/compose/page_planner.h"
 #include "dyncomic/layout/resources.h"
-#include "dyncomic/motion/bvh_reader.h"
-#include "dyncomic/motion/forward_kinematics.h"
-#include "dyncomic/motion/normalize.h"
 #include "dyncomic/render/comic_renderer.h"
 #include "dyncomic/tree/tree_builder.h"
 
 #include "pdf_inspect.h"
+#include "support/motion_files.h"
 #include "support/shared_data.h"
 
 namespace dyncomic {
@@ -34,10 +32,6 @@ std::vector<fs::path> motions() {
   return files;
 }
 
-Poses read_poses(const fs::path& file) {
-  return normalize_poses(compute_world_positions(read_bvh_file(file.string())));
-}
-
 using testing::rgb;
 using testing::squeeze;
 
@@ -50,7 +44,7 @@ TEST(RealData, EveryMotionEveryLayoutEveryTemplate) {
   int documents = 0;
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.filename().string());
-    const Poses poses = read_poses(file);
+    const Poses poses = testing::load_poses(file);
     const SnapshotTree tree = build_snapshot_tree(poses);
     for (const std::string& layout_name : shipped_names("layouts")) {
       const Layout layout = load_layout(layout_name);

@@ -8,4 +8,4 @@ dyncomic_test_suite(dyncomic_snapshot_tests
     snapshot_builder_test.cpp
     trajectory_selection_test.cpp
     view_selection_test.cpp
-  LIBS dyncomic::snapshot dyncomic_examples)
+  LIBS dyncomic::snapshot dyncomic_examples dyncomic_test_motion)

@@ -124,7 +124,7 @@ TEST(PoseDistance, LeavesHelperJointsOut) {
   // is no body point, so it neither counts in distances nor gets a weight.
   const auto path =
       ::dyncomic::testing::shared_data_dir() / "bandai-1/data/dataset-1_walk_normal_001.bvh";
-  const Poses poses = testing::normalized_from_file(path);
+  const Poses poses = testing::load_poses(path);
   ASSERT_EQ(poses.joint_names[0], "joint_Root");
   const BodyModel body = make_body_model(poses);
   EXPECT_EQ(std::count(body.points.begin(), body.points.end(), 0), 0);

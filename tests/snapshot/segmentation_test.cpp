@@ -148,7 +148,7 @@ TEST(Segmentation, RealWalksAreCutIntoSteps) {
   for (const auto& path : ::dyncomic::testing::shared_bvh_files("bandai-1")) {
     if (path.filename().string().find("_walk_") == std::string::npos) continue;
     SCOPED_TRACE(path.filename().string());
-    const Poses poses = testing::normalized_from_file(path);
+    const Poses poses = testing::load_poses(path);
     const std::vector<FrameRange> segments = segment_monotonic(poses);
     expect_tiling(segments, poses.frame_count);
     std::vector<double> seconds;
@@ -167,7 +167,7 @@ TEST(Segmentation, LongStillStartOfARealDanceIsOneSegment) {
   // stays below 0.04 body heights per second until frame 270).
   const auto path =
       ::dyncomic::testing::shared_data_dir() / "bandai-1/data/dataset-1_dance-short_normal_001.bvh";
-  const Poses poses = testing::normalized_from_file(path);
+  const Poses poses = testing::load_poses(path);
   const std::vector<double> speed = smoothed_body_speed(poses);
   for (int f = 0; f < 260; ++f) ASSERT_LT(speed[f], 0.04) << f;
   const std::vector<FrameRange> segments = segment_monotonic(poses);

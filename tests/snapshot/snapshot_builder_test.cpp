@@ -150,8 +150,7 @@ TEST(MakeSnapshot, RealMotionsGiveValidSnapshotsAndScenes) {
   for (const char* name : {"cmu-131/131_03.bvh", "cmu-cc/005_02.bvh", "zup/131_02_zup.bvh",
                            "bandai-1/data/dataset-1_kick_normal_001.bvh"}) {
     SCOPED_TRACE(name);
-    const Poses poses =
-        testing::normalized_from_file(::dyncomic::testing::shared_data_dir() / name);
+    const Poses poses = testing::load_poses(::dyncomic::testing::shared_data_dir() / name);
     const BodyModel body = make_body_model(poses);
     const std::vector<int> pool = pool_of(poses);
     SnapshotContext context;
@@ -187,8 +186,8 @@ TEST(MakeScene, DrawsNoHelperJointsAndNoFaceRig) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   // bandai-1: joint_Root (index 0) stays at the origin; no bone may reach it.
   {
-    const Poses poses = testing::normalized_from_file(
-        ::dyncomic::testing::shared_data_dir() / "bandai-1/data/dataset-1_walk_normal_001.bvh");
+    const Poses poses = testing::load_poses(::dyncomic::testing::shared_data_dir() /
+                                            "bandai-1/data/dataset-1_walk_normal_001.bvh");
     const BodyModel body = make_body_model(poses);
     for (const auto& [parent, child] : body.bones) {
       EXPECT_NE(parent, 0);
@@ -200,7 +199,7 @@ TEST(MakeScene, DrawsNoHelperJointsAndNoFaceRig) {
   // joints; the head disc stands for them all.
   {
     const Poses poses =
-        testing::normalized_from_file(::dyncomic::testing::shared_data_dir() / "cmu-cc/002_01.bvh");
+        testing::load_poses(::dyncomic::testing::shared_data_dir() / "cmu-cc/002_01.bvh");
     const BodyModel body = make_body_model(poses);
     ASSERT_GE(body.head, 0);
     EXPECT_EQ(poses.joint_names[body.head], "CC_Base_Head");

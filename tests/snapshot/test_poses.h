@@ -7,12 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "dyncomic/motion/bvh_reader.h"
-#include "dyncomic/motion/forward_kinematics.h"
-#include "dyncomic/motion/normalize.h"
 #include "dyncomic/motion/poses.h"
 
 #include "procedural/procedural_motion.h"
+#include "support/motion_files.h"
 
 namespace dyncomic::testing {
 
@@ -70,21 +68,13 @@ inline void set_figure(Poses& poses, int f, const Eigen::Vector3d& root, double 
   position(poses, f, 9) = root + Eigen::Vector3d(-0.1, -0.9, 0);
 }
 
-// Parses, poses and normalises a BVH text or file, as `dyncomic` does.
-inline Poses normalized_from_text(const std::string& text, const std::string& name = "test.bvh") {
-  return normalize_poses(compute_world_positions(read_bvh(text, name)));
-}
-inline Poses normalized_from_file(const std::filesystem::path& path) {
-  return normalize_poses(compute_world_positions(read_bvh_file(path.string())));
-}
-
 // The project's procedural figure walking along `path` for `seconds`.
 inline Poses procedural_walk(examples::WalkPath path, double seconds, double radius = 2.0) {
   examples::ProceduralMotionSpec spec;
   spec.path = path;
   spec.walk_seconds = seconds;
   spec.radius = radius;
-  return normalized_from_text(examples::procedural_bvh(spec), "procedural.bvh");
+  return load_poses_from_text(examples::procedural_bvh(spec), "procedural.bvh");
 }
 
 }  // namespace dyncomic::testing

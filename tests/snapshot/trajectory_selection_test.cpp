@@ -122,8 +122,7 @@ TEST(TrajectorySelection, RealMotionsGetTwoDistinctBodyPoints) {
   for (const char* name :
        {"cmu-131/131_02.bvh", "cmu-cc/005_02.bvh", "bandai-1/data/dataset-1_walk_normal_001.bvh"}) {
     SCOPED_TRACE(name);
-    const Poses poses =
-        testing::normalized_from_file(::dyncomic::testing::shared_data_dir() / name);
+    const Poses poses = testing::load_poses(::dyncomic::testing::shared_data_dir() / name);
     const BodyModel body = make_body_model(poses);
     const std::array<int, 2> joints =
         select_trajectory_joints(poses, body, {0, poses.frame_count - 1});

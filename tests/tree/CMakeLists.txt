@@ -4,4 +4,4 @@ dyncomic_test_suite(dyncomic_tree_tests
     combining_complexity_test.cpp
     tree_builder_test.cpp
     tree_command_test.cpp
-  LIBS dyncomic::tree dyncomic_examples dyncomic_test_cli)
+  LIBS dyncomic::tree dyncomic_examples dyncomic_test_motion dyncomic_test_cli)

@@ -74,8 +74,8 @@ double brute_force_pose_complexity(const Poses& poses, const BodyModel& body, Fr
 
 TEST(PoseComplexity, ExactIsEquationFourAndSampledIsExactOnShortDurations) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
-  const Poses poses = testing::normalized_from_file(::dyncomic::testing::shared_data_dir() /
-                                                    "bandai-1/data/dataset-1_kick_normal_001.bvh");
+  const Poses poses = testing::load_poses(::dyncomic::testing::shared_data_dir() /
+                                          "bandai-1/data/dataset-1_kick_normal_001.bvh");
   const BodyModel body = make_body_model(poses);
   const PoseClouds clouds = make_pose_clouds(poses, body);
   for (auto [a, b] : {std::pair<FrameRange, FrameRange>{{0, 33}, {34, 101}},
@@ -96,7 +96,7 @@ TEST(PoseComplexity, SampledStaysWithinTwoPercentOnLongDurations) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   // Durations of several hundred frames at 120 fps (well over kPoseQueryFrames).
   const Poses poses =
-      testing::normalized_from_file(::dyncomic::testing::shared_data_dir() / "cmu-131/131_03.bvh");
+      testing::load_poses(::dyncomic::testing::shared_data_dir() / "cmu-131/131_03.bvh");
   const BodyModel body = make_body_model(poses);
   const PoseClouds clouds = make_pose_clouds(poses, body);
   for (auto [a, b] : {std::pair<FrameRange, FrameRange>{{0, 499}, {500, 1101}},

@@ -99,7 +99,7 @@ TEST(SnapshotTree, InvariantsHoldOnEveryRealMotion) {
   EXPECT_GE(files.size(), 184u);  // cmu-131 3, cmu-cc 5, bandai-1 174, zup 2
   for (const auto& path : files) {
     SCOPED_TRACE(path.string());
-    const Poses poses = testing::normalized_from_file(path);
+    const Poses poses = testing::load_poses(path);
     check_invariants(build_snapshot_tree(poses), poses);
     if (::testing::Test::HasFatalFailure()) return;
   }
@@ -110,8 +110,7 @@ TEST(SnapshotTree, SameInputSameTree) {
   for (const char* name : {"cmu-131/131_03.bvh", "cmu-cc/006_10.bvh",
                            "bandai-1/data/dataset-1_dance-short_normal_001.bvh"}) {
     SCOPED_TRACE(name);
-    const Poses poses =
-        testing::normalized_from_file(::dyncomic::testing::shared_data_dir() / name);
+    const Poses poses = testing::load_poses(::dyncomic::testing::shared_data_dir() / name);
     EXPECT_EQ(snapshot_tree_json(build_snapshot_tree(poses), poses),
               snapshot_tree_json(build_snapshot_tree(poses), poses));
   }
@@ -171,7 +170,7 @@ TEST(SnapshotTree, AWalkAndWhatFollowsItAreTheRootsChildren) {
   examples::ProceduralMotionSpec spec;
   spec.walk_seconds = 6;
   spec.action_seconds = 5;
-  const Poses poses = testing::normalized_from_text(examples::procedural_bvh(spec));
+  const Poses poses = testing::load_poses_from_text(examples::procedural_bvh(spec));
   const SnapshotTree tree = build_snapshot_tree(poses);
   check_invariants(tree, poses);
   const SnapshotNode& root = tree.nodes[tree.root];
@@ -196,7 +195,7 @@ TEST(SnapshotTree, RootSeesAStraightWalkFromTheSide) {
   ASSERT_EQ(walks.size(), 47u);
   for (const auto& path : walks) {
     SCOPED_TRACE(path.filename().string());
-    const Poses poses = testing::normalized_from_file(path);
+    const Poses poses = testing::load_poses(path);
     const SnapshotTree tree = build_snapshot_tree(poses);
     const Eigen::Vector3d view = tree.nodes[tree.root].snapshot.view_direction;
     const int hips = make_body_model(poses).points.front();
@@ -228,8 +227,8 @@ TEST(SnapshotTree, ExactAndSampledPoseComplexityGiveTheSameTreeOnShortMotions) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   // Durations of at most kPoseQueryFrames (128) frames are compared exactly either
   // way; the measured differences on longer ones are in docs/method.md.
-  const Poses poses = testing::normalized_from_file(::dyncomic::testing::shared_data_dir() /
-                                                    "bandai-1/data/dataset-1_kick_normal_001.bvh");
+  const Poses poses = testing::load_poses(::dyncomic::testing::shared_data_dir() /
+                                          "bandai-1/data/dataset-1_kick_normal_001.bvh");
   const SnapshotTree sampled = build_snapshot_tree(poses);
   const SnapshotTree exact = build_snapshot_tree(poses, TreeOptions{PoseComplexityMethod::kExact});
   ASSERT_EQ(sampled.nodes.size(), exact.nodes.size());
