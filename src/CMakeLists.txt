@@ -1,6 +1,7 @@
 # The pipeline: one static library per stage (one folder each), so the
 # dependency direction is enforced by the build:
 #   common ← motion ← snapshot ← tree ← compose ← layout ← render ← cli
+#   common ← page (lengths, page geometry) ← compose, layout
 # `dyncomic::pipeline` is all of them together.
 
 # Every header is included under the project's prefix, as an installed copy
@@ -24,6 +25,7 @@ function(dyncomic_stage name)
 endfunction()
 
 add_subdirectory(common)
+add_subdirectory(page)
 add_subdirectory(motion)
 add_subdirectory(snapshot)
 add_subdirectory(tree)
@@ -34,7 +36,7 @@ add_subdirectory(render)
 add_library(dyncomic_pipeline INTERFACE)
 add_library(dyncomic::pipeline ALIAS dyncomic_pipeline)
 target_link_libraries(dyncomic_pipeline INTERFACE
-  dyncomic::common dyncomic::motion dyncomic::snapshot dyncomic::tree
+  dyncomic::common dyncomic::page dyncomic::motion dyncomic::snapshot dyncomic::tree
   dyncomic::compose dyncomic::layout dyncomic::render)
 
 add_subdirectory(cli)

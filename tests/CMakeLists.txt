@@ -32,6 +32,7 @@ function(dyncomic_test_suite name)
 endfunction()
 
 add_subdirectory(common)
+add_subdirectory(page)
 add_subdirectory(motion)
 add_subdirectory(snapshot)
 add_subdirectory(tree)

@@ -51,8 +51,8 @@ void run_info(const InfoOptions& options) {
             << number_text("%.4g", 1.0 / summary.frame_time) << " fps (frame time "
             << number_text("%.7g", summary.frame_time) << " s)\n"
             << "duration    " << number_text("%.3f", summary.duration()) << " s\n"
-            << "up axis     " << up_text << (summary.up_from_option ? " (from --up)" : " (detected)")
-            << "\n"
+            << "up axis     " << up_text
+            << (summary.up_from_option ? " (from --up)" : " (detected)") << "\n"
             << "height      " << number_text("%.4g", summary.body_height)
             << " file units (unit guess: " << unit << ")\n";
   if (!summary.helper_links.empty()) {

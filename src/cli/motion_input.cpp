@@ -29,8 +29,7 @@ LoadOptions load_options(const MotionInput& input, PoseSpace space) {
   options.space = space;
   if (!input.up.empty()) {
     options.up = parse_up_axis(input.up);
-    if (!options.up)
-      throw UsageError("--up expects y, z, x, -y, -z or -x, got '" + input.up + "'");
+    if (!options.up) throw UsageError("--up expects y, z, x, -y, -z or -x, got '" + input.up + "'");
   }
   if (!input.frames.empty()) {
     // "A:B", either side may be empty; whether the frames exist is the
@@ -44,8 +43,8 @@ LoadOptions load_options(const MotionInput& input, PoseSpace space) {
       int value = 0;
       const auto result = std::from_chars(side.data(), side.data() + side.size(), value);
       if (result.ec != std::errc() || result.ptr != side.data() + side.size() || value < 0) {
-        throw UsageError("--frames expects non-negative frame numbers A:B, got '" +
-                         input.frames + "'");
+        throw UsageError("--frames expects non-negative frame numbers A:B, got '" + input.frames +
+                         "'");
       }
       return value;
     };

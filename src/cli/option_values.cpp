@@ -5,18 +5,15 @@
 namespace dyncomic::cli {
 
 double length_option(const std::string& option, const std::string& text) {
-  try {
-    return parse_length_or_throw(text, {option, 0, 0});
-  } catch (const InputError& e) {
-    throw UsageError(e.what());
-  }
+  if (const auto points = parse_length(text)) return *points;
+  throw UsageError(option + ": " + length_problem(text));
 }
 
 PageSize page_size_option(const std::string& option, const std::string& text) {
   try {
-    return parse_page_size(text, {option, 0, 0});
-  } catch (const InputError& e) {
-    throw UsageError(e.what());
+    return parse_page_size(text);
+  } catch (const RequestError& e) {
+    throw UsageError(option + ": " + e.message());
   }
 }
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "dyncomic/compose/length.h"
+#include "dyncomic/page/length.h"
 
 namespace dyncomic::cli {
 

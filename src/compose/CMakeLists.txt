@@ -3,10 +3,9 @@
 dyncomic_stage(compose
   SOURCES
     complexity_cuts.cpp
-    length.cpp
     page_planner.cpp
     panel_width.cpp
     row_wrapping.cpp
     timebar.cpp
-  DEPENDS dyncomic::tree
-  PRIVATE_LIBS nlohmann_json::nlohmann_json FastFloat::fast_float)
+  DEPENDS dyncomic::tree dyncomic::page
+  PRIVATE_LIBS nlohmann_json::nlohmann_json)

@@ -4,15 +4,11 @@
 #include <string>
 #include <vector>
 
-#include "dyncomic/compose/page_geometry.h"
 #include "dyncomic/common/frame_range.h"
+#include "dyncomic/page/page_geometry.h"
+#include "dyncomic/page/rect.h"
 
 namespace dyncomic {
-
-// An axis-aligned rectangle in points, y growing downwards from the page's top-left.
-struct Rect {
-  double x = 0, y = 0, w = 0, h = 0;
-};
 
 struct PanelPlacement {
   int node = 0;  // index into SnapshotTree::nodes

@@ -14,15 +14,10 @@
 #include "dyncomic/compose/panel_width.h"
 #include "dyncomic/compose/row_wrapping.h"
 #include "dyncomic/compose/timebar.h"
+#include "dyncomic/page/length.h"
 
 namespace dyncomic {
 namespace {
-
-std::string format_points(double value) {
-  std::ostringstream out;
-  out << value << " pt";
-  return out.str();
-}
 
 // The vertical space one row takes: its panels, their caption band, and the
 // gap to the next row.
@@ -179,46 +174,6 @@ int rows_per_page(const PageGeometry& g) {
   return static_cast<int>(std::floor((g.content_height() + g.row_gutter) / row_pitch(g)));
 }
 
-std::string page_geometry_problem(const PageGeometry& g) {
-  const struct {
-    const char* name;
-    double value;
-  } lengths[] = {{"page width", g.width},
-                 {"page height", g.height},
-                 {"top margin", g.margin_top},
-                 {"right margin", g.margin_right},
-                 {"bottom margin", g.margin_bottom},
-                 {"left margin", g.margin_left},
-                 {"gutter", g.gutter},
-                 {"row gutter", g.row_gutter},
-                 {"panel height", g.panel_height},
-                 {"caption height", g.caption_height},
-                 {"header height", g.header_height},
-                 {"footer height", g.footer_height}};
-  for (const auto& length : lengths) {
-    if (!std::isfinite(length.value) || length.value < 0)
-      return std::string("the ") + length.name + " must be a length of 0 or more";
-  }
-  if (!(g.panel_height > 0)) return "the panel height must be more than 0";
-  if (!(g.content_width() > 0))
-    return "the margins (" + format_points(g.margin_left + g.margin_right) +
-           ") leave no room across a page " + format_points(g.width) + " wide";
-  const double band = g.panel_height + g.caption_height;
-  if (g.content_height() < band)
-    return "a page " + format_points(g.height) + " high leaves " +
-           format_points(g.content_height()) +
-           " inside its margins, header and footer: less than one row of panel and caption (" +
-           format_points(band) + ")";
-  if (g.rows_per_page < 0) return "rows per page must be 0 (as many as fit) or more";
-  if (g.rows_per_page > 0) {
-    const double needed = g.rows_per_page * band + (g.rows_per_page - 1) * g.row_gutter;
-    if (needed > g.content_height())
-      return std::to_string(g.rows_per_page) + " rows per page need " + format_points(needed) +
-             " but the page has " + format_points(g.content_height()) + " inside its margins";
-  }
-  return "";
-}
-
 std::string plan_mode_name(PlanRequest::Mode mode) {
   switch (mode) {
     case PlanRequest::Mode::kDefault:
@@ -247,9 +202,9 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
     if (!(request.timebar_width > 0) || !std::isfinite(request.timebar_width))
       throw std::invalid_argument("the time bar must be wider than 0");
     if (request.timebar_width > g.content_width() * (1 + 1e-12))
-      throw std::invalid_argument("a time bar " + format_points(request.timebar_width) +
+      throw std::invalid_argument("a time bar " + points_text(request.timebar_width) +
                                   " wide does not fit the page's content width (" +
-                                  format_points(g.content_width()) + ")");
+                                  points_text(g.content_width()) + ")");
     // Within rounding of the content width (a strip page made for the bar), the bar keeps its
     // width.
     PageLayout layout = plan_timebar(tree, g, request.timebar_width);

@@ -46,11 +46,6 @@ inline constexpr double kDefaultComplexityThreshold = 0.5;
 // height. 0 when not even one fits.
 int rows_per_page(const PageGeometry& geometry);
 
-// What is wrong with `geometry` for planning ("" when nothing): lengths that
-// are negative or not finite, no room for a panel across or one row down, more
-// rows_per_page than fit.
-std::string page_geometry_problem(const PageGeometry& geometry);
-
 // Lays the requested comic out on pages of `geometry`. Throws
 // std::invalid_argument, with a message for the user, when the geometry has a
 // problem (page_geometry_problem), kPanels asks for fewer than 1 or more panels

@@ -5,9 +5,9 @@
 #include <optional>
 
 #include "dyncomic/common/str_cat.h"
-#include "dyncomic/compose/length.h"
-#include "dyncomic/compose/page_planner.h"
 #include "dyncomic/layout/xml_reader.h"
+#include "dyncomic/page/length.h"
+#include "dyncomic/page/page_geometry.h"
 
 namespace dyncomic {
 namespace {
@@ -26,8 +26,14 @@ void read_page(const ElementReader& page, Layout& layout) {
   if (size && (width || height))
     page.fail("size", "give either size or width and height, not both");
   if (size) {
-    // A name (A4, Letter, ...) or WIDTHxHEIGHT, as compose/length.h reads them.
-    const PageSize parsed = parse_page_size(*size, page.file().where(page.node(), "size"));
+    // A name (A4, Letter, ...) or WIDTHxHEIGHT, as page/length.h reads them;
+    // what is wrong with it is said at the attribute.
+    PageSize parsed;
+    try {
+      parsed = parse_page_size(*size);
+    } catch (const RequestError& e) {
+      page.fail("size", e.message());
+    }
     g.width = parsed.width;
     g.height = parsed.height;
   } else if (width || height) {

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "dyncomic/compose/page_geometry.h"
+#include "dyncomic/page/page_geometry.h"
 
 namespace dyncomic {
 

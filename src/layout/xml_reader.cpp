@@ -11,7 +11,7 @@
 
 #include "dyncomic/common/str_cat.h"
 #include "dyncomic/common/text_location.h"
-#include "dyncomic/compose/length.h"
+#include "dyncomic/page/length.h"
 
 namespace dyncomic {
 namespace {

@@ -73,7 +73,7 @@ class ElementReader {
 
   std::optional<std::string> string(std::string_view name) const;
   // A length such as "12mm", "0.5in", "10pt", "3cm" or "24px" (1/96 in), in
-  // points, as compose/length.h parses it.
+  // points, as page/length.h parses it.
   std::optional<double> length(std::string_view name, double min = 0, double max = 1e6) const;
   std::optional<double> number(std::string_view name, double min, double max) const;
   std::optional<int> integer(std::string_view name, int min, int max) const;

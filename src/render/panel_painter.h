@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <cairo.h>
 
-#include "dyncomic/compose/page_layout.h"
+#include "dyncomic/page/rect.h"
 #include "dyncomic/layout/comic_template.h"
 #include "dyncomic/snapshot/scene2d.h"
 

@@ -5,7 +5,7 @@
 
 #include <cairo.h>
 
-#include "dyncomic/compose/page_layout.h"
+#include "dyncomic/page/rect.h"
 #include "dyncomic/layout/comic_template.h"
 #include "dyncomic/render/text_fitting.h"
 

@@ -6,7 +6,6 @@ target_link_libraries(dyncomic_compose_test_support PUBLIC dyncomic::compose GTe
 dyncomic_test_suite(dyncomic_compose_tests
   SOURCES
     complexity_cuts_test.cpp
-    length_test.cpp
     page_planner_test.cpp
     row_wrapping_test.cpp
     timebar_test.cpp

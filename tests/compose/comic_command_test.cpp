@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "dyncomic/compose/length.h"
+#include "dyncomic/page/length.h"
 #include "dyncomic/layout/resources.h"
 
 #include "brute_force.h"

@@ -1,6 +1,8 @@
-#include "dyncomic/compose/length.h"
+#include "dyncomic/page/length.h"
 
 #include <gtest/gtest.h>
+
+#include "dyncomic/common/error.h"
 
 namespace dyncomic {
 namespace {
@@ -38,16 +40,11 @@ TEST(Length, RefusesWhatIsNoLength) {
   }
 }
 
-TEST(Length, ErrorsQuoteTheTextAndSayWhatWasExpected) {
-  try {
-    parse_length_or_throw("12qq", {"--timebar", 0, 0});
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "--timebar: '12qq' is no length (expected a number with a unit: mm, cm, in, pt, "
-                 "px, such as 210mm or 8.5in)");
-  }
-  EXPECT_DOUBLE_EQ(parse_length_or_throw("1in", {}), 72);
+TEST(Length, ProblemsQuoteTheTextAndSayWhatWasExpected) {
+  EXPECT_EQ(length_problem("12qq"),
+            "'12qq' is no length (expected a number with a unit: mm, cm, in, pt, px, such as "
+            "210mm or 8.5in)");
+  EXPECT_EQ(points_text(12.5), "12.5 pt");
 }
 
 TEST(PageSize, NamesAndDimensions) {
@@ -64,7 +61,7 @@ TEST(PageSize, NamesAndDimensions) {
                {"612ptX792pt", 612, 792}};
   for (const auto& c : cases) {
     SCOPED_TRACE(c.text);
-    const PageSize size = parse_page_size(c.text, {"--page", 0, 0});
+    const PageSize size = parse_page_size(c.text);
     EXPECT_NEAR(size.width, c.width, 1e-9);
     EXPECT_NEAR(size.height, c.height, 1e-9);
   }
@@ -76,24 +73,25 @@ TEST(PageSize, ErrorsSayWhatIsWrong) {
     const char* message;
   } cases[] = {
       {"A9",
-       "--page: 'A9' is no page size (expected WIDTHxHEIGHT with units, such as 210mmx297mm, "
+       "'A9' is no page size (expected WIDTHxHEIGHT with units, such as 210mmx297mm, "
        "or a name: A3, A4, A5, A6, B4, B5, Letter, Legal, Tabloid, Comic, optionally "
        "-landscape)"},
       {"210x297",
-       "--page: '210x297': the width '210' is no length (expected a number with a "
+       "'210x297': the width '210' is no length (expected a number with a "
        "unit: mm, cm, in, pt, px, such as 210mmx297mm)"},
       {"210mmx",
-       "--page: '210mmx': the height '' is no length (expected a number with a unit: mm, "
+       "'210mmx': the height '' is no length (expected a number with a unit: mm, "
        "cm, in, pt, px, such as 210mmx297mm)"},
-      {"0mmx297mm", "--page: '0mmx297mm': the width must be more than 0"},
+      {"0mmx297mm", "'0mmx297mm': the width must be more than 0"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.text);
     try {
-      parse_page_size(c.text, {"--page", 0, 0});
+      parse_page_size(c.text);
       ADD_FAILURE() << "no error";
-    } catch (const InputError& e) {
-      EXPECT_STREQ(e.what(), c.message);
+    } catch (const RequestError& e) {
+      EXPECT_EQ(e.field(), "page_size");
+      EXPECT_EQ(e.message(), c.message);
     }
   }
 }

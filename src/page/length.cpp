@@ -1,13 +1,16 @@
-#include "dyncomic/compose/length.h"
+#include "dyncomic/page/length.h"
 
 #include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <sstream>
 #include <string>
 #include <tuple>
 
 #include <fast_float/fast_float.h>
+
+#include "dyncomic/common/error.h"
 
 namespace dyncomic {
 namespace {
@@ -90,11 +93,15 @@ std::optional<double> parse_length(std::string_view text) {
   return std::nullopt;
 }
 
-double parse_length_or_throw(std::string_view text, const SourceLocation& where) {
-  if (const auto points = parse_length(text)) return *points;
-  throw InputError(where, "'" + std::string(text) +
-                              "' is no length (expected a number with a unit: " + unit_list() +
-                              ", such as 210mm or 8.5in)");
+std::string length_problem(std::string_view text) {
+  return "'" + std::string(text) + "' is no length (expected a number with a unit: " + unit_list() +
+         ", such as 210mm or 8.5in)";
+}
+
+std::string points_text(double points) {
+  std::ostringstream out;
+  out << points << " pt";
+  return out.str();
 }
 
 std::optional<PageSize> named_page_size(std::string_view name) {
@@ -112,28 +119,29 @@ std::optional<PageSize> named_page_size(std::string_view name) {
   return std::nullopt;
 }
 
-PageSize parse_page_size(std::string_view text, const SourceLocation& where) {
+PageSize parse_page_size(std::string_view text) {
+  constexpr const char* kField = "page_size";
   if (const auto named = named_page_size(text)) return *named;
   const std::string quoted = "'" + std::string(text) + "'";
   const std::size_t cross = text.find_first_of("xX");
   if (cross == std::string_view::npos) {
-    throw InputError(where, quoted +
-                                " is no page size (expected WIDTHxHEIGHT with units, such as "
-                                "210mmx297mm, or a name: " +
-                                size_names() + ", optionally -landscape)");
+    throw RequestError(kField, quoted +
+                                   " is no page size (expected WIDTHxHEIGHT with units, such as "
+                                   "210mmx297mm, or a name: " +
+                                   size_names() + ", optionally -landscape)");
   }
   const std::string_view width_text = text.substr(0, cross), height_text = text.substr(cross + 1);
   const auto width = parse_length(width_text), height = parse_length(height_text);
   for (const auto& [side, value, side_text] :
        {std::tuple{"width", width, width_text}, std::tuple{"height", height, height_text}}) {
     if (!value) {
-      throw InputError(where, quoted + ": the " + std::string(side) + " '" +
-                                  std::string(trim(side_text)) +
-                                  "' is no length (expected a number with a unit: " + unit_list() +
-                                  ", such as 210mmx297mm)");
+      throw RequestError(
+          kField, quoted + ": the " + std::string(side) + " '" + std::string(trim(side_text)) +
+                      "' is no length (expected a number with a unit: " + unit_list() +
+                      ", such as 210mmx297mm)");
     }
     if (*value <= 0)
-      throw InputError(where, quoted + ": the " + std::string(side) + " must be more than 0");
+      throw RequestError(kField, quoted + ": the " + std::string(side) + " must be more than 0");
   }
   return PageSize{*width, *height};
 }

@@ -1,6 +1,8 @@
 // Page geometry as data: what a layout (layouts/*.xml) says about the page.
 #pragma once
 
+#include <string>
+
 namespace dyncomic {
 
 // All lengths in PostScript points (1/72 in).
@@ -21,5 +23,11 @@ struct PageGeometry {
     return height - margin_top - margin_bottom - header_height - footer_height;
   }
 };
+
+// What is wrong with `geometry` for planning pages ("" when nothing): lengths
+// that are negative or not finite, no room for a panel across or one row
+// down, more rows_per_page than fit. Layout files and page planning refuse
+// the same geometry with this one message.
+std::string page_geometry_problem(const PageGeometry& geometry);
 
 }  // namespace dyncomic

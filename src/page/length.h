@@ -1,10 +1,10 @@
-// Lengths with units, as the command line and the layout files write them.
+// Lengths with units and page sizes, as the command line and the layout
+// files write them.
 #pragma once
 
 #include <optional>
+#include <string>
 #include <string_view>
-
-#include "dyncomic/common/error.h"
 
 namespace dyncomic {
 
@@ -20,9 +20,13 @@ inline constexpr double kPointsPerPixel = kPointsPerInch / 96.0;
 // infinite and NaN lengths are refused.
 std::optional<double> parse_length(std::string_view text);
 
-// parse_length, or an InputError at `where` quoting `text`:
-//   "--timebar: '12qq' is no length (expected a number with a unit: mm, cm, in, pt, px)".
-double parse_length_or_throw(std::string_view text, const SourceLocation& where);
+// What is wrong with `text` as a length, for a message that names where it
+// came from: "'12qq' is no length (expected a number with a unit: mm, cm, in,
+// pt, px, such as 210mm or 8.5in)".
+std::string length_problem(std::string_view text);
+
+// "12.5 pt": a length in points as messages write it (six significant digits).
+std::string points_text(double points);
 
 struct PageSize {
   double width = 0, height = 0;  // points
@@ -35,7 +39,8 @@ std::optional<PageSize> named_page_size(std::string_view name);
 
 // A page size "WIDTHxHEIGHT" with a unit on each side ("210mmx297mm",
 // "8.5in x 11in") or a name (named_page_size). Both sides must be positive.
-// Throws InputError at `where`, quoting `text` and saying what was expected.
-PageSize parse_page_size(std::string_view text, const SourceLocation& where);
+// Throws RequestError("page_size") quoting `text` and saying what was
+// expected; readers of files report its message at the text's location.
+PageSize parse_page_size(std::string_view text);
 
 }  // namespace dyncomic
