@@ -123,7 +123,7 @@ const std::optional<SnapshotTree>& long_tree() {
   static const std::optional<SnapshotTree> tree = []() -> std::optional<SnapshotTree> {
     if (!std::filesystem::exists(long_motion_path())) return std::nullopt;
     const Poses poses = load_motion(long_motion_path()).poses;
-    return build_snapshot_tree(poses);
+    return build_snapshot_tree(poses, analyze_body(poses));
   }();
   return tree;
 }

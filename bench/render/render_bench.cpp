@@ -24,6 +24,7 @@ namespace {
 
 struct Input {
   Poses poses;
+  BodyAnalysis body;
   SnapshotTree tree;
   Layout layout;
   ComicTemplate look;
@@ -62,11 +63,12 @@ void report(benchmark::State& state, const PageLayout& plan, std::size_t bytes) 
 void BM_TreePlanPdf(benchmark::State& state) {
   const Input& in = *input();
   for (auto _ : state) {
-    const SnapshotTree tree = build_snapshot_tree(in.poses);
+    const BodyAnalysis body = analyze_body(in.poses);
+    const SnapshotTree tree = build_snapshot_tree(in.poses, body);
     const PageLayout plan =
         plan_pages(tree, in.layout.geometry, request_for(static_cast<int>(state.range(0))));
     const std::string pdf =
-        render_comic(in.poses, tree, plan, in.layout, in.look, "", RenderOptions{});
+        render_comic(in.poses, body.body, tree, plan, in.layout, in.look, "", RenderOptions{});
     benchmark::DoNotOptimize(pdf.data());
     report(state, plan, pdf.size());
   }
@@ -80,8 +82,8 @@ void BM_RenderPdf(benchmark::State& state) {
       plan_pages(in.tree, in.layout.geometry, request_for(static_cast<int>(state.range(0))));
   std::size_t bytes = 0;
   for (auto _ : state) {
-    const std::string pdf =
-        render_comic(in.poses, in.tree, plan, in.layout, in.look, "", RenderOptions{});
+    const std::string pdf = render_comic(in.poses, in.body.body, in.tree, plan, in.layout, in.look,
+                                         "", RenderOptions{});
     bytes = pdf.size();
     benchmark::DoNotOptimize(pdf.data());
   }
@@ -101,7 +103,8 @@ int main(int argc, char** argv) {
   using namespace dyncomic;
   auto in = std::make_unique<Input>();
   in->poses = load_motion(argv[1]).poses;
-  in->tree = build_snapshot_tree(in->poses);
+  in->body = analyze_body(in->poses);
+  in->tree = build_snapshot_tree(in->poses, in->body);
   in->layout = load_layout("a4-storyboard");
   in->look = load_template("classic");
   input() = std::move(in);

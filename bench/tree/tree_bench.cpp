@@ -43,14 +43,10 @@ BENCHMARK_CAPTURE(BM_PoseComplexity, sampled, PoseComplexityMethod::kSampled)
 // One snapshot of a leaf-sized duration (0.5 s) and of the whole motion.
 void BM_MakeSnapshot(benchmark::State& state) {
   const Poses& poses = motion("cmu-131/131_03.bvh");
-  const BodyModel body = make_body_model(poses);
-  const PoseClouds clouds = make_pose_clouds(poses, body);
+  const BodyAnalysis analysis = analyze_body(poses);
   std::vector<int> pool{0};
-  for (const FrameRange& s : segment_monotonic(poses)) pool.push_back(s.last);
-  SnapshotContext context;
-  context.key_frame_pool = pool;
-  context.body = &body;
-  context.clouds = &clouds;
+  for (const FrameRange& s : segment_monotonic(poses, analysis.body)) pool.push_back(s.last);
+  const SnapshotContext context(analysis, pool);
   const FrameRange range{0, static_cast<int>(state.range(0)) - 1};
   for (auto _ : state) benchmark::DoNotOptimize(make_snapshot(poses, range, context));
 }
@@ -58,7 +54,7 @@ BENCHMARK(BM_MakeSnapshot)->Arg(60)->Arg(1102)->Unit(benchmark::kMicrosecond);
 
 void BM_BuildTree(benchmark::State& state, const char* name) {
   const Poses& poses = motion(name);
-  for (auto _ : state) benchmark::DoNotOptimize(build_snapshot_tree(poses));
+  for (auto _ : state) benchmark::DoNotOptimize(build_snapshot_tree(poses, analyze_body(poses)));
   state.counters["frames"] = poses.frame_count;
 }
 BENCHMARK_CAPTURE(BM_BuildTree, cmu_131_02, "cmu-131/131_02.bvh")->Unit(benchmark::kMillisecond);

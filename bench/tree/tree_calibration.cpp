@@ -78,10 +78,10 @@ int main(int argc, char** argv) {
     const Poses poses = load_motion(argv[a]).poses;
     ++files;
     auto t0 = std::chrono::steady_clock::now();
-    const SnapshotTree tree = build_snapshot_tree(poses);
+    const SnapshotTree tree = build_snapshot_tree(poses, analyze_body(poses));
     auto t1 = std::chrono::steady_clock::now();
     const SnapshotTree exact =
-        build_snapshot_tree(poses, TreeOptions{PoseComplexityMethod::kExact});
+        build_snapshot_tree(poses, analyze_body(poses), TreeOptions{PoseComplexityMethod::kExact});
     auto t2 = std::chrono::steady_clock::now();
     seconds_sampled += std::chrono::duration<double>(t1 - t0).count();
     seconds_exact += std::chrono::duration<double>(t2 - t1).count();

@@ -139,7 +139,8 @@ void run_comic(const ComicOptions& options) {
   check_distinct_outputs("-o", options.render.output, "--plan", options.plan_path);
 
   const Poses poses = load_poses(options.input);
-  const SnapshotTree tree = build_snapshot_tree(poses);
+  const BodyAnalysis body = analyze_body(poses);
+  const SnapshotTree tree = build_snapshot_tree(poses, body);
   if (checked.request.mode == PlanRequest::Mode::kPanels &&
       checked.request.panels > tree.leaf_count()) {
     throw UsageError("--panels " + std::to_string(checked.request.panels) +
@@ -158,7 +159,8 @@ void run_comic(const ComicOptions& options) {
   if (render) {
     Layout page = layout;
     page.geometry = checked.geometry;
-    drawing = render_comic(poses, tree, plan, page, *look, options.render.title, *render);
+    drawing =
+        render_comic(poses, body.body, tree, plan, page, *look, options.render.title, *render);
   }
   if (!options.plan_path.empty()) write_output(options.plan_path, page_layout_json(plan));
   if (render) {

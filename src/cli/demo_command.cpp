@@ -42,10 +42,12 @@ void run(const DemoOptions& options) {
   MotionInput input;
   input.path = motion.string();
   const Poses poses = load_poses(input);
-  const SnapshotTree tree = build_snapshot_tree(poses);
+  const BodyAnalysis body = analyze_body(poses);
+  const SnapshotTree tree = build_snapshot_tree(poses, body);
   const PageLayout plan = plan_pages(tree, layout.geometry, PlanRequest{});
   const std::string title = options.render.title.empty() ? kDemoTitle : options.render.title;
-  write_output(options.render.output, render_comic(poses, tree, plan, layout, look, title, render));
+  write_output(options.render.output,
+               render_comic(poses, body.body, tree, plan, layout, look, title, render));
   report_written(options.render.output, describe_plan(plan) + " of " + motion.filename().string() +
                                             " (" + std::to_string(poses.frame_count) + " frames, " +
                                             std::to_string(tree.leaf_count()) +

@@ -43,9 +43,10 @@ void run(const TimebarOptions& options) {
   check_output_path("-o", options.render.output, inputs);
 
   const Poses poses = load_poses(options.input);
-  const SnapshotTree tree = build_snapshot_tree(poses);
+  const BodyAnalysis body = analyze_body(poses);
+  const SnapshotTree tree = build_snapshot_tree(poses, body);
   const TimebarFigure figure =
-      make_timebar_figure(poses, tree, width, height, options.render.title);
+      make_timebar_figure(poses, body.body, tree, width, height, options.render.title);
   write_output(options.render.output, render_timebar(figure, look, render));
   report_written(options.render.output, std::to_string(figure.panels.size()) + " panel" +
                                             (figure.panels.size() == 1 ? "" : "s") + " over " +

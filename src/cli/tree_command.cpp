@@ -91,7 +91,7 @@ void add_tree_command(CLI::App& app) {
     check_output_path("--json", options->json, inputs);
     const auto start = std::chrono::steady_clock::now();
     const Poses poses = load_poses(options->input);
-    const SnapshotTree tree = build_snapshot_tree(poses);
+    const SnapshotTree tree = build_snapshot_tree(poses, analyze_body(poses));
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!options->json.empty()) write_output(options->json, snapshot_tree_json(tree, poses));

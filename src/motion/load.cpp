@@ -16,8 +16,8 @@ namespace {
 FrameRange frame_selection(const LoadOptions& options, int frame_count) {
   const FrameRange range{options.first_frame.value_or(0),
                          options.last_frame.value_or(frame_count - 1)};
-  const std::string text = (options.first_frame ? std::to_string(*options.first_frame) : "") +
-                           ":" + (options.last_frame ? std::to_string(*options.last_frame) : "");
+  const std::string text = (options.first_frame ? std::to_string(*options.first_frame) : "") + ":" +
+                           (options.last_frame ? std::to_string(*options.last_frame) : "");
   if (range.first < 0 || range.last < 0)
     throw RequestError("frames", text, "frame numbers count from 0");
   if (range.first > range.last)
@@ -52,7 +52,8 @@ LoadedMotion load_motion(const std::string& path, const LoadOptions& options) {
   Poses poses = compute_world_positions(motion);
   // The up axis and body height are judged on the whole motion, so a
   // selection is seen the same way as the motion it is cut from.
-  if (options.space == PoseSpace::kNormalized) poses = normalize_poses(std::move(poses), options.up);
+  if (options.space == PoseSpace::kNormalized)
+    poses = normalize_poses(std::move(poses), options.up);
   if (range) poses = select_frames(std::move(poses), *range);
   loaded.poses = std::move(poses);
   return loaded;

@@ -52,7 +52,7 @@ LoadedMotion load_motion(const std::string& path, const LoadOptions& options = {
 // frames, so that describing a long capture costs a fraction of loading it
 // (the up axis, body height and helper links agree with load_motion's).
 struct MotionSummary {
-  std::string file;  // as given
+  std::string file;    // as given
   std::string format;  // "BVH"
   int subjects = 0, joints = 0, end_sites = 0;
   int channels = 0;  // animated values per frame (0 where the format stores positions)

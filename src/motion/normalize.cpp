@@ -1,4 +1,3 @@
-// Up axis, body height and unit guess (DESIGN §3.1).
 #include "dyncomic/motion/normalize.h"
 
 #include <algorithm>
@@ -10,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "dyncomic/common/ascii.h"
+#include "dyncomic/common/error.h"
 #include "dyncomic/motion/frame_sampling.h"
 
 namespace dyncomic {
@@ -232,6 +232,26 @@ Poses normalize_poses(Poses poses, std::optional<UpAxis> up) {
     poses.body_height = extent > 0 && std::isfinite(extent) ? extent : 1.0;
   }
   return poses;
+}
+
+void require_normalized(const Poses& poses) {
+  const char* problem = nullptr;
+  if (!poses.y_up) {
+    problem =
+        "are in the file's own axes; normalise them first (normalize_poses, or load_motion "
+        "with PoseSpace::kNormalized)";
+  } else if (!(poses.body_height > 0) || !std::isfinite(poses.body_height)) {
+    problem = "have no positive body height; normalise them first (normalize_poses)";
+  } else if (!(poses.frame_time > 0) || !std::isfinite(poses.frame_time)) {
+    problem = "have no positive frame time";
+  } else if (poses.frame_count < 1 || poses.joint_count() < 1) {
+    problem = "hold no frame or no joint";
+  } else if (poses.positions.size() != static_cast<std::size_t>(poses.frame_count) *
+                                           static_cast<std::size_t>(poses.joint_count()) ||
+             poses.parents.size() != poses.joint_names.size()) {
+    problem = "do not hold one position per joint and frame";
+  }
+  if (problem != nullptr) throw RequestError("poses", poses.source, problem);
 }
 
 std::string_view to_string(UpAxis axis) {

@@ -1,5 +1,5 @@
 // Up axis, body height and unit guess: turning file-space poses into the
-// y-up space the method works in (DESIGN §3.1).
+// y-up space the method works in (docs/motion.md, "Normalisation").
 #pragma once
 
 #include <optional>
@@ -17,6 +17,14 @@ UpAxis detect_up_axis(const Poses& file_space);
 // unchanged), measures body height (always > 0) and guesses the unit. `up`
 // defaults to detect_up_axis(). Result has y_up = true.
 Poses normalize_poses(Poses file_space, std::optional<UpAxis> up = std::nullopt);
+
+// The contract of every stage after motion/ (snapshot/, tree/, compose/,
+// document/): poses normalised (y_up, body_height > 0, both finite), a
+// frame time > 0, at least one frame, and a position for every joint at
+// every frame. Throws RequestError("poses") saying what is missing, so a
+// caller that skipped normalisation learns it in every build, not only
+// where asserts are compiled in.
+void require_normalized(const Poses& poses);
 
 // "y", "-z", ... and back; parse returns nullopt for anything else.
 std::string_view to_string(UpAxis axis);

@@ -7,7 +7,6 @@
 
 #include "dyncomic/common/str_cat.h"
 #include "dyncomic/render/document_renderer.h"
-#include "dyncomic/snapshot/body_model.h"
 #include "dyncomic/snapshot/snapshot_builder.h"
 
 namespace dyncomic {
@@ -82,7 +81,7 @@ ComicDocument make_comic_document(std::span<const ComicSection> sections, const 
     const SnapshotTree& tree = *section.tree;
     const std::string name = section.name.empty() ? motion_name(poses) : section.name;
     if (document.text_origin.empty()) document.text_origin = poses.source;
-    const BodyModel body = make_body_model(poses);
+    const BodyModel& body = *section.body;
     const int first_page = static_cast<int>(document.pages.size());
     const int entry = static_cast<int>(document.outline.size());
     document.outline.push_back({name, first_page, -1});
@@ -121,10 +120,10 @@ std::string render_comics(std::span<const ComicSection> sections, const Layout& 
   return render_document(make_comic_document(sections, layout, title), layout, look, options);
 }
 
-std::string render_comic(const Poses& poses, const SnapshotTree& tree, const PageLayout& plan,
-                         const Layout& layout, const ComicTemplate& look, const std::string& title,
-                         const RenderOptions& options) {
-  const ComicSection section{&poses, &tree, &plan, ""};
+std::string render_comic(const Poses& poses, const BodyModel& body, const SnapshotTree& tree,
+                         const PageLayout& plan, const Layout& layout, const ComicTemplate& look,
+                         const std::string& title, const RenderOptions& options) {
+  const ComicSection section{&poses, &body, &tree, &plan, ""};
   return render_comics(std::span(&section, 1), layout, look, title, options);
 }
 

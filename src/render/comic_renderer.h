@@ -12,6 +12,7 @@
 #include "dyncomic/motion/poses.h"
 #include "dyncomic/render/comic_document.h"
 #include "dyncomic/render/output_format.h"
+#include "dyncomic/snapshot/body_model.h"
 #include "dyncomic/tree/snapshot_tree.h"
 
 namespace dyncomic {
@@ -24,14 +25,15 @@ namespace dyncomic {
 // a caption from layout.caption (frames as numbered in the file, times from
 // the file's start). Deterministic. Throws InputError for text no installed
 // font can draw or an unreadable background sheet.
-std::string render_comic(const Poses& poses, const SnapshotTree& tree, const PageLayout& plan,
-                         const Layout& layout, const ComicTemplate& look, const std::string& title,
-                         const RenderOptions& options);
+std::string render_comic(const Poses& poses, const BodyModel& body, const SnapshotTree& tree,
+                         const PageLayout& plan, const Layout& layout, const ComicTemplate& look,
+                         const std::string& title, const RenderOptions& options);
 
 // One motion of a document with several (a contact sheet): its pages follow
 // the previous motion's, and it gets its own outline entry.
 struct ComicSection {
   const Poses* poses = nullptr;
+  const BodyModel* body = nullptr;  // make_body_model(*poses)
   const SnapshotTree* tree = nullptr;
   const PageLayout* plan = nullptr;
   std::string name;  // outline entry and {motion}; empty: the motion's name

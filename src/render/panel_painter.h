@@ -4,8 +4,8 @@
 #include <Eigen/Core>
 #include <cairo.h>
 
-#include "dyncomic/page/rect.h"
 #include "dyncomic/layout/comic_template.h"
+#include "dyncomic/page/rect.h"
 #include "dyncomic/snapshot/scene2d.h"
 
 namespace dyncomic {

@@ -5,8 +5,8 @@
 
 #include <cairo.h>
 
-#include "dyncomic/page/rect.h"
 #include "dyncomic/layout/comic_template.h"
+#include "dyncomic/page/rect.h"
 #include "dyncomic/render/text_fitting.h"
 
 namespace dyncomic {

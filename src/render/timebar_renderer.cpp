@@ -9,7 +9,6 @@
 #include "dyncomic/render/panel_painter.h"
 #include "dyncomic/render/render_surface.h"
 #include "dyncomic/render/text_box.h"
-#include "dyncomic/snapshot/body_model.h"
 #include "dyncomic/snapshot/snapshot_builder.h"
 
 namespace dyncomic {
@@ -171,8 +170,9 @@ std::string render_timebar(const TimebarFigure& figure, const ComicTemplate& loo
   });
 }
 
-TimebarFigure make_timebar_figure(const Poses& poses, const SnapshotTree& tree, double width,
-                                  double panel_height, const std::string& title) {
+TimebarFigure make_timebar_figure(const Poses& poses, const BodyModel& body,
+                                  const SnapshotTree& tree, double width, double panel_height,
+                                  const std::string& title) {
   const double bar = timebar_bar_width(width);
   if (!(bar > 0)) throw std::invalid_argument("the time bar's width leaves no room for a bar");
   const TimebarComic comic = fit_timebar(tree, bar, panel_height);
@@ -184,7 +184,6 @@ TimebarFigure make_timebar_figure(const Poses& poses, const SnapshotTree& tree, 
   figure.panel_height = panel_height;
   figure.title = title;
   figure.text_origin = "--title";
-  const BodyModel body = make_body_model(poses);
   for (std::size_t i = 0; i < comic.cut.nodes.size(); ++i) {
     const SnapshotNode& node = tree.nodes.at(static_cast<std::size_t>(comic.cut.nodes[i]));
     figure.panels.push_back(

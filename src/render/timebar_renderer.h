@@ -10,6 +10,7 @@
 #include "dyncomic/layout/comic_template.h"
 #include "dyncomic/motion/poses.h"
 #include "dyncomic/render/output_format.h"
+#include "dyncomic/snapshot/body_model.h"
 #include "dyncomic/snapshot/scene2d.h"
 #include "dyncomic/tree/snapshot_tree.h"
 
@@ -61,7 +62,8 @@ std::string render_timebar(const TimebarFigure& figure, const ComicTemplate& loo
 // timebar_bar_width(width) with panels `panel_height` high, the panels'
 // scenes from make_scene. Throws std::invalid_argument when the width
 // leaves no bar.
-TimebarFigure make_timebar_figure(const Poses& poses, const SnapshotTree& tree, double width,
-                                  double panel_height, const std::string& title);
+TimebarFigure make_timebar_figure(const Poses& poses, const BodyModel& body,
+                                  const SnapshotTree& tree, double width, double panel_height,
+                                  const std::string& title);
 
 }  // namespace dyncomic

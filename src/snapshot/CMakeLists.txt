@@ -1,6 +1,7 @@
 # The snapshot stage: leaf segments (§5.1) and one snapshot of any duration (§4).
 dyncomic_stage(snapshot
   SOURCES
+    body_analysis.cpp
     body_model.cpp
     frame_subsample.cpp
     key_pose_selection.cpp

@@ -1,12 +1,12 @@
 #include "dyncomic/snapshot/body_model.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cctype>
 #include <limits>
 #include <string>
 
 #include "dyncomic/common/ascii.h"
+#include "dyncomic/motion/normalize.h"
 #include "dyncomic/snapshot/frame_subsample.h"
 
 namespace dyncomic {
@@ -38,7 +38,7 @@ int find_head(const Poses& poses, const std::vector<std::uint8_t>& on_body) {
 }  // namespace
 
 BodyModel make_body_model(const Poses& poses) {
-  assert(poses.frame_count > 0);
+  require_normalized(poses);
   const int joints = poses.joint_count();
   BodyModel body;
 

@@ -56,8 +56,8 @@ inline constexpr double kHeadRadiusFraction = 1.0 / 16.0;
 inline constexpr double kFloorPercentile = 0.02;
 
 // The body model of a skeleton, measured on frame 0 (bones keep their length,
-// that is what makes them bones); the floor over the whole motion. `poses`
-// needs at least one frame.
+// that is what makes them bones); the floor over the whole motion. Throws
+// RequestError for poses that are not normalised (require_normalized).
 BodyModel make_body_model(const Poses& poses);
 
 // Where the head disc's centre is in frame `f`, in world space: the head

@@ -1,24 +1,20 @@
 #include "dyncomic/snapshot/key_pose_selection.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 
 namespace dyncomic {
 
-std::vector<int> select_key_frames(const Poses& poses, const BodyModel& body, FrameRange range,
-                                   std::span<const int> pool, const PoseClouds* clouds) {
+std::vector<int> select_key_frames(const PoseClouds& clouds, FrameRange range,
+                                   std::span<const int> pool) {
+  assert(range.last < clouds.size());
   const auto begin = std::lower_bound(pool.begin(), pool.end(), range.first);
   const auto end = std::upper_bound(pool.begin(), pool.end(), range.last);
   std::vector<int> candidates(begin, end);
   if (candidates.empty()) return {range.last};
   if (candidates.size() == 1) return candidates;
-
-  PoseClouds own;
-  if (clouds == nullptr) own = make_pose_clouds(poses, body, candidates);
-  // Row of candidate i in the clouds used.
-  auto row = [&](int i) { return clouds ? candidates[i] : i; };
-  const PoseClouds& c = clouds ? *clouds : own;
 
   const int count = static_cast<int>(candidates.size());
   std::vector<double> nearest(static_cast<std::size_t>(count),
@@ -36,7 +32,8 @@ std::vector<int> select_key_frames(const Poses& poses, const BodyModel& body, Fr
     double best_squared = -1;
     for (int i = 0; i < count; ++i) {
       if (chosen[i]) continue;
-      nearest[i] = std::min(nearest[i], aligned_squared_distance(c, row(i), c, row(next)));
+      nearest[i] = std::min(
+          nearest[i], aligned_squared_distance(clouds, candidates[i], clouds, candidates[next]));
       if (nearest[i] > best_squared) best_squared = nearest[i], best = i;
     }
     if (best < 0 || best_squared < min_squared) break;

@@ -4,8 +4,6 @@
 #include <span>
 #include <vector>
 
-#include "dyncomic/motion/poses.h"
-#include "dyncomic/snapshot/body_model.h"
 #include "dyncomic/common/frame_range.h"
 #include "dyncomic/snapshot/pose_distance.h"
 
@@ -26,7 +24,7 @@ inline constexpr double kKeyPoseMinDistanceFraction = 0.08;
 // candidate frames: the last frames of the leaf segments and frame 0).
 //
 // Assa et al. 2005 keep the poses that differ most from their neighbours; we
-// reach the same aim, as DESIGN §3.3 suggests, by farthest-point selection in
+// reach the same aim (docs/method.md, "Key poses") by farthest-point selection in
 // pose-distance space over the pool frames inside the range: start from the
 // range's last pool frame (the pose the duration ends in, which every
 // ancestor's range also contains, so the same instant recurs the same way up
@@ -36,9 +34,9 @@ inline constexpr double kKeyPoseMinDistanceFraction = 0.08;
 // fewer than kMaxKeyPoses are chosen. Should the range hold no pool frame
 // (not the case for tree nodes), its last frame stands in.
 //
-// `clouds`, if given, holds every frame of `poses` (row f = frame f) and
-// spares recomputing them.
-std::vector<int> select_key_frames(const Poses& poses, const BodyModel& body, FrameRange range,
-                                   std::span<const int> pool, const PoseClouds* clouds = nullptr);
+// `clouds` are the pose clouds of every frame of the motion (row f = frame
+// f; BodyAnalysis::clouds), `range` inside them.
+std::vector<int> select_key_frames(const PoseClouds& clouds, FrameRange range,
+                                   std::span<const int> pool);
 
 }  // namespace dyncomic

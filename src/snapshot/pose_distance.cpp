@@ -5,11 +5,13 @@
 #include <cmath>
 #include <numeric>
 
+#include "dyncomic/motion/normalize.h"
+
 namespace dyncomic {
 
 PoseClouds make_pose_clouds(const Poses& poses, const BodyModel& body,
                             std::span<const int> frames) {
-  assert(poses.body_height > 0);
+  require_normalized(poses);
   PoseClouds clouds;
   const int points = body.point_count();
   clouds.point_count = points;

@@ -51,6 +51,7 @@ struct PoseClouds {
 };
 
 // Clouds of the given frames (each a valid frame of `poses`, any order).
+// Throws RequestError for poses that are not normalised (require_normalized).
 PoseClouds make_pose_clouds(const Poses& poses, const BodyModel& body, std::span<const int> frames);
 // Clouds of every frame, row f = frame f.
 PoseClouds make_pose_clouds(const Poses& poses, const BodyModel& body);

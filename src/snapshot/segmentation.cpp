@@ -1,14 +1,13 @@
 #include "dyncomic/snapshot/segmentation.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <queue>
 #include <set>
 #include <tuple>
 
-#include "dyncomic/snapshot/body_model.h"
+#include "dyncomic/motion/normalize.h"
 
 namespace dyncomic {
 namespace {
@@ -18,7 +17,7 @@ namespace {
 // a millimetre from dominating the speed of a standing body, while a stroke
 // (a tenth of a second or more) is untouched.
 constexpr double kVelocityHalfSpanSeconds = 1.0 / 60.0;
-// "Lightly smoothed" (DESIGN §3.2): a Gaussian of 0.05 s. Strokes of human
+// "Lightly smoothed" (docs/method.md, "Leaf segments"): a Gaussian of 0.05 s. Strokes of human
 // motion last 0.2–1 s, so their speed minima survive; the frame-to-frame
 // wobble of the speed does not.
 constexpr double kSpeedSmoothingSeconds = 0.05;
@@ -140,18 +139,15 @@ double dip_excess(const Cut& cut, double speed) {
 
 }  // namespace
 
-std::vector<double> smoothed_body_speed(const Poses& poses) {
-  assert(poses.body_height > 0 && poses.frame_time > 0);
-  const BodyModel body = make_body_model(poses);
+std::vector<double> smoothed_body_speed(const Poses& poses, const BodyModel& body) {
+  require_normalized(poses);
   return gaussian_smooth(raw_speed(poses, body), kSpeedSmoothingSeconds / poses.frame_time);
 }
 
-std::vector<FrameRange> segment_monotonic(const Poses& poses) {
-  assert(poses.body_height > 0 && poses.frame_time > 0);
+std::vector<FrameRange> segment_monotonic(const Poses& poses, const BodyModel& body) {
+  require_normalized(poses);
   const int frames = poses.frame_count;
-  if (frames <= 0) return {};
   if (frames < 3) return {FrameRange{0, frames - 1}};
-  const BodyModel body = make_body_model(poses);
   const std::vector<double> speed =
       gaussian_smooth(raw_speed(poses, body), kSpeedSmoothingSeconds / poses.frame_time);
 

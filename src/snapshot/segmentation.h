@@ -3,14 +3,16 @@
 
 #include <vector>
 
-#include "dyncomic/motion/poses.h"
 #include "dyncomic/common/frame_range.h"
+#include "dyncomic/motion/poses.h"
+#include "dyncomic/snapshot/body_model.h"
 
 namespace dyncomic {
 
 // Consecutive ranges tiling frames [0, poses.frame_count): cut where the total
 // joint speed, lightly smoothed, has a local minimum, subject to a minimum
-// segment duration. `poses` must be normalised (y-up, body_height > 0).
+// segment duration. `body` is make_body_model(poses) (BodyAnalysis::body).
+// Throws RequestError for poses that are not normalised (require_normalized).
 //
 // Choi et al. 2012's rule as §5.1 states it, made robust for real captures
 // (the constants and their reasoning are in segmentation.cpp):
@@ -29,12 +31,12 @@ namespace dyncomic {
 // A motion of one frame, or one that never dips, is a single segment. The
 // last frame of each segment is a speed minimum: the extreme pose of a
 // monotonic stroke, the natural key pose of §4.2.
-std::vector<FrameRange> segment_monotonic(const Poses& poses);
+std::vector<FrameRange> segment_monotonic(const Poses& poses, const BodyModel& body);
 
 // The speed signal the cuts are taken from: per frame, the weighted mean
 // speed of the body points relative to the body's travel along the floor,
 // in body heights per second, smoothed with a Gaussian of 0.05 s. For tests
 // and calibration.
-std::vector<double> smoothed_body_speed(const Poses& poses);
+std::vector<double> smoothed_body_speed(const Poses& poses, const BodyModel& body);
 
 }  // namespace dyncomic

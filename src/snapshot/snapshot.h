@@ -17,8 +17,8 @@ struct Snapshot {
   Eigen::Vector3d view_direction = Eigen::Vector3d::UnitZ();
   // Unit vector perpendicular to view_direction that points up on the screen:
   // world up projected into the picture plane; for a view from straight above
-  // the motion's stable choice (view_selection.h, screen_up_for). Added by the
-  // snapshot stage; make_scene uses it.
+  // the motion's stable choice (view_selection.h, screen_up_for); make_scene
+  // uses it.
   Eigen::Vector3d screen_up = Eigen::Vector3d::UnitY();
   std::array<int, 2> trajectory_joints{0, 0};  // joint indices into Poses (§4.1)
   std::vector<int> key_frames;                 // ascending, inside range, from the pool (§4.2)

@@ -1,7 +1,6 @@
 #include "dyncomic/snapshot/snapshot_builder.h"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -10,6 +9,9 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include "dyncomic/common/error.h"
+#include "dyncomic/common/str_cat.h"
+#include "dyncomic/motion/normalize.h"
 #include "dyncomic/snapshot/frame_subsample.h"
 #include "dyncomic/snapshot/key_pose_selection.h"
 #include "dyncomic/snapshot/trajectory_selection.h"
@@ -141,6 +143,16 @@ std::vector<std::size_t> simplify(const std::vector<Eigen::Vector2d>& points, do
   return kept;
 }
 
+// The normalised-poses contract (require_normalized) and `range` inside them.
+void require_range(const Poses& poses, FrameRange range) {
+  require_normalized(poses);
+  if (range.first < 0 || range.first > range.last || range.last >= poses.frame_count) {
+    throw RequestError("range",
+                       str_cat(std::to_string(range.first), ":", std::to_string(range.last)),
+                       str_cat("the poses have frames 0:", std::to_string(poses.frame_count - 1)));
+  }
+}
+
 struct Bounds {
   Eigen::Vector2d min{std::numeric_limits<double>::infinity(),
                       std::numeric_limits<double>::infinity()};
@@ -158,13 +170,11 @@ struct Bounds {
 }  // namespace
 
 EntireView find_entire_view(const Poses& poses, const SnapshotContext& context) {
-  assert(poses.frame_count > 0 && poses.body_height > 0);
-  const BodyModel own = context.body ? BodyModel{} : make_body_model(poses);
-  const BodyModel& body = context.body ? *context.body : own;
+  require_normalized(poses);
+  const BodyModel& body = context.body.body;
   const FrameRange all{0, poses.frame_count - 1};
   const std::array<int, 2> joints = select_trajectory_joints(poses, body, all);
-  const std::vector<int> keys =
-      select_key_frames(poses, body, all, context.key_frame_pool, context.clouds);
+  const std::vector<int> keys = select_key_frames(context.body.clouds, all, context.key_frame_pool);
   const ViewContent content = view_content(poses, body, all, joints, keys);
   const Eigen::Vector3d provisional_up(0.0, 0.0, -1.0);
   EntireView view;
@@ -174,15 +184,12 @@ EntireView find_entire_view(const Poses& poses, const SnapshotContext& context) 
 }
 
 Snapshot make_snapshot(const Poses& poses, FrameRange range, const SnapshotContext& context) {
-  assert(poses.body_height > 0 && range.first >= 0 && range.last < poses.frame_count &&
-         range.first <= range.last);
-  const BodyModel own = context.body ? BodyModel{} : make_body_model(poses);
-  const BodyModel& body = context.body ? *context.body : own;
+  require_range(poses, range);
+  const BodyModel& body = context.body.body;
   Snapshot snapshot;
   snapshot.range = range;
   snapshot.trajectory_joints = select_trajectory_joints(poses, body, range);
-  snapshot.key_frames =
-      select_key_frames(poses, body, range, context.key_frame_pool, context.clouds);
+  snapshot.key_frames = select_key_frames(context.body.clouds, range, context.key_frame_pool);
   const ViewContent content =
       view_content(poses, body, range, snapshot.trajectory_joints, snapshot.key_frames);
   const ViewChoice choice =
@@ -190,10 +197,6 @@ Snapshot make_snapshot(const Poses& poses, FrameRange range, const SnapshotConte
   snapshot.view_direction = choice.direction;
   snapshot.screen_up = choice.screen_up;
   return snapshot;
-}
-
-Scene2D make_scene(const Poses& poses, const Snapshot& snapshot) {
-  return make_scene(poses, make_body_model(poses), snapshot);
 }
 
 namespace {
@@ -256,6 +259,7 @@ Framing frame_scene(const Poses& poses, const BodyModel& body, const Snapshot& s
 }  // namespace
 
 Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& snapshot) {
+  require_range(poses, snapshot.range);
   const FrameRange range = snapshot.range;
   const Framing framing = frame_scene(poses, body, snapshot);
   const ScreenBasis& basis = framing.basis;
@@ -296,6 +300,7 @@ Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& sn
 }
 
 double scene_aspect(const Poses& poses, const BodyModel& body, const Snapshot& snapshot) {
+  require_range(poses, snapshot.range);
   const Framing framing = frame_scene(poses, body, snapshot);
   Scene2D bounds_only;
   bounds_only.min = framing.bounds.min;

@@ -3,42 +3,43 @@
 
 #include <span>
 
-#include "dyncomic/motion/poses.h"
-#include "dyncomic/snapshot/body_model.h"
 #include "dyncomic/common/frame_range.h"
-#include "dyncomic/snapshot/pose_distance.h"
+#include "dyncomic/motion/poses.h"
+#include "dyncomic/snapshot/body_analysis.h"
 #include "dyncomic/snapshot/scene2d.h"
 #include "dyncomic/snapshot/snapshot.h"
 
 namespace dyncomic {
 
-// What every snapshot of one motion shares (§4.2, §4.3).
+// What every snapshot of one motion shares (§4.2, §4.3). Borrows the body
+// analysis and the pool, which must outlive it.
 struct SnapshotContext {
+  SnapshotContext(const BodyAnalysis& analysis, std::span<const int> pool)
+      : body(analysis), key_frame_pool(pool) {}
+
+  const BodyAnalysis& body;             // analyze_body() of the poses
   std::span<const int> key_frame_pool;  // ascending candidate key frames (§4.2)
   // The whole motion's unconstrained view direction n*_entire; every
   // snapshot searches only directions within 90° of it (§4.3).
   Eigen::Vector3d entire_view = Eigen::Vector3d::UnitZ();
-  // Added by the snapshot stage:
-  // The screen-up of views from straight above (find_entire_view sets it).
+  // The screen-up of views from straight above (find_entire_view finds it).
   Eigen::Vector3d top_view_up{0.0, 0.0, -1.0};
-  // Optional precomputations shared by many snapshots of one motion (owned by
-  // the caller, alive while the context is used): the body model and the
-  // pose clouds of every frame (row f = frame f). Null: computed per call.
-  const BodyModel* body = nullptr;
-  const PoseClouds* clouds = nullptr;
 };
 
 // The whole motion's view (§4.3): n*_entire, found without the 90° limit for
 // the snapshot of all frames, and the screen-up that views from straight
-// above use (top_view_screen_up). Uses context.key_frame_pool, body, clouds.
+// above use (top_view_screen_up). Uses context.key_frame_pool and body; its
+// views are not used. Throws RequestError for poses that are not
+// normalised (require_normalized).
 struct EntireView {
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
   Eigen::Vector3d top_view_up{0.0, 0.0, -1.0};
 };
 EntireView find_entire_view(const Poses& poses, const SnapshotContext& context);
 
-// The snapshot of `range` (§4.1–4.3). `poses` normalised; `range` inside it.
-// Its view lies within 90° of context.entire_view.
+// The snapshot of `range` (§4.1–4.3). Its view lies within 90° of
+// context.entire_view. Throws RequestError for poses that are not
+// normalised (require_normalized) and a `range` ("range") outside them.
 Snapshot make_snapshot(const Poses& poses, FrameRange range, const SnapshotContext& context);
 
 // The projected picture of a snapshot: what the renderer draws.
@@ -57,8 +58,7 @@ Snapshot make_snapshot(const Poses& poses, FrameRange range, const SnapshotConte
 //   the horizon;
 // - bounds: everything above (unsimplified) plus kSceneMarginFraction of the
 //   body height on every side.
-Scene2D make_scene(const Poses& poses, const Snapshot& snapshot);
-// The same with a precomputed body model of `poses`.
+// `body` is make_body_model(poses) (BodyAnalysis::body).
 Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& snapshot);
 
 // make_scene(...).aspect(), without building the picture: one pass over the

@@ -5,9 +5,9 @@
 #include <span>
 #include <vector>
 
+#include "dyncomic/common/frame_range.h"
 #include "dyncomic/motion/poses.h"
 #include "dyncomic/snapshot/body_model.h"
-#include "dyncomic/common/frame_range.h"
 
 namespace dyncomic {
 

@@ -6,8 +6,8 @@
 #include <queue>
 #include <vector>
 
-#include "dyncomic/snapshot/body_model.h"
-#include "dyncomic/snapshot/pose_distance.h"
+#include "dyncomic/common/error.h"
+#include "dyncomic/motion/normalize.h"
 #include "dyncomic/snapshot/segmentation.h"
 #include "dyncomic/snapshot/snapshot_builder.h"
 
@@ -32,17 +32,19 @@ struct LaterOrMoreComplex {
 
 }  // namespace
 
-SnapshotTree build_snapshot_tree(const Poses& poses) { return build_snapshot_tree(poses, {}); }
-
-SnapshotTree build_snapshot_tree(const Poses& poses, const TreeOptions& options) {
-  assert(poses.frame_count > 0 && poses.frame_time > 0 && poses.body_height > 0);
+SnapshotTree build_snapshot_tree(const Poses& poses, const BodyAnalysis& analysis,
+                                 const TreeOptions& options) {
+  require_normalized(poses);
+  if (analysis.clouds.size() != poses.frame_count ||
+      analysis.clouds.point_count != analysis.body.point_count())
+    throw RequestError("body", "the body analysis is not of these poses (analyze_body(poses))");
   SnapshotTree tree;
   tree.frame_count = poses.frame_count;
   tree.frame_time = poses.frame_time;
 
-  const BodyModel body = make_body_model(poses);
-  const PoseClouds clouds = make_pose_clouds(poses, body);
-  const std::vector<FrameRange> leaves = segment_monotonic(poses);
+  const BodyModel& body = analysis.body;
+  const PoseClouds& clouds = analysis.clouds;
+  const std::vector<FrameRange> leaves = segment_monotonic(poses, body);
 
   // The key-frame pool (§4.2): the last frame of every leaf, and frame 0 so
   // that the first leaf may show where the motion starts.
@@ -50,10 +52,7 @@ SnapshotTree build_snapshot_tree(const Poses& poses, const TreeOptions& options)
   for (const FrameRange& leaf : leaves)
     if (leaf.last != 0) tree.key_frame_pool.push_back(leaf.last);
 
-  SnapshotContext context;
-  context.key_frame_pool = tree.key_frame_pool;
-  context.body = &body;
-  context.clouds = &clouds;
+  SnapshotContext context(analysis, tree.key_frame_pool);
   const EntireView entire = find_entire_view(poses, context);
   context.entire_view = entire.direction;
   context.top_view_up = entire.top_view_up;

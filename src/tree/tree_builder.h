@@ -2,22 +2,25 @@
 #pragma once
 
 #include "dyncomic/motion/poses.h"
+#include "dyncomic/snapshot/body_analysis.h"
 #include "dyncomic/tree/combining_complexity.h"
 #include "dyncomic/tree/snapshot_tree.h"
 
 namespace dyncomic {
 
-// Segments the motion (§5.1), makes a snapshot per leaf, then repeatedly
-// merges the adjacent pair of least combining complexity (Eq. 9) until one
-// root remains. `poses` must be normalised (normalize_poses: y-up, body
-// height > 0) and hold at least one frame. Deterministic.
-SnapshotTree build_snapshot_tree(const Poses& poses);
-
-// Added by the tree stage: the same with a choice of how C_pose is evaluated
-// (the exact form is for calibration and for measuring the sampled one).
+// How the tree is built: the sampled C_pose, or the exact one (for
+// calibration and for measuring the sampled one).
 struct TreeOptions {
   PoseComplexityMethod pose_complexity = PoseComplexityMethod::kSampled;
 };
-SnapshotTree build_snapshot_tree(const Poses& poses, const TreeOptions& options);
+
+// Segments the motion (§5.1), makes a snapshot per leaf, then repeatedly
+// merges the adjacent pair of least combining complexity (Eq. 9) until one
+// root remains. `body` is analyze_body(poses), which the caller keeps for
+// drawing the tree's snapshots. Deterministic. Throws RequestError for
+// poses that are not normalised (require_normalized) or a body analysis
+// ("body") of other poses.
+SnapshotTree build_snapshot_tree(const Poses& poses, const BodyAnalysis& body,
+                                 const TreeOptions& options = {});
 
 }  // namespace dyncomic

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "dyncomic/page/length.h"
 #include "dyncomic/layout/resources.h"
+#include "dyncomic/page/length.h"
 
 #include "brute_force.h"
 #include "support/run_command.h"

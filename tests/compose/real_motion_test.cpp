@@ -42,8 +42,8 @@ const std::vector<RealTree>& real_trees() {
     const auto root = testing::shared_data_dir();
     for (const auto& path : testing::shared_bvh_files()) {
       const Poses poses = testing::load_poses(path);
-      result.push_back(
-          {std::filesystem::relative(path, root).string(), build_snapshot_tree(poses)});
+      result.push_back({std::filesystem::relative(path, root).string(),
+                        build_snapshot_tree(poses, analyze_body(poses))});
     }
     return result;
   }();

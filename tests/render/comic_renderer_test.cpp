@@ -83,7 +83,8 @@ TEST(RenderComics, OutlinePerMotion) {
   const auto path = find_data_file("examples/walk_and_wave.bvh");
   ASSERT_FALSE(path.empty());
   const Poses poses = testing::load_poses(path);
-  const SnapshotTree tree = build_snapshot_tree(poses);
+  const BodyAnalysis body = analyze_body(poses);
+  const SnapshotTree tree = build_snapshot_tree(poses, body);
   const Layout layout = load_layout("letter-landscape");
   PlanRequest all;
   all.mode = PlanRequest::Mode::kPanels;
@@ -91,8 +92,8 @@ TEST(RenderComics, OutlinePerMotion) {
   const PageLayout many = plan_pages(tree, layout.geometry, all);
   const PageLayout few = plan_pages(tree, layout.geometry, PlanRequest{});
   ASSERT_GE(many.pages.size(), 2u);
-  const std::vector<ComicSection> sections{{&poses, &tree, &many, "all leaves"},
-                                           {&poses, &tree, &few, ""}};
+  const std::vector<ComicSection> sections{{&poses, &body.body, &tree, &many, "all leaves"},
+                                           {&poses, &body.body, &tree, &few, ""}};
   const ComicDocument document = make_comic_document(sections, layout, "Two comics");
   EXPECT_EQ(document.pages.size(), many.pages.size() + few.pages.size());
   int top = 0;

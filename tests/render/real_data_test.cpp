@@ -45,7 +45,8 @@ TEST(RealData, EveryMotionEveryLayoutEveryTemplate) {
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.filename().string());
     const Poses poses = testing::load_poses(file);
-    const SnapshotTree tree = build_snapshot_tree(poses);
+    const BodyAnalysis body = analyze_body(poses);
+    const SnapshotTree tree = build_snapshot_tree(poses, body);
     for (const std::string& layout_name : shipped_names("layouts")) {
       const Layout layout = load_layout(layout_name);
       const PageLayout plan = plan_pages(tree, layout.geometry, PlanRequest{});
@@ -53,7 +54,8 @@ TEST(RealData, EveryMotionEveryLayoutEveryTemplate) {
         SCOPED_TRACE(layout_name + " x " + template_name);
         const ComicTemplate look = load_template(template_name);
         RenderOptions options;
-        const std::string pdf = render_comic(poses, tree, plan, layout, look, "", options);
+        const std::string pdf =
+            render_comic(poses, body.body, tree, plan, layout, look, "", options);
         ++documents;
         if (tools) {
           const std::string path = testing::write_temp_file(pdf, ".pdf");

@@ -2,6 +2,7 @@
 # procedural and real motions for them and for the tree tests.
 dyncomic_test_suite(dyncomic_snapshot_tests
   SOURCES
+    body_analysis_test.cpp
     key_pose_selection_test.cpp
     pose_distance_test.cpp
     segmentation_test.cpp

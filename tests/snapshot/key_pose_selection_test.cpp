@@ -31,26 +31,26 @@ Poses blocks(const std::vector<double>& spreads, const std::vector<double>& knee
 
 TEST(KeyPoseSelection, AtLeastOneFromThePoolInsideTheRange) {
   const Poses poses = blocks({0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2});
-  const BodyModel body = make_body_model(poses);
+  const PoseClouds clouds = make_pose_clouds(poses, make_body_model(poses));
   const std::vector<int> pool{0, 9, 19, 29, 39, 49, 59, 69, 79, 89, 99};
   // Identical poses: one is enough, the range's last pool frame.
-  EXPECT_EQ(select_key_frames(poses, body, {0, 99}, pool), (std::vector<int>{99}));
-  EXPECT_EQ(select_key_frames(poses, body, {20, 55}, pool), (std::vector<int>{49}));
-  EXPECT_EQ(select_key_frames(poses, body, {10, 19}, pool), (std::vector<int>{19}));
+  EXPECT_EQ(select_key_frames(clouds, {0, 99}, pool), (std::vector<int>{99}));
+  EXPECT_EQ(select_key_frames(clouds, {20, 55}, pool), (std::vector<int>{49}));
+  EXPECT_EQ(select_key_frames(clouds, {10, 19}, pool), (std::vector<int>{19}));
   // No pool frame inside: the range's last frame stands in.
-  EXPECT_EQ(select_key_frames(poses, body, {40, 45}, pool), (std::vector<int>{45}));
+  EXPECT_EQ(select_key_frames(clouds, {40, 45}, pool), (std::vector<int>{45}));
 }
 
 TEST(KeyPoseSelection, AddsThePosesThatDifferMostUpToTheLimit) {
   // Spreads: blocks 0–3 alike (0.2), block 4 very different (2.6), block 7
   // different from both (1.2), the rest alike again.
   const Poses poses = blocks({0.2, 0.2, 0.2, 0.2, 2.6, 0.2, 0.2, 1.2, 0.2, 0.2});
-  const BodyModel body = make_body_model(poses);
+  const PoseClouds clouds = make_pose_clouds(poses, make_body_model(poses));
   const std::vector<int> pool{0, 9, 19, 29, 39, 49, 59, 69, 79, 89, 99};
   // Last pool frame 99 first; then 49 (spread 2.6, farthest), then 79 (1.2).
-  EXPECT_EQ(select_key_frames(poses, body, {0, 99}, pool), (std::vector<int>{49, 79, 99}));
+  EXPECT_EQ(select_key_frames(clouds, {0, 99}, pool), (std::vector<int>{49, 79, 99}));
   // Within [0, 60]: 59 then 49.
-  EXPECT_EQ(select_key_frames(poses, body, {0, 60}, pool), (std::vector<int>{49, 59}));
+  EXPECT_EQ(select_key_frames(clouds, {0, 60}, pool), (std::vector<int>{49, 59}));
 }
 
 TEST(KeyPoseSelection, NeverMoreThanTheLimit) {
@@ -60,26 +60,14 @@ TEST(KeyPoseSelection, NeverMoreThanTheLimit) {
     knees.push_back(0.15 * ((k * 7) % 10));
   }
   const Poses poses = blocks(spreads, knees);
-  const BodyModel body = make_body_model(poses);
+  const PoseClouds clouds = make_pose_clouds(poses, make_body_model(poses));
   std::vector<int> pool{0};
   for (int k = 0; k < 10; ++k) pool.push_back(10 * k + 9);
-  const std::vector<int> keys = select_key_frames(poses, body, {0, 99}, pool);
+  const std::vector<int> keys = select_key_frames(clouds, {0, 99}, pool);
   EXPECT_EQ(static_cast<int>(keys.size()), kMaxKeyPoses);
   EXPECT_TRUE(std::is_sorted(keys.begin(), keys.end()));
   EXPECT_TRUE(std::count(keys.begin(), keys.end(), 99));
   for (int k : keys) EXPECT_TRUE(std::binary_search(pool.begin(), pool.end(), k));
-}
-
-TEST(KeyPoseSelection, PrecomputedCloudsGiveTheSameChoice) {
-  const Poses poses = blocks({0.2, 0.7, 0.2, 1.1, 0.2, 1.5, 0.2, 0.9, 0.4, 0.2});
-  const BodyModel body = make_body_model(poses);
-  const PoseClouds clouds = make_pose_clouds(poses, body);
-  const std::vector<int> pool{0, 9, 19, 29, 39, 49, 59, 69, 79, 89, 99};
-  for (FrameRange range : {FrameRange{0, 99}, FrameRange{15, 70}, FrameRange{30, 39}}) {
-    SCOPED_TRACE(range.first);
-    EXPECT_EQ(select_key_frames(poses, body, range, pool),
-              select_key_frames(poses, body, range, pool, &clouds));
-  }
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ TEST(Segmentation, CutsWhereJointsReverseDirection) {
   // Strokes of 0.42–1 s at 60 fps, irregular on purpose.
   const std::vector<int> turns{0, 40, 85, 110, 170, 215, 260, 299};
   const Poses poses = reversing_motion(turns);
-  const std::vector<FrameRange> segments = segment_monotonic(poses);
+  const std::vector<FrameRange> segments = segment_monotonic(poses, make_body_model(poses));
   expect_tiling(segments, poses.frame_count);
   ASSERT_EQ(segments.size(), turns.size() - 1);
   for (std::size_t k = 0; k + 1 < segments.size(); ++k) {
@@ -67,7 +67,7 @@ TEST(Segmentation, SameCutsAtAnyFrameRateAndUnit) {
   poses.frame_time = 1.0 / 120;
   for (auto& p : poses.positions) p *= 100.0;
   poses.body_height *= 100.0;
-  const std::vector<FrameRange> segments = segment_monotonic(poses);
+  const std::vector<FrameRange> segments = segment_monotonic(poses, make_body_model(poses));
   ASSERT_EQ(segments.size(), turns.size() - 1);
   for (std::size_t k = 0; k + 1 < segments.size(); ++k)
     EXPECT_NEAR(segments[k].last, turns[k + 1], 6);
@@ -83,7 +83,7 @@ TEST(Segmentation, StillStretchWithJitterStaysOneSegment) {
           0.001 * Eigen::Vector3d(std::sin(f * 2.1 + j), std::sin(f * 3.7 + 2 * j),
                                   std::sin(f * 5.3 + 3 * j));
   }
-  const std::vector<FrameRange> segments = segment_monotonic(poses);
+  const std::vector<FrameRange> segments = segment_monotonic(poses, make_body_model(poses));
   ASSERT_EQ(segments.size(), 1u);
   EXPECT_EQ(segments[0], (FrameRange{0, 299}));
 }
@@ -93,7 +93,7 @@ TEST(Segmentation, TinyMotionsAreOneSegment) {
     SCOPED_TRACE(frames);
     Poses poses = blank_poses(figure_names(), figure_parents(), frames);
     for (int f = 0; f < frames; ++f) set_figure(poses, f, Eigen::Vector3d(0, 0.95, 0.1 * f), 0.3);
-    const std::vector<FrameRange> segments = segment_monotonic(poses);
+    const std::vector<FrameRange> segments = segment_monotonic(poses, make_body_model(poses));
     ASSERT_EQ(segments.size(), 1u);
     EXPECT_EQ(segments[0], (FrameRange{0, frames - 1}));
   }
@@ -132,7 +132,7 @@ TEST(Segmentation, CutsWhereTwoSubjectsTouchAndPart) {
   }
   ASSERT_GT(first_touch, 0);
   ASSERT_LT(last_touch, poses.frame_count - 1);
-  const std::vector<FrameRange> segments = segment_monotonic(poses);
+  const std::vector<FrameRange> segments = segment_monotonic(poses, make_body_model(poses));
   expect_tiling(segments, poses.frame_count);
   std::vector<int> cuts;
   for (std::size_t k = 0; k + 1 < segments.size(); ++k) cuts.push_back(segments[k].last);
@@ -149,7 +149,7 @@ TEST(Segmentation, RealWalksAreCutIntoSteps) {
     if (path.filename().string().find("_walk_") == std::string::npos) continue;
     SCOPED_TRACE(path.filename().string());
     const Poses poses = testing::load_poses(path);
-    const std::vector<FrameRange> segments = segment_monotonic(poses);
+    const std::vector<FrameRange> segments = segment_monotonic(poses, make_body_model(poses));
     expect_tiling(segments, poses.frame_count);
     std::vector<double> seconds;
     for (const auto& s : segments) seconds.push_back(s.size() * poses.frame_time);
@@ -168,9 +168,9 @@ TEST(Segmentation, LongStillStartOfARealDanceIsOneSegment) {
   const auto path =
       ::dyncomic::testing::shared_data_dir() / "bandai-1/data/dataset-1_dance-short_normal_001.bvh";
   const Poses poses = testing::load_poses(path);
-  const std::vector<double> speed = smoothed_body_speed(poses);
+  const std::vector<double> speed = smoothed_body_speed(poses, make_body_model(poses));
   for (int f = 0; f < 260; ++f) ASSERT_LT(speed[f], 0.04) << f;
-  const std::vector<FrameRange> segments = segment_monotonic(poses);
+  const std::vector<FrameRange> segments = segment_monotonic(poses, make_body_model(poses));
   EXPECT_GE(segments.front().last, 260);
 }
 

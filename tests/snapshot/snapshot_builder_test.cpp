@@ -22,7 +22,7 @@ using testing::set_figure;
 
 std::vector<int> pool_of(const Poses& poses) {
   std::vector<int> pool{0};
-  for (const FrameRange& s : segment_monotonic(poses))
+  for (const FrameRange& s : segment_monotonic(poses, make_body_model(poses)))
     if (s.last != 0) pool.push_back(s.last);
   return pool;
 }
@@ -76,7 +76,7 @@ TEST(MakeScene, ProjectsOrthographicallyWithWorldUpAndDepthTowardsTheEye) {
   snapshot.screen_up = Eigen::Vector3d::UnitY();
   snapshot.trajectory_joints = {1, 2};
   snapshot.key_frames = {0};
-  const Scene2D scene = make_scene(poses, snapshot);
+  const Scene2D scene = make_scene(poses, make_body_model(poses), snapshot);
   ASSERT_EQ(scene.key_poses.size(), 1u);
   const auto& bones = scene.key_poses[0].bones;
   ASSERT_EQ(bones.size(), 2u);
@@ -91,7 +91,7 @@ TEST(MakeScene, ProjectsOrthographicallyWithWorldUpAndDepthTowardsTheEye) {
   // From straight above: no ground line; x and y follow the snapshot's screen up.
   snapshot.view_direction = Eigen::Vector3d::UnitY();
   snapshot.screen_up = -Eigen::Vector3d::UnitZ();
-  const Scene2D top = make_scene(poses, snapshot);
+  const Scene2D top = make_scene(poses, make_body_model(poses), snapshot);
   EXPECT_FALSE(top.ground_y.has_value());
   EXPECT_TRUE(top.key_poses[0].bones[1].to.isApprox(Eigen::Vector2d(-0.5, 0.5)));
 }
@@ -111,7 +111,7 @@ TEST(MakeScene, SimplifiesTrajectoriesWithinTolerance) {
   snapshot.screen_up = Eigen::Vector3d(0, 1, -1).normalized();
   snapshot.trajectory_joints = {0, 4};
   snapshot.key_frames = {239};
-  const Scene2D scene = make_scene(poses, snapshot);
+  const Scene2D scene = make_scene(poses, make_body_model(poses), snapshot);
   const BodyModel body = make_body_model(poses);
   expect_valid_scene(poses, body, snapshot, scene);
   // The unsimplified projection, as make_scene documents it.
@@ -151,10 +151,10 @@ TEST(MakeSnapshot, RealMotionsGiveValidSnapshotsAndScenes) {
                            "bandai-1/data/dataset-1_kick_normal_001.bvh"}) {
     SCOPED_TRACE(name);
     const Poses poses = testing::load_poses(::dyncomic::testing::shared_data_dir() / name);
-    const BodyModel body = make_body_model(poses);
+    const BodyAnalysis analysis = analyze_body(poses);
+    const BodyModel& body = analysis.body;
     const std::vector<int> pool = pool_of(poses);
-    SnapshotContext context;
-    context.key_frame_pool = pool;
+    SnapshotContext context(analysis, pool);
     const EntireView entire = find_entire_view(poses, context);
     context.entire_view = entire.direction;
     context.top_view_up = entire.top_view_up;
@@ -174,7 +174,7 @@ TEST(MakeSnapshot, RealMotionsGiveValidSnapshotsAndScenes) {
       }
       for (int j : s.trajectory_joints)
         EXPECT_EQ(std::count(body.points.begin(), body.points.end(), j), 1);
-      expect_valid_scene(poses, body, s, make_scene(poses, s));
+      expect_valid_scene(poses, body, s, make_scene(poses, body, s));
     }
     // The whole motion's snapshot has the whole motion's view.
     const Snapshot all = make_snapshot(poses, {0, poses.frame_count - 1}, context);
@@ -220,8 +220,8 @@ TEST(MakeScene, AspectDoesNotDependOnTheLengthUnit) {
   snapshot.range = {0, 59};
   snapshot.trajectory_joints = {2, 4};
   snapshot.key_frames = {0, 59};
-  EXPECT_NEAR(make_scene(metres, snapshot).aspect(), make_scene(centimetres, snapshot).aspect(),
-              1e-9);
+  EXPECT_NEAR(make_scene(metres, make_body_model(metres), snapshot).aspect(),
+              make_scene(centimetres, make_body_model(centimetres), snapshot).aspect(), 1e-9);
 }
 
 }  // namespace

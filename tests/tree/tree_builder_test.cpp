@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "dyncomic/common/error.h"
 #include "dyncomic/snapshot/body_model.h"
 #include "dyncomic/snapshot/segmentation.h"
 #include "dyncomic/tree/tree_json.h"
@@ -31,7 +32,7 @@ void check_invariants(const SnapshotTree& tree, const Poses& poses) {
   EXPECT_EQ(root.parent, -1);
 
   // Leaves first, in time order, tiling the motion: the monotonic segments.
-  const std::vector<FrameRange> segments = segment_monotonic(poses);
+  const std::vector<FrameRange> segments = segment_monotonic(poses, make_body_model(poses));
   ASSERT_EQ(static_cast<int>(segments.size()), leaves);
   for (int i = 0; i < leaves; ++i) {
     EXPECT_TRUE(tree.nodes[i].is_leaf());
@@ -100,7 +101,7 @@ TEST(SnapshotTree, InvariantsHoldOnEveryRealMotion) {
   for (const auto& path : files) {
     SCOPED_TRACE(path.string());
     const Poses poses = testing::load_poses(path);
-    check_invariants(build_snapshot_tree(poses), poses);
+    check_invariants(build_snapshot_tree(poses, analyze_body(poses)), poses);
     if (::testing::Test::HasFatalFailure()) return;
   }
 }
@@ -111,8 +112,8 @@ TEST(SnapshotTree, SameInputSameTree) {
                            "bandai-1/data/dataset-1_dance-short_normal_001.bvh"}) {
     SCOPED_TRACE(name);
     const Poses poses = testing::load_poses(::dyncomic::testing::shared_data_dir() / name);
-    EXPECT_EQ(snapshot_tree_json(build_snapshot_tree(poses), poses),
-              snapshot_tree_json(build_snapshot_tree(poses), poses));
+    EXPECT_EQ(snapshot_tree_json(build_snapshot_tree(poses, analyze_body(poses)), poses),
+              snapshot_tree_json(build_snapshot_tree(poses, analyze_body(poses)), poses));
   }
 }
 
@@ -122,7 +123,7 @@ TEST(SnapshotTree, SingleFrameAndStillMotionsAreOneLeaf) {
     Poses poses = testing::blank_poses(testing::figure_names(), testing::figure_parents(), frames);
     for (int f = 0; f < frames; ++f)
       testing::set_figure(poses, f, Eigen::Vector3d(0, 0.95, 0), 0.4);
-    const SnapshotTree tree = build_snapshot_tree(poses);
+    const SnapshotTree tree = build_snapshot_tree(poses, analyze_body(poses));
     check_invariants(tree, poses);
     EXPECT_EQ(tree.nodes.size(), 1u);
     EXPECT_EQ(tree.nodes[0].snapshot.key_frames, (std::vector<int>{frames - 1}));
@@ -152,7 +153,7 @@ TEST(SnapshotTree, SimilarStrokesCombineFirst) {
                           arms ? 0.0 : 1.2 * phase);
     }
   }
-  const SnapshotTree tree = build_snapshot_tree(poses);
+  const SnapshotTree tree = build_snapshot_tree(poses, analyze_body(poses));
   check_invariants(tree, poses);
   ASSERT_EQ(tree.leaf_count(), 4);
   EXPECT_EQ(tree.nodes[6].children, (std::array<int, 2>{4, 5}));
@@ -171,7 +172,7 @@ TEST(SnapshotTree, AWalkAndWhatFollowsItAreTheRootsChildren) {
   spec.walk_seconds = 6;
   spec.action_seconds = 5;
   const Poses poses = testing::load_poses_from_text(examples::procedural_bvh(spec));
-  const SnapshotTree tree = build_snapshot_tree(poses);
+  const SnapshotTree tree = build_snapshot_tree(poses, analyze_body(poses));
   check_invariants(tree, poses);
   const SnapshotNode& root = tree.nodes[tree.root];
   EXPECT_NEAR(tree.nodes[root.children[0]].snapshot.range.last, 360, 6);
@@ -196,7 +197,7 @@ TEST(SnapshotTree, RootSeesAStraightWalkFromTheSide) {
   for (const auto& path : walks) {
     SCOPED_TRACE(path.filename().string());
     const Poses poses = testing::load_poses(path);
-    const SnapshotTree tree = build_snapshot_tree(poses);
+    const SnapshotTree tree = build_snapshot_tree(poses, analyze_body(poses));
     const Eigen::Vector3d view = tree.nodes[tree.root].snapshot.view_direction;
     const int hips = make_body_model(poses).points.front();
     Eigen::Vector3d travel = poses.at(poses.frame_count - 1, hips) - poses.at(0, hips);
@@ -212,14 +213,14 @@ TEST(SnapshotTree, RootSeesACircleOrSpiralWalkFromAbove) {
     for (double seconds : {6.0, 12.0}) {
       SCOPED_TRACE(static_cast<int>(path) * 100 + seconds);
       const Poses poses = testing::procedural_walk(path, seconds);
-      const SnapshotTree tree = build_snapshot_tree(poses);
+      const SnapshotTree tree = build_snapshot_tree(poses, analyze_body(poses));
       check_invariants(tree, poses);
       EXPECT_GT(elevation(tree.nodes[tree.root].snapshot.view_direction), 45.0);
     }
   }
   // … and a straight one from the side.
   const Poses straight = testing::procedural_walk(examples::WalkPath::kStraight, 8.0);
-  const SnapshotTree tree = build_snapshot_tree(straight);
+  const SnapshotTree tree = build_snapshot_tree(straight, analyze_body(straight));
   EXPECT_LE(elevation(tree.nodes[tree.root].snapshot.view_direction), 20.0);
 }
 
@@ -229,12 +230,26 @@ TEST(SnapshotTree, ExactAndSampledPoseComplexityGiveTheSameTreeOnShortMotions) {
   // way; the measured differences on longer ones are in docs/method.md.
   const Poses poses = testing::load_poses(::dyncomic::testing::shared_data_dir() /
                                           "bandai-1/data/dataset-1_kick_normal_001.bvh");
-  const SnapshotTree sampled = build_snapshot_tree(poses);
-  const SnapshotTree exact = build_snapshot_tree(poses, TreeOptions{PoseComplexityMethod::kExact});
+  const SnapshotTree sampled = build_snapshot_tree(poses, analyze_body(poses));
+  const SnapshotTree exact =
+      build_snapshot_tree(poses, analyze_body(poses), TreeOptions{PoseComplexityMethod::kExact});
   ASSERT_EQ(sampled.nodes.size(), exact.nodes.size());
   for (std::size_t i = 0; i < exact.nodes.size(); ++i) {
     EXPECT_EQ(sampled.nodes[i].snapshot.range, exact.nodes[i].snapshot.range);
     EXPECT_EQ(sampled.nodes[i].children, exact.nodes[i].children);
+  }
+}
+
+// The tree is built with the body analysis the caller keeps for drawing:
+// one of other poses is refused, not silently used.
+TEST(SnapshotTree, ABodyAnalysisOfOtherPosesIsARequestError) {
+  const Poses walk = testing::procedural_walk(examples::WalkPath::kStraight, 2.0);
+  const Poses longer = testing::procedural_walk(examples::WalkPath::kStraight, 3.0);
+  try {
+    build_snapshot_tree(walk, analyze_body(longer));
+    ADD_FAILURE() << "no error";
+  } catch (const RequestError& e) {
+    EXPECT_EQ(e.field(), "body");
   }
 }
 
