@@ -31,12 +31,13 @@ add_subdirectory(snapshot)
 add_subdirectory(tree)
 add_subdirectory(compose)
 add_subdirectory(layout)
+add_subdirectory(document)
 add_subdirectory(render)
 
 add_library(dyncomic_pipeline INTERFACE)
 add_library(dyncomic::pipeline ALIAS dyncomic_pipeline)
 target_link_libraries(dyncomic_pipeline INTERFACE
   dyncomic::common dyncomic::page dyncomic::motion dyncomic::snapshot dyncomic::tree
-  dyncomic::compose dyncomic::layout dyncomic::render)
+  dyncomic::compose dyncomic::layout dyncomic::document dyncomic::render)
 
 add_subdirectory(cli)

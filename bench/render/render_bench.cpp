@@ -14,9 +14,10 @@
 #include <benchmark/benchmark.h>
 
 #include "dyncomic/compose/page_planner.h"
+#include "dyncomic/document/comic_pages.h"
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/motion/load.h"
-#include "dyncomic/render/comic_renderer.h"
+#include "dyncomic/render/document_renderer.h"
 #include "dyncomic/tree/tree_builder.h"
 
 namespace dyncomic {
@@ -67,8 +68,9 @@ void BM_TreePlanPdf(benchmark::State& state) {
     const SnapshotTree tree = build_snapshot_tree(in.poses, body);
     const PageLayout plan =
         plan_pages(tree, in.layout.geometry, request_for(static_cast<int>(state.range(0))));
-    const std::string pdf =
-        render_comic(in.poses, body.body, tree, plan, in.layout, in.look, "", RenderOptions{});
+    const ComicSection section{&in.poses, &body.body, &tree, &plan, ""};
+    const std::string pdf = render_document(
+        make_comic_document(std::span(&section, 1), in.layout, ""), in.look, RenderOptions{});
     benchmark::DoNotOptimize(pdf.data());
     report(state, plan, pdf.size());
   }
@@ -82,8 +84,9 @@ void BM_RenderPdf(benchmark::State& state) {
       plan_pages(in.tree, in.layout.geometry, request_for(static_cast<int>(state.range(0))));
   std::size_t bytes = 0;
   for (auto _ : state) {
-    const std::string pdf = render_comic(in.poses, in.body.body, in.tree, plan, in.layout, in.look,
-                                         "", RenderOptions{});
+    const ComicSection section{&in.poses, &in.body.body, &in.tree, &plan, ""};
+    const std::string pdf = render_document(
+        make_comic_document(std::span(&section, 1), in.layout, ""), in.look, RenderOptions{});
     bytes = pdf.size();
     benchmark::DoNotOptimize(pdf.data());
   }

@@ -17,8 +17,11 @@
 #include "dyncomic/cli/output.h"
 #include "dyncomic/cli/render_output.h"
 #include "dyncomic/compose/page_planner.h"
+#include "dyncomic/document/captions.h"
+#include "dyncomic/document/comic_pages.h"
+#include "dyncomic/document/timebar_document.h"
 #include "dyncomic/layout/resources.h"
-#include "dyncomic/render/comic_renderer.h"
+#include "dyncomic/render/document_renderer.h"
 #include "dyncomic/tree/tree_builder.h"
 
 namespace dyncomic::cli {
@@ -63,8 +66,8 @@ std::string footer() {
 }
 
 // The page to plan on: the layout's, its size replaced by --page; a time bar
-// without --page gets a strip of the layout's margins and bands just big
-// enough for it.
+// has its time axis band below the panels (timebar_page) and, without
+// --page, a strip of the layout's margins and bands just big enough for it.
 PageGeometry page_geometry(const ComicOptions& options, const PageGeometry& layout_page,
                            std::optional<double> timebar_width) {
   PageGeometry geometry = layout_page;
@@ -72,11 +75,8 @@ PageGeometry page_geometry(const ComicOptions& options, const PageGeometry& layo
     const PageSize size = page_size_option("--page", options.page);
     geometry.width = size.width;
     geometry.height = size.height;
-  } else if (timebar_width) {
-    geometry.width = *timebar_width + geometry.margin_left + geometry.margin_right;
-    geometry.height = geometry.margin_top + geometry.header_height + geometry.panel_height +
-                      geometry.caption_height + geometry.footer_height + geometry.margin_bottom;
   }
+  if (timebar_width) geometry = timebar_page(geometry, *timebar_width, options.page.empty());
   if (const std::string problem = page_geometry_problem(geometry); !problem.empty()) {
     const std::string page = !options.page.empty() ? "--page " + options.page
                              : timebar_width ? "the strip page of --timebar " + options.timebar
@@ -159,8 +159,14 @@ void run_comic(const ComicOptions& options) {
   if (render) {
     Layout page = layout;
     page.geometry = checked.geometry;
-    drawing =
-        render_comic(poses, body.body, tree, plan, page, *look, options.render.title, *render);
+    const ComicSection section{&poses, &body.body, &tree, &plan, ""};
+    const ComicDocument document =
+        checked.request.mode == PlanRequest::Mode::kTimebar
+            ? make_timebar_document(
+                  section, page,
+                  options.render.title.empty() ? motion_name(poses) : options.render.title, false)
+            : make_comic_document(std::span(&section, 1), page, options.render.title);
+    drawing = render_document(document, *look, *render);
   }
   if (!options.plan_path.empty()) write_output(options.plan_path, page_layout_json(plan));
   if (render) {

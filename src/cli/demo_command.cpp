@@ -11,8 +11,9 @@
 #include "dyncomic/cli/render_output.h"
 #include "dyncomic/common/error.h"
 #include "dyncomic/compose/page_planner.h"
+#include "dyncomic/document/comic_pages.h"
 #include "dyncomic/layout/resources.h"
-#include "dyncomic/render/comic_renderer.h"
+#include "dyncomic/render/document_renderer.h"
 #include "dyncomic/tree/tree_builder.h"
 
 namespace dyncomic::cli {
@@ -46,8 +47,10 @@ void run(const DemoOptions& options) {
   const SnapshotTree tree = build_snapshot_tree(poses, body);
   const PageLayout plan = plan_pages(tree, layout.geometry, PlanRequest{});
   const std::string title = options.render.title.empty() ? kDemoTitle : options.render.title;
-  write_output(options.render.output,
-               render_comic(poses, body.body, tree, plan, layout, look, title, render));
+  const ComicSection section{&poses, &body.body, &tree, &plan, ""};
+  write_output(
+      options.render.output,
+      render_document(make_comic_document(std::span(&section, 1), layout, title), look, render));
   report_written(options.render.output, describe_plan(plan) + " of " + motion.filename().string() +
                                             " (" + std::to_string(poses.frame_count) + " frames, " +
                                             std::to_string(tree.leaf_count()) +

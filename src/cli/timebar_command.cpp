@@ -10,8 +10,10 @@
 #include "dyncomic/cli/option_values.h"
 #include "dyncomic/cli/output.h"
 #include "dyncomic/cli/render_output.h"
+#include "dyncomic/compose/page_planner.h"
+#include "dyncomic/document/timebar_document.h"
 #include "dyncomic/layout/resources.h"
-#include "dyncomic/render/timebar_renderer.h"
+#include "dyncomic/render/document_renderer.h"
 #include "dyncomic/tree/tree_builder.h"
 
 namespace dyncomic::cli {
@@ -32,7 +34,7 @@ void run(const TimebarOptions& options) {
   const RenderOptions render = render_options(options.render, options.input.path);
   const double width = length_option("--width", options.width);
   const double height = length_option("--height", options.height);
-  if (timebar_bar_width(width) < height / 2)
+  if (timebar_figure_bar(width) < height / 2)
     throw UsageError("--width " + options.width + ": too narrow for a time bar of " +
                      options.height + " panels");
   if (height < kMinPanelHeight)
@@ -45,11 +47,19 @@ void run(const TimebarOptions& options) {
   const Poses poses = load_poses(options.input);
   const BodyAnalysis body = analyze_body(poses);
   const SnapshotTree tree = build_snapshot_tree(poses, body);
-  const TimebarFigure figure =
-      make_timebar_figure(poses, body.body, tree, width, height, options.render.title);
-  write_output(options.render.output, render_timebar(figure, look, render));
-  report_written(options.render.output, std::to_string(figure.panels.size()) + " panel" +
-                                            (figure.panels.size() == 1 ? "" : "s") + " over " +
+  // The figure's page, planned as `comic --timebar` plans a layout's (§6.2).
+  const Layout figure = timebar_figure_layout(width, height, !options.render.title.empty());
+  PlanRequest request;
+  request.mode = PlanRequest::Mode::kTimebar;
+  request.timebar_width = timebar_figure_bar(width);
+  const PageLayout plan = plan_pages(tree, figure.geometry, request);
+  const ComicSection section{&poses, &body.body, &tree, &plan, ""};
+  const ComicDocument document =
+      make_timebar_document(section, figure, options.render.title, /*title_line=*/true);
+  write_output(options.render.output, render_document(document, look, render));
+  const std::size_t panels = document.pages.front().panels.size();
+  report_written(options.render.output, std::to_string(panels) + " panel" +
+                                            (panels == 1 ? "" : "s") + " over " +
                                             std::to_string(poses.frame_count) + " frames");
 }
 

@@ -25,4 +25,9 @@ RequestError::RequestError(std::string field, std::string value, std::string mes
       value_(std::move(value)),
       message_(std::move(message)) {}
 
+void TextOrigin::fail(const std::string& message) const {
+  if (kind == Kind::kField) throw RequestError(name, message);
+  throw InputError({name, 0, 0}, message);
+}
+
 }  // namespace dyncomic

@@ -9,6 +9,7 @@
 // invariants use `assert`.
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -60,6 +61,23 @@ class RequestError : public std::runtime_error {
   std::string field_;
   std::string value_;
   std::string message_;
+};
+
+// Where a piece of text came from, so that an error about it (a character
+// no installed font can draw) is of the right kind: text read from a file
+// is bad input (InputError at that file), text given as a parameter is a
+// bad request (RequestError naming the field, such as "title").
+struct TextOrigin {
+  enum class Kind : std::uint8_t { kFile, kField };
+  Kind kind = Kind::kFile;
+  std::string name;  // the file as the user named it, or the field
+
+  static TextOrigin file(std::string name) { return {Kind::kFile, std::move(name)}; }
+  static TextOrigin field(std::string name) { return {Kind::kField, std::move(name)}; }
+
+  // Throws the error of this origin's kind: InputError at the file, or
+  // RequestError naming the field.
+  [[noreturn]] void fail(const std::string& message) const;
 };
 
 }  // namespace dyncomic

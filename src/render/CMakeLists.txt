@@ -13,9 +13,7 @@ dyncomic_stage(render
     background_sheet.cpp
     render_surface.cpp
     document_renderer.cpp
-    comic_renderer.cpp
-    timebar_renderer.cpp
-  DEPENDS dyncomic::layout dyncomic::compose
+  DEPENDS dyncomic::document
   PRIVATE_LIBS PkgConfig::POPPLER_GLIB PkgConfig::FONTCONFIG)
 # Cairo, HarfBuzz and FreeType types appear in the stage's headers
 # (render/panel_painter.h, render/shaped_text.h), which its tests use.

@@ -1,27 +1,30 @@
-// Rendering a comic document to PDF, SVG or PNG bytes (§3.6 of DESIGN).
+// Drawing a finished document (document/comic_document.h) as PDF, SVG or
+// PNG bytes.
 #pragma once
 
 #include <string>
 
+#include "dyncomic/document/comic_document.h"
 #include "dyncomic/layout/comic_template.h"
-#include "dyncomic/layout/layout.h"
-#include "dyncomic/render/comic_document.h"
 #include "dyncomic/render/output_format.h"
 
 namespace dyncomic {
 
-// The document's pages on `layout`'s paper in `look`, as the bytes of a
-// file of `options.format`:
-// - PDF: one page per document page (trim + bleed), fonts embedded as
-//   subsets (no Type 3), text extractable, metadata (title, creator,
-//   dates) and the document's outline;
+// The document's pages in `look`, as the bytes of a file of `options.format`:
+// - PDF: one page per document page (document.width × height, the trim
+//   page plus bleed), fonts embedded as subsets (no Type 3), text
+//   extractable, metadata (title, subject, creator, dates) and the outline;
 // - SVG and PNG: all pages one under another on one canvas (PNG at
 //   options.dpi: round(width × dpi / 72) × round(height × pages × dpi / 72)
 //   pixels).
-// Same inputs, same bytes. Throws InputError for text no installed font can
-// draw (naming its origin), an unreadable background sheet (at the
-// template's line), or a PNG too large for one image.
-std::string render_document(const ComicDocument& document, const Layout& layout,
-                            const ComicTemplate& look, const RenderOptions& options);
+// Every page: the template's page colour and background sheet, the header
+// and footer, a figure title, a time axis's links, the panels (picture,
+// frame, caption), the time axis. Same inputs, same bytes. Throws the
+// error of a text's origin (InputError at a file, RequestError naming a
+// field) for text no installed font can draw, InputError for an unreadable
+// background sheet (at the template's line), RequestError ("dpi") for a PNG
+// too large for one image.
+std::string render_document(const ComicDocument& document, const ComicTemplate& look,
+                            const RenderOptions& options);
 
 }  // namespace dyncomic

@@ -7,7 +7,7 @@
 
 #include <cairo.h>
 
-#include "dyncomic/render/comic_document.h"
+#include "dyncomic/document/comic_document.h"
 #include "dyncomic/render/output_format.h"
 
 namespace dyncomic {

@@ -107,7 +107,8 @@ struct Item {
 
 // Splits the text into runs of one face each: the primary where it has the
 // glyph, else the face already in use if it has it, else a fallback.
-std::vector<Item> itemize(std::string_view text, const FontFace& primary, std::string_view origin) {
+std::vector<Item> itemize(std::string_view text, const FontFace& primary,
+                          const TextOrigin& origin) {
   const std::vector<Decoded> chars = decode_utf8(text);
   const std::string language = language_of(chars);
   std::vector<Item> items;
@@ -126,13 +127,11 @@ std::vector<Item> itemize(std::string_view text, const FontFace& primary, std::s
     } else {
       face = fallback_font_face(d.c, primary, language);
       if (face == nullptr) {
-        throw InputError(
-            {std::string(origin), 0, 0},
-            str_cat("no installed font has a glyph for ",
-                    describe(d.c, text.substr(d.offset, d.length)), " in \"", text,
-                    "\" (the template's font ", primary.path,
-                    " lacks it and fontconfig found none; install a font for this script, "
-                    "such as fonts-noto-cjk for Japanese, Chinese and Korean)"));
+        origin.fail(str_cat("no installed font has a glyph for ",
+                            describe(d.c, text.substr(d.offset, d.length)), " in \"", text,
+                            "\" (the template's font ", primary.path,
+                            " lacks it and fontconfig found none; install a font for this script, "
+                            "such as fonts-noto-cjk for Japanese, Chinese and Korean)"));
       }
     }
     if (current == face) {
@@ -196,7 +195,7 @@ GlyphRun shape_item(std::string_view text, const Item& item, double scale, doubl
 }  // namespace
 
 ShapedLine shape_line(std::string_view utf8, const FontFace& primary, double size,
-                      std::string_view origin) {
+                      const TextOrigin& origin) {
   const std::string text = valid_utf8(utf8);
   ShapedLine line;
   line.size = size;
@@ -212,7 +211,7 @@ ShapedLine shape_line(std::string_view utf8, const FontFace& primary, double siz
   return line;
 }
 
-double measure_line(std::string_view utf8, const FontFace& primary, std::string_view origin) {
+double measure_line(std::string_view utf8, const FontFace& primary, const TextOrigin& origin) {
   return shape_line(utf8, primary, 1.0, origin).width;
 }
 

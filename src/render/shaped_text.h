@@ -7,6 +7,7 @@
 
 #include <cairo.h>
 
+#include "dyncomic/common/error.h"
 #include "dyncomic/layout/color.h"
 #include "dyncomic/render/font_face.h"
 
@@ -30,15 +31,16 @@ struct ShapedLine {
 };
 
 // Shapes `utf8` at `size` points with `primary`, taking characters it lacks
-// from system fonts (fontconfig). Throws InputError at `origin` (the file or
-// option the text came from) naming the first character no installed font
-// has: never boxes of missing glyphs. Invalid UTF-8 shows as U+FFFD.
+// from system fonts (fontconfig). Throws the error of `origin` (the file or
+// request field the text came from: InputError or RequestError) naming the
+// first character no installed font has: never boxes of missing glyphs.
+// Invalid UTF-8 shows as U+FFFD.
 ShapedLine shape_line(std::string_view utf8, const FontFace& primary, double size,
-                      std::string_view origin);
+                      const TextOrigin& origin);
 
 // Advance width of `utf8` at 1 pt, shaped as shape_line() does; widths scale
 // linearly with size because nothing is hinted.
-double measure_line(std::string_view utf8, const FontFace& primary, std::string_view origin);
+double measure_line(std::string_view utf8, const FontFace& primary, const TextOrigin& origin);
 
 // Draws the line with its baseline origin at (x, baseline), in `color`.
 void draw_line(cairo_t* cr, const ShapedLine& line, double x, double baseline, const Color& color);

@@ -23,14 +23,14 @@ TextBox box_for(const Rect& box, const FontStyle& font) {
 }  // namespace
 
 FittedText fit_text_box(std::string_view text, const Rect& box, const FontStyle& font,
-                        std::string_view origin) {
+                        const TextOrigin& origin) {
   const FontFace& face = load_font_face(font.file, font.face_index);
   return fit_text(text, box_for(box, font),
                   [&](std::string_view s) { return measure_line(s, face, origin); });
 }
 
 FittedText draw_text_box(cairo_t* cr, std::string_view text, const Rect& box, const FontStyle& font,
-                         VerticalAlign vertical, std::string_view origin) {
+                         VerticalAlign vertical, const TextOrigin& origin) {
   const FontFace& face = load_font_face(font.file, font.face_index);
   const FittedText fitted = fit_text_box(text, box, font, origin);
   if (fitted.lines.empty()) return fitted;

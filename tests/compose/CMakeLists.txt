@@ -19,5 +19,5 @@ dyncomic_test_suite(dyncomic_compose_real_tests
 # `dyncomic comic --plan` run as a user runs it.
 dyncomic_test_suite(dyncomic_compose_cli_tests
   SOURCES comic_command_test.cpp
-  LIBS dyncomic::compose dyncomic::layout dyncomic_test_cli)
+  LIBS dyncomic::document dyncomic_test_cli)
 target_include_directories(dyncomic_compose_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

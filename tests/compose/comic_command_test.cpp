@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "dyncomic/document/timebar_document.h"
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/page/length.h"
 
@@ -182,13 +183,14 @@ TEST(ComicCommand, TimebarIsOneRowAsLongAsTheBar) {
   const double bar = 180 * kPointsPerMillimetre;
   EXPECT_EQ(strip["pages"][0]["rows"][0]["width"], bar);
   // Without --page the page is a strip just big enough for the bar, with
-  // the layout's margins, header, one row of panels with captions, footer.
+  // the layout's margins, header, one row of panels over the time axis
+  // band (in place of the captions), footer.
   const Layout layout = load_layout(kDefaultLayout);
   const PageGeometry& page = layout.geometry;
   EXPECT_NEAR(strip["page"]["width"].get<double>(), bar + page.margin_left + page.margin_right,
               1e-9);
   EXPECT_NEAR(strip["page"]["height"].get<double>(),
-              page.margin_top + page.header_height + page.panel_height + page.caption_height +
+              page.margin_top + page.header_height + page.panel_height + time_axis_band_height() +
                   page.footer_height + page.margin_bottom,
               1e-9);
   // A shorter bar shows fewer panels (§6.2, Figure 4), still every frame.

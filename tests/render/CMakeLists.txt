@@ -7,7 +7,6 @@ dyncomic_test_suite(dyncomic_render_tests
     polyline_test.cpp
     panel_painter_test.cpp
     document_renderer_test.cpp
-    comic_renderer_test.cpp
     real_data_test.cpp
     render_cli_test.cpp
   LIBS dyncomic::render dyncomic_test_motion dyncomic_test_cli PkgConfig::POPPLER_GLIB)

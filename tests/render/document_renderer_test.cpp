@@ -11,9 +11,15 @@
 #include <pugixml.hpp>
 
 #include "dyncomic/common/error.h"
+#include "dyncomic/compose/page_planner.h"
+#include "dyncomic/document/comic_pages.h"
+#include "dyncomic/document/timebar_document.h"
 #include "dyncomic/layout/resources.h"
+#include "dyncomic/tree/tree_builder.h"
 
 #include "pdf_inspect.h"
+#include "support/motion_files.h"
+#include "support/shared_data.h"
 #include "synthetic_scene.h"
 
 namespace dyncomic {
@@ -25,12 +31,12 @@ using testing::PdfInfo;
 constexpr const char* kJapaneseTitle =
     "\xE6\xAD\xA9\xE3\x81\x84\xE3\x81\xA6\xE6\x89\x8B\xE3\x82\x92\xE6\x8C\xAF\xE3\x82\x8B";  // 歩いて手を振る
 
-std::string render(const ComicDocument& document, const Layout& layout, const ComicTemplate& look,
+std::string render(const ComicDocument& document, const ComicTemplate& look,
                    OutputFormat format = OutputFormat::kPdf, double dpi = 72) {
   RenderOptions options;
   options.format = format;
   options.dpi = dpi;
-  return render_document(document, layout, look, options);
+  return render_document(document, look, options);
 }
 
 using testing::rgb;
@@ -49,8 +55,8 @@ TEST(RenderDocument, PdfReadsBack) {
   const ComicTemplate look = load_template("classic");
   const PageLayout plan = testing::synthetic_plan(layout, 23);
   ASSERT_GE(plan.pages.size(), 2u);
-  const ComicDocument document = testing::synthetic_document(plan, "Walk test");
-  const std::string pdf = render(document, layout, look);
+  const ComicDocument document = testing::synthetic_document(layout, plan, "Walk test");
+  const std::string pdf = render(document, look);
   const PdfInfo info = testing::read_pdf(pdf);
   ASSERT_EQ(info.pages.size(), plan.pages.size());
   EXPECT_EQ(info.title, "Walk test");
@@ -67,8 +73,9 @@ TEST(RenderDocument, PdfReadsBack) {
                              std::to_string(plan.pages.size())),
               std::string::npos);
     for (const PanelContent& panel : document.pages[p].panels) {
-      EXPECT_NE(squeeze(page.text).find(squeeze(panel.caption_text)), std::string::npos)
-          << panel.caption_text;
+      ASSERT_TRUE(panel.caption);
+      EXPECT_NE(squeeze(page.text).find(squeeze(panel.caption->text)), std::string::npos)
+          << panel.caption->text;
       const Rect inner{panel.panel.x + 4, panel.panel.y + 4, panel.panel.w - 8, panel.panel.h - 8};
       EXPECT_GT(testing::ink_fraction(pdf, static_cast<int>(p), inner, rgb(look.panel.fill)), 0.02);
     }
@@ -82,19 +89,20 @@ TEST(RenderDocument, LongCaptionsStayInTheirBoxes) {
   const Layout layout = load_layout("a4-storyboard");
   const ComicTemplate look = load_template("paper");
   ComicDocument document =
-      testing::synthetic_document(testing::synthetic_plan(layout, 9), "Captions");
+      testing::synthetic_document(layout, testing::synthetic_plan(layout, 9), "Captions");
   int k = 0;
   for (PanelContent& panel : document.pages[0].panels) {
-    panel.caption_text = std::string("take ") + std::to_string(k++) + ": ";
-    for (int i = 0; i < k * 4; ++i) panel.caption_text += "walking ";
+    ASSERT_TRUE(panel.caption);
+    panel.caption->text = std::string("take ") + std::to_string(k++) + ": ";
+    for (int i = 0; i < k * 4; ++i) panel.caption->text += "walking ";
   }
-  const PdfInfo info = testing::read_pdf(render(document, layout, look));
+  const PdfInfo info = testing::read_pdf(render(document, look));
   ASSERT_EQ(info.pages.size(), 1u);
   const PageGeometry& g = layout.geometry;
   std::vector<Rect> allowed{{g.margin_left, g.margin_top, g.content_width(), g.header_height},
                             {g.margin_left, g.height - g.margin_bottom - g.footer_height,
                              g.content_width(), g.footer_height}};
-  for (const PanelContent& panel : document.pages[0].panels) allowed.push_back(panel.caption);
+  for (const PanelContent& panel : document.pages[0].panels) allowed.push_back(panel.caption->box);
   ASSERT_GT(info.pages[0].chars.size(), 100u);
   for (const testing::PdfCharBox& c : info.pages[0].chars) {
     const bool ok = std::any_of(allowed.begin(), allowed.end(),
@@ -108,6 +116,54 @@ TEST(RenderDocument, LongCaptionsStayInTheirBoxes) {
   EXPECT_NE(info.pages[0].text.find("\xE2\x80\xA6"), std::string::npos);
 }
 
+// The shipped example as two comics in one PDF: the outline reads back, one
+// entry per motion and one child per page of a motion with several.
+TEST(RenderDocument, OutlineReadsBack) {
+  const Poses poses =
+      testing::load_poses(testing::test_source_dir().parent_path() / "examples/walk_and_wave.bvh");
+  const BodyAnalysis body = analyze_body(poses);
+  const SnapshotTree tree = build_snapshot_tree(poses, body);
+  const Layout layout = load_layout("letter-landscape");
+  PlanRequest all;
+  all.mode = PlanRequest::Mode::kPanels;
+  all.panels = tree.leaf_count();
+  const PageLayout many = plan_pages(tree, layout.geometry, all);
+  const PageLayout few = plan_pages(tree, layout.geometry, PlanRequest{});
+  const std::vector<ComicSection> sections{{&poses, &body.body, &tree, &many, "all leaves"},
+                                           {&poses, &body.body, &tree, &few, ""}};
+  const ComicDocument document = make_comic_document(sections, layout, "Two comics");
+  const PdfInfo info = testing::read_pdf(render(document, load_template("classic")));
+  EXPECT_EQ(info.pages.size(), document.pages.size());
+  ASSERT_GE(info.outline.size(), 3u);
+  EXPECT_EQ(info.outline[0], "all leaves");
+  EXPECT_TRUE(info.outline[1].starts_with("page 1: frames 0")) << info.outline[1];
+  EXPECT_EQ(info.outline.back(), "walk_and_wave");
+}
+
+// A time-bar document is one page of its figure's size, its title and tick
+// labels extractable text.
+TEST(RenderDocument, TimebarFigure) {
+  const Poses poses =
+      testing::load_poses(testing::test_source_dir().parent_path() / "examples/walk_and_wave.bvh");
+  const BodyAnalysis body = analyze_body(poses);
+  const SnapshotTree tree = build_snapshot_tree(poses, body);
+  const double width = 150 * kPointsPerMillimetre;
+  const Layout figure = timebar_figure_layout(width, 60, true);
+  PlanRequest request;
+  request.mode = PlanRequest::Mode::kTimebar;
+  request.timebar_width = timebar_figure_bar(width);
+  const PageLayout plan = plan_pages(tree, figure.geometry, request);
+  const ComicSection section{&poses, &body.body, &tree, &plan, ""};
+  const ComicDocument document = make_timebar_document(section, figure, "Bar", true);
+  const PdfInfo info = testing::read_pdf(render(document, load_template("paper")));
+  ASSERT_EQ(info.pages.size(), 1u);
+  EXPECT_NEAR(info.pages[0].width, width, 0.01);
+  EXPECT_NEAR(info.pages[0].height, figure.geometry.height, 0.01);
+  EXPECT_EQ(info.title, "Bar");
+  EXPECT_NE(info.pages[0].text.find("Bar"), std::string::npos);
+  EXPECT_NE(info.pages[0].text.find(" s"), std::string::npos) << info.pages[0].text;
+}
+
 // Every shipped layout × template: qpdf finds no damage, pdffonts lists only
 // embedded fonts and no Type 3, the page size is the layout's.
 TEST(RenderDocument, ShippedLooksPassQpdfAndPdffonts) {
@@ -119,8 +175,8 @@ TEST(RenderDocument, ShippedLooksPassQpdfAndPdffonts) {
       const Layout layout = load_layout(layout_name);
       const ComicTemplate look = load_template(template_name);
       const ComicDocument document = testing::synthetic_document(
-          testing::synthetic_plan(layout, 7), std::string("Look ") + kJapaneseTitle);
-      const std::string pdf = render(document, layout, look);
+          layout, testing::synthetic_plan(layout, 7), std::string("Look ") + kJapaneseTitle);
+      const std::string pdf = render(document, look);
       const std::string path = testing::write_temp_file(pdf, ".pdf");
       const testing::ToolResult check = testing::run_tool("qpdf --check '" + path + "'");
       EXPECT_EQ(check.exit_code, 0) << check.output;
@@ -142,8 +198,8 @@ TEST(RenderDocument, ShippedLooksPassQpdfAndPdffonts) {
 TEST(RenderDocument, JapaneseTitleIsExtractableText) {
   const Layout layout = load_layout("a4-storyboard");
   const ComicDocument document =
-      testing::synthetic_document(testing::synthetic_plan(layout, 3), kJapaneseTitle);
-  const PdfInfo info = testing::read_pdf(render(document, layout, load_template("classic")));
+      testing::synthetic_document(layout, testing::synthetic_plan(layout, 3), kJapaneseTitle);
+  const PdfInfo info = testing::read_pdf(render(document, load_template("classic")));
   EXPECT_EQ(info.title, kJapaneseTitle);
   ASSERT_EQ(info.pages.size(), 1u);
   EXPECT_NE(info.pages[0].text.find(kJapaneseTitle), std::string::npos) << info.pages[0].text;
@@ -151,10 +207,11 @@ TEST(RenderDocument, JapaneseTitleIsExtractableText) {
 
 TEST(RenderDocument, TextWithoutAnyFontIsAnError) {
   const Layout layout = load_layout("figure-strip");
-  ComicDocument document = testing::synthetic_document(testing::synthetic_plan(layout, 2), "x");
-  document.pages[0].panels[0].caption_text = "\xF3\xB0\x80\x80";  // U+F0000
+  ComicDocument document =
+      testing::synthetic_document(layout, testing::synthetic_plan(layout, 2), "x");
+  document.pages[0].panels[0].caption->text = "\xF3\xB0\x80\x80";  // U+F0000
   try {
-    render(document, layout, load_template("paper"));
+    render(document, load_template("paper"));
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_TRUE(std::string(e.what()).starts_with(
@@ -169,9 +226,9 @@ TEST(RenderDocument, ByteIdentical) {
   const Layout layout = load_layout("letter-landscape");
   const ComicTemplate look = load_template("blueprint");
   const ComicDocument document =
-      testing::synthetic_document(testing::synthetic_plan(layout, 8), "Same");
+      testing::synthetic_document(layout, testing::synthetic_plan(layout, 8), "Same");
   for (const OutputFormat format : {OutputFormat::kPdf, OutputFormat::kSvg, OutputFormat::kPng}) {
-    EXPECT_EQ(render(document, layout, look, format), render(document, layout, look, format));
+    EXPECT_EQ(render(document, look, format), render(document, look, format));
   }
 }
 
@@ -179,16 +236,15 @@ TEST(RenderDocument, SourceDateEpoch) {
   const Layout layout = load_layout("figure-strip");
   const ComicTemplate look = load_template("paper");
   const ComicDocument document =
-      testing::synthetic_document(testing::synthetic_plan(layout, 3), "Dated");
+      testing::synthetic_document(layout, testing::synthetic_plan(layout, 3), "Dated");
   RenderOptions options;
   options.timestamp = 1600000000;
   ::unsetenv("SOURCE_DATE_EPOCH");
-  EXPECT_EQ(testing::read_pdf(render_document(document, layout, look, options)).creation_date,
-            1600000000);
+  EXPECT_EQ(testing::read_pdf(render_document(document, look, options)).creation_date, 1600000000);
   ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
-  const std::string first = render_document(document, layout, look, options);
+  const std::string first = render_document(document, look, options);
   EXPECT_EQ(testing::read_pdf(first).creation_date, 1700000000);
-  EXPECT_EQ(first, render_document(document, layout, look, options));
+  EXPECT_EQ(first, render_document(document, look, options));
   ::unsetenv("SOURCE_DATE_EPOCH");
 }
 
@@ -196,8 +252,8 @@ TEST(RenderDocument, SourceDateEpoch) {
 TEST(RenderDocument, SvgParsesAndRenders) {
   const Layout layout = load_layout("figure-strip");
   const ComicDocument document =
-      testing::synthetic_document(testing::synthetic_plan(layout, 9), "Figure");
-  const std::string svg = render(document, layout, load_template("paper"), OutputFormat::kSvg);
+      testing::synthetic_document(layout, testing::synthetic_plan(layout, 9), "Figure");
+  const std::string svg = render(document, load_template("paper"), OutputFormat::kSvg);
   pugi::xml_document xml;
   ASSERT_TRUE(xml.load_buffer(svg.data(), svg.size())) << svg.substr(0, 200);
   const pugi::xml_node root = xml.document_element();
@@ -222,10 +278,9 @@ TEST(RenderDocument, SvgParsesAndRenders) {
 TEST(RenderDocument, PngHasTheRequestedSize) {
   const Layout layout = load_layout("a4-storyboard");
   const ComicDocument document =
-      testing::synthetic_document(testing::synthetic_plan(layout, 4), "Preview");
+      testing::synthetic_document(layout, testing::synthetic_plan(layout, 4), "Preview");
   for (const double dpi : {72.0, 150.0}) {
-    const std::string png =
-        render(document, layout, load_template("classic"), OutputFormat::kPng, dpi);
+    const std::string png = render(document, load_template("classic"), OutputFormat::kPng, dpi);
     ASSERT_GT(png.size(), 24u);
     ASSERT_EQ(png.substr(1, 3), "PNG");
     const auto be32 = [&](std::size_t at) {
@@ -243,9 +298,8 @@ TEST(RenderDocument, PngHasTheRequestedSize) {
 TEST(RenderDocument, HugePngIsAnError) {
   const Layout layout = load_layout("a4-storyboard");
   const ComicDocument document =
-      testing::synthetic_document(testing::synthetic_plan(layout, 60), "Many");
-  EXPECT_THROW(render(document, layout, load_template("classic"), OutputFormat::kPng, 1200),
-               InputError);
+      testing::synthetic_document(layout, testing::synthetic_plan(layout, 60), "Many");
+  EXPECT_THROW(render(document, load_template("classic"), OutputFormat::kPng, 1200), InputError);
 }
 
 // Bleed: the output page is the trim page plus bleed, and the page colour
@@ -255,8 +309,8 @@ TEST(RenderDocument, BleedEnlargesThePage) {
   ASSERT_GT(layout.bleed, 0);
   const ComicTemplate look = load_template("blueprint");
   const ComicDocument document =
-      testing::synthetic_document(testing::synthetic_plan(layout, 3), "Bleed");
-  const std::string pdf = render(document, layout, look);
+      testing::synthetic_document(layout, testing::synthetic_plan(layout, 3), "Bleed");
+  const std::string pdf = render(document, look);
   const PdfInfo info = testing::read_pdf(pdf);
   ASSERT_EQ(info.pages.size(), 1u);
   EXPECT_NEAR(info.pages[0].width, 6.875 * 72, 0.01);
@@ -286,8 +340,8 @@ TEST(RenderDocument, BackgroundSheet) {
   ASSERT_TRUE(look.background);
   const Layout layout = load_layout("a4-storyboard");
   ComicDocument document =
-      testing::synthetic_document(testing::synthetic_plan(layout, 30), "Sheet");
-  const std::string pdf = render(document, layout, look);
+      testing::synthetic_document(layout, testing::synthetic_plan(layout, 30), "Sheet");
+  const std::string pdf = render(document, look);
   const PdfInfo info = testing::read_pdf(pdf);
   ASSERT_GE(info.pages.size(), 2u);
   for (int page = 0; page < static_cast<int>(info.pages.size()); ++page) {
@@ -301,7 +355,7 @@ TEST(RenderDocument, BackgroundSheet) {
       << "<template>\n  <background pdf=\"sheet.pdf\" page=\"3\"/>\n</template>";
   const ComicTemplate bad = read_template_file((dir / "bad.xml").string());
   try {
-    render(document, layout, bad);
+    render(document, bad);
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().line, 2);
@@ -332,12 +386,12 @@ TEST(RenderDocument, StackedPagesKeepTheirContent) {
   const Layout layout = load_layout("figure-strip");
   const ComicTemplate look = load_template("classic");
   const ComicDocument document =
-      testing::synthetic_document(testing::synthetic_plan(layout, 12), "Stack");
+      testing::synthetic_document(layout, testing::synthetic_plan(layout, 12), "Stack");
   ASSERT_GE(document.pages.size(), 2u);
   RenderOptions options;
   options.format = OutputFormat::kPng;
   options.dpi = 72;
-  const std::string png = render_document(document, layout, look, options);
+  const std::string png = render_document(document, look, options);
   cairo_surface_t* image = nullptr;
   {
     struct Reader {

@@ -7,8 +7,10 @@
 #include <gtest/gtest.h>
 
 #include "dyncomic/compose/page_planner.h"
+#include "dyncomic/document/captions.h"
+#include "dyncomic/document/comic_pages.h"
 #include "dyncomic/layout/resources.h"
-#include "dyncomic/render/comic_renderer.h"
+#include "dyncomic/render/document_renderer.h"
 #include "dyncomic/tree/tree_builder.h"
 
 #include "pdf_inspect.h"
@@ -54,8 +56,9 @@ TEST(RealData, EveryMotionEveryLayoutEveryTemplate) {
         SCOPED_TRACE(layout_name + " x " + template_name);
         const ComicTemplate look = load_template(template_name);
         RenderOptions options;
+        const ComicSection section{&poses, &body.body, &tree, &plan, ""};
         const std::string pdf =
-            render_comic(poses, body.body, tree, plan, layout, look, "", options);
+            render_document(make_comic_document(std::span(&section, 1), layout, ""), look, options);
         ++documents;
         if (tools) {
           const std::string path = testing::write_temp_file(pdf, ".pdf");

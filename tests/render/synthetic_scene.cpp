@@ -142,26 +142,30 @@ PageLayout synthetic_plan(const Layout& layout, int panels) {
   return plan;
 }
 
-ComicDocument synthetic_document(const PageLayout& plan, const std::string& title) {
-  ComicDocument document;
-  document.title = title;
-  document.text_origin = "synthetic.bvh";
+ComicDocument synthetic_document(const Layout& layout, const PageLayout& plan,
+                                 const std::string& title) {
+  std::vector<PanelPage> pages;
   for (const PageLayoutPage& page : plan.pages) {
-    DocumentPage out;
+    PanelPage out;
     out.motion = "synthetic";
     out.file = "synthetic.bvh";
+    out.motion_origin = TextOrigin::file("synthetic.bvh");
     for (const RowLayout& row : page.rows) {
       for (const PanelPlacement& p : row.panels) {
         char caption[96];
         std::snprintf(caption, sizeof caption, "frames %d\xE2\x80\x93%d\n%.2f\xE2\x80\x93%.2f s",
                       p.frames.first, p.frames.last, p.frames.first / 120.0,
                       (p.frames.last + 1) / 120.0);
-        out.panels.push_back(
-            {p.panel, p.caption, walking_scene(120, 3, 2.0, p.node % 3 == 2 ? 0.8 : 0.0), caption});
+        const Rect box{p.caption.x, p.caption.y + kCaptionGap, p.caption.w,
+                       p.caption.h - kCaptionGap};
+        out.panels.push_back({p.panel, walking_scene(120, 3, 2.0, p.node % 3 == 2 ? 0.8 : 0.0),
+                              PlacedText{caption, box, FontRole::kCaption, std::nullopt,
+                                         VerticalAlign::kTop, out.motion_origin}});
       }
     }
-    document.pages.push_back(std::move(out));
+    pages.push_back(std::move(out));
   }
+  ComicDocument document = document_on_layout(std::move(pages), layout, title);
   document.outline.push_back({title, 0, -1});
   return document;
 }

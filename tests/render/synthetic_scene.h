@@ -5,8 +5,9 @@
 #include <string>
 
 #include "dyncomic/compose/page_layout.h"
+#include "dyncomic/document/comic_document.h"
+#include "dyncomic/document/comic_pages.h"
 #include "dyncomic/layout/layout.h"
-#include "dyncomic/render/comic_document.h"
 #include "dyncomic/snapshot/scene2d.h"
 
 namespace dyncomic::testing {
@@ -25,8 +26,9 @@ Scene2D top_view_scene(int frames = 240);
 // pages. Frames are 120 per panel.
 PageLayout synthetic_plan(const Layout& layout, int panels);
 
-// The document for `plan`: each panel gets walking_scene() and a caption
-// "frames A–B" / "0.00–1.00 s".
-ComicDocument synthetic_document(const PageLayout& plan, const std::string& title);
+// The document for `plan` on `layout`'s pages (document_on_layout): each
+// panel gets walking_scene() and a caption "frames A–B" / "0.00–1.00 s".
+ComicDocument synthetic_document(const Layout& layout, const PageLayout& plan,
+                                 const std::string& title);
 
 }  // namespace dyncomic::testing

@@ -1,0 +1,100 @@
+// A finished document: everything the renderer draws, placed on its pages.
+//
+// The document stage makes one from a motion's tree, a page plan and a
+// layout (comic pages, the time-bar figure); the render stage only draws it,
+// in the look of a template, as PDF, SVG or PNG. Positions are in points,
+// y down from the top-left corner of the trim page.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dyncomic/common/error.h"
+#include "dyncomic/layout/comic_template.h"
+#include "dyncomic/page/rect.h"
+#include "dyncomic/snapshot/scene2d.h"
+
+namespace dyncomic {
+
+// Which of the template's fonts a text is set in.
+enum class FontRole : std::uint8_t { kCaption, kHeader, kFooter };
+
+enum class VerticalAlign : std::uint8_t { kTop, kMiddle };
+
+// A text in a box: fitted (shrunk, wrapped) and clipped to it when drawn.
+struct PlacedText {
+  std::string text;  // "\n" breaks lines
+  Rect box;
+  FontRole font = FontRole::kCaption;
+  std::optional<TextAlign> align;  // across the box; nullopt: the template's for that font
+  VerticalAlign vertical = VerticalAlign::kTop;
+  TextOrigin origin;  // named by errors about the text
+};
+
+// One panel: the snapshot picture of a duration (§4) and its caption.
+struct PanelContent {
+  Rect panel;
+  Scene2D scene;
+  std::optional<PlacedText> caption;
+};
+
+// A header or footer: three parts on one line, left-, centre- and
+// right-aligned in `area`; the renderer shares the width between them by
+// their measured widths. Placeholders are already replaced.
+struct DocumentBand {
+  Rect area;
+  FontRole font = FontRole::kHeader;
+  std::array<std::string, 3> parts;  // left, centre, right
+  std::array<TextOrigin, 3> origins;
+
+  bool empty() const { return parts[0].empty() && parts[1].empty() && parts[2].empty(); }
+};
+
+// The time axis of a comic-guided time bar (§6.2, Fig. 4 of the paper): a
+// line standing for all frames under the panels, each panel joined to the
+// stretch of it that its frames cover.
+struct TimeAxis {
+  double x = 0, width = 0, y = 0;  // the line from (x, y) to (x + width, y)
+  // A panel's link: from its bottom edge [left, right] at height `top` down
+  // to [first, last] on the axis.
+  struct Link {
+    double left = 0, right = 0, top = 0, first = 0, last = 0;
+  };
+  std::vector<Link> links;         // one per panel, in panel order
+  std::vector<double> boundaries;  // x of the panel boundaries: ticks above the axis
+  // Round times of the file's clock: a tick below the axis and its label.
+  struct Tick {
+    double x = 0;
+    PlacedText label;
+  };
+  std::vector<Tick> ticks;
+};
+
+struct DocumentPage {
+  DocumentBand header, footer;
+  std::optional<PlacedText> title;  // a figure's own title line (the time-bar figure)
+  std::vector<PanelContent> panels;
+  std::optional<TimeAxis> axis;  // drawn with its links under the panels
+};
+
+// An entry of the PDF outline (bookmarks).
+struct OutlineEntry {
+  std::string label;
+  int page = 0;     // 0-based page it leads to
+  int parent = -1;  // index of the parent entry; -1 at the top level
+};
+
+struct ComicDocument {
+  std::string title;    // PDF title, SVG <title>
+  std::string subject;  // PDF subject
+  // Each output page: the trim page plus the bleed on every side. Points.
+  double width = 0, height = 0;
+  double bleed = 0;  // where the trim page starts on the output page, both ways
+  std::vector<DocumentPage> pages;
+  std::vector<OutlineEntry> outline;  // parents before children
+};
+
+}  // namespace dyncomic

@@ -1,0 +1,115 @@
+#include "dyncomic/document/comic_pages.h"
+
+#include <optional>
+
+#include "dyncomic/common/str_cat.h"
+#include "dyncomic/document/captions.h"
+#include "dyncomic/snapshot/snapshot_builder.h"
+
+namespace dyncomic {
+namespace {
+
+constexpr std::string_view kEnDash = "\xE2\x80\x93";
+constexpr const char* kComicSubject = "Dynamic comic (Choi et al. 2013)";
+
+// A band of `format` in `area`: each part names where its text came from,
+// the request's title, the motion file, or else the layout itself.
+DocumentBand make_band(const DocumentBand& format, const PageText& values, const TextOrigin& motion,
+                   const Layout& layout) {
+  DocumentBand band = format;
+  for (std::size_t k = 0; k < band.parts.size(); ++k) {
+    const std::string& source = format.parts[k];
+    band.origins[k] =
+        source.find("{title}") != std::string::npos ? TextOrigin::field("title")
+        : source.find("{motion}") != std::string::npos || source.find("{file}") != std::string::npos
+            ? motion
+            : TextOrigin::file(layout.source);
+    band.parts[k] = page_band_text(source, values);
+  }
+  return band;
+}
+
+}  // namespace
+
+ComicDocument document_on_layout(std::vector<PanelPage> pages, const Layout& layout,
+                                 const std::string& title) {
+  const PageGeometry& g = layout.geometry;
+  ComicDocument document;
+  document.title = title;
+  document.subject = kComicSubject;
+  document.width = layout.media_width();
+  document.height = layout.media_height();
+  document.bleed = layout.bleed;
+  DocumentBand header, footer;
+  header.area = {g.margin_left, g.margin_top, g.content_width(), g.header_height};
+  header.font = FontRole::kHeader;
+  header.parts = {layout.header.left, layout.header.center, layout.header.right};
+  footer.area = {g.margin_left, g.height - g.margin_bottom - g.footer_height, g.content_width(),
+                 g.footer_height};
+  footer.font = FontRole::kFooter;
+  footer.parts = {layout.footer.left, layout.footer.center, layout.footer.right};
+  const int count = static_cast<int>(pages.size());
+  for (int p = 0; p < count; ++p) {
+    PanelPage& page = pages[static_cast<std::size_t>(p)];
+    const PageText values{title, page.motion, page.file, p + 1, count};
+    DocumentPage out;
+    out.header = make_band(header, values, page.motion_origin, layout);
+    out.footer = make_band(footer, values, page.motion_origin, layout);
+    out.panels = std::move(page.panels);
+    document.pages.push_back(std::move(out));
+  }
+  return document;
+}
+
+ComicDocument make_comic_document(std::span<const ComicSection> sections, const Layout& layout,
+                                  const std::string& title) {
+  std::string document_title = title;
+  if (document_title.empty() && sections.size() == 1 && sections[0].poses != nullptr)
+    document_title = sections[0].name.empty() ? motion_name(*sections[0].poses) : sections[0].name;
+  std::vector<PanelPage> pages;
+  std::vector<OutlineEntry> outline;
+  for (const ComicSection& section : sections) {
+    const Poses& poses = *section.poses;
+    const SnapshotTree& tree = *section.tree;
+    const std::string name = section.name.empty() ? motion_name(poses) : section.name;
+    const TextOrigin motion = TextOrigin::file(poses.source);
+    const int entry = static_cast<int>(outline.size());
+    outline.push_back({name, static_cast<int>(pages.size()), -1});
+    int panel_number = 0;
+    for (const PageLayoutPage& page : section.plan->pages) {
+      PanelPage out;
+      out.motion = name;
+      out.file = motion_file_name(poses);
+      out.motion_origin = motion;
+      std::optional<FrameRange> span;
+      for (const RowLayout& row : page.rows) {
+        for (const PanelPlacement& placement : row.panels) {
+          const Snapshot& snapshot =
+              tree.nodes.at(static_cast<std::size_t>(placement.node)).snapshot;
+          PanelContent panel{placement.panel, make_scene(poses, *section.body, snapshot), {}};
+          const std::string caption =
+              caption_text(layout.caption, poses, placement.frames, ++panel_number);
+          const Rect box{placement.caption.x, placement.caption.y + kCaptionGap,
+                         placement.caption.w, placement.caption.h - kCaptionGap};
+          if (!caption.empty() && box.h > 0)
+            panel.caption = PlacedText{
+                caption, box, FontRole::kCaption, std::nullopt, VerticalAlign::kTop, motion};
+          out.panels.push_back(std::move(panel));
+          span = span ? FrameRange{span->first, placement.frames.last} : placement.frames;
+        }
+      }
+      if (section.plan->pages.size() > 1 && span) {
+        outline.push_back({str_cat("page ", std::to_string(pages.size() + 1), ": frames ",
+                                   std::to_string(poses.first_source_frame + span->first), kEnDash,
+                                   std::to_string(poses.first_source_frame + span->last)),
+                           static_cast<int>(pages.size()), entry});
+      }
+      pages.push_back(std::move(out));
+    }
+  }
+  ComicDocument document = document_on_layout(std::move(pages), layout, document_title);
+  document.outline = std::move(outline);
+  return document;
+}
+
+}  // namespace dyncomic
