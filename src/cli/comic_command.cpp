@@ -4,11 +4,9 @@
 // the layout in the chosen mode and writes what was asked for: the drawn
 // pages (-o OUT: PDF, SVG or PNG) and/or the plan as JSON (--plan), both of
 // the same plan.
-#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 #include "dyncomic/cli/commands.h"
@@ -77,12 +75,6 @@ PageGeometry page_geometry(const ComicOptions& options, const PageGeometry& layo
     geometry.height = size.height;
   }
   if (timebar_width) geometry = timebar_page(geometry, *timebar_width, options.page.empty());
-  if (const std::string problem = page_geometry_problem(geometry); !problem.empty()) {
-    const std::string page = !options.page.empty() ? "--page " + options.page
-                             : timebar_width ? "the strip page of --timebar " + options.timebar
-                                             : "the page of layout " + options.layout;
-    throw UsageError(page + ": " + problem);
-  }
   return geometry;
 }
 
@@ -97,16 +89,11 @@ CheckedOptions check_options(const ComicOptions& options, const PageGeometry& la
     throw UsageError("nothing to write: give -o OUT (.pdf, .svg or .png) and/or --plan FILE");
   CheckedOptions checked;
   std::optional<double> timebar_width;
-  if (!options.timebar.empty()) {
-    timebar_width = length_option("--timebar", options.timebar);
-    if (!(*timebar_width > 0)) throw UsageError("--timebar: the bar must be longer than 0");
-  }
+  if (!options.timebar.empty()) timebar_width = length_option("--timebar", options.timebar);
   using Mode = PlanRequest::Mode;
   if (options.panels) {
-    if (*options.panels < 1) throw UsageError("--panels must be 1 or more");
     checked.request = {.mode = Mode::kPanels, .panels = *options.panels};
   } else if (options.threshold) {
-    if (!std::isfinite(*options.threshold)) throw UsageError("--threshold must be a finite number");
     checked.request = {.mode = Mode::kThreshold, .threshold = *options.threshold};
   } else if (options.fit) {
     checked.request = {.mode = Mode::kFit};
@@ -114,15 +101,13 @@ CheckedOptions check_options(const ComicOptions& options, const PageGeometry& la
     checked.request = {.mode = Mode::kTimebar, .timebar_width = *timebar_width};
   }
   checked.geometry = page_geometry(options, layout_page, timebar_width);
-  if (timebar_width && *timebar_width > checked.geometry.content_width() * (1 + 1e-12)) {
-    throw UsageError("--timebar " + options.timebar +
-                     " is longer than the page is wide inside its "
-                     "margins; give a wider --page or leave --page out for a strip page");
-  }
+  // The planner's own checks, before the motion is read.
+  check_plan_request(checked.geometry, checked.request);
   return checked;
 }
 
 void run_comic(const ComicOptions& options) {
+  name_option_values({{"timebar_width", options.timebar}, {"page", options.page}});
   // Everything the command line names is checked before the motion is read.
   const Layout layout = load_layout(options.layout);
   const CheckedOptions checked = check_options(options, layout.geometry);
@@ -141,19 +126,7 @@ void run_comic(const ComicOptions& options) {
   const Poses poses = load_poses(options.input);
   const BodyAnalysis body = analyze_body(poses);
   const SnapshotTree tree = build_snapshot_tree(poses, body);
-  if (checked.request.mode == PlanRequest::Mode::kPanels &&
-      checked.request.panels > tree.leaf_count()) {
-    throw UsageError("--panels " + std::to_string(checked.request.panels) +
-                     ": the snapshot tree of " + options.input.path + " has " +
-                     std::to_string(tree.leaf_count()) + " leaves, so 1 to " +
-                     std::to_string(tree.leaf_count()) + " panels");
-  }
-  PageLayout plan;
-  try {
-    plan = plan_pages(tree, checked.geometry, checked.request);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  const PageLayout plan = plan_pages(tree, checked.geometry, checked.request);
   // Render before writing anything, so a failure leaves no output behind.
   std::string drawing;
   if (render) {

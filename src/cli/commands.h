@@ -4,8 +4,10 @@
 // stderr.
 #pragma once
 
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 
@@ -23,6 +25,12 @@ class UsageError : public std::runtime_error {
 // option that set it ("frames" → "--frames 9:3: the first frame is after
 // the last"). Every command's options map here, in one table.
 std::string describe_request_error(const RequestError& error);
+
+// What the user typed for the options behind some library fields, so that
+// a RequestError quotes it ("--timebar 200mm: ...") rather than the value
+// the library was given ("566.929 pt"). A command sets it before calling
+// the library; an empty text is not recorded.
+void name_option_values(std::initializer_list<std::pair<std::string, std::string>> given);
 
 void add_info_command(CLI::App& app);
 void add_poses_command(CLI::App& app);

@@ -2,7 +2,6 @@
 // (examples/walk_and_wave.bvh): read, tree (§5), comic (§6.1, §6.3), pages.
 #include <iostream>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 #include "dyncomic/cli/commands.h"
@@ -74,13 +73,7 @@ void add_demo_command(CLI::App& app) {
       ->type_name("NAME|FILE");
   add_render_output(*command, options->render, /*output_required=*/true,
                     std::string("'") + kDemoTitle + "'");
-  command->callback([options] {
-    try {
-      run(*options);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-  });
+  command->callback([options] { run(*options); });
 }
 
 }  // namespace dyncomic::cli

@@ -38,11 +38,10 @@ RenderOptions render_options(const RenderOutput& output, const std::string& moti
                   ": the extension says no format (use .pdf, .svg or .png, or --format)"
             : "--format " + output.format + ": expected pdf, svg or png");
   }
-  if (!(output.dpi >= kMinDpi && output.dpi <= kMaxDpi))
-    throw UsageError("--dpi: expected 10 to 2400");
   RenderOptions options;
   options.format = *format;
   options.dpi = output.dpi;
+  check_render_options(options);
   options.timestamp = file_timestamp(motion_path);
   return options;
 }

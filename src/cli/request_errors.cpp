@@ -1,21 +1,42 @@
-// The library's request fields as the command line's options.
+// The library's request fields as the command line's options: the one place
+// where a RequestError becomes a message about the command line.
+#include <map>
 #include <string_view>
 #include <utility>
 
 #include "dyncomic/cli/commands.h"
 
 namespace dyncomic::cli {
+namespace {
+
+// What the user typed, by field (name_option_values).
+std::map<std::string, std::string>& given_values() {
+  static std::map<std::string, std::string> values;
+  return values;
+}
+
+}  // namespace
+
+void name_option_values(std::initializer_list<std::pair<std::string, std::string>> given) {
+  for (const auto& [field, text] : given)
+    if (!text.empty()) given_values()[field] = text;
+}
 
 std::string describe_request_error(const RequestError& error) {
   // Library field → the option that sets it. A field without an option here
   // is printed as the library names it.
   static constexpr std::pair<std::string_view, std::string_view> kOptions[] = {
-      {"frames", "--frames"},
+      {"frames", "--frames"},         {"panels", "--panels"},       {"threshold", "--threshold"},
+      {"timebar_width", "--timebar"}, {"page", "--page"},           {"page_size", "--page"},
+      {"width", "--width"},           {"panel_height", "--height"}, {"dpi", "--dpi"},
+      {"title", "--title"},
   };
   std::string option = error.field();
   for (const auto& [field, name] : kOptions)
     if (field == error.field()) option = name;
-  if (!error.value().empty()) option += " " + error.value();
+  const auto given = given_values().find(error.field());
+  const std::string value = given != given_values().end() ? given->second : error.value();
+  if (!value.empty()) option += " " + value;
   return option + ": " + error.message();
 }
 

@@ -2,7 +2,6 @@
 // §6.2 as a figure — the comic whose panels best match their share of the
 // frames (Eq. 10, 11), side by side over a time axis, each joined to its frames.
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 #include "dyncomic/cli/commands.h"
@@ -27,19 +26,13 @@ struct TimebarOptions {
   RenderOutput render;
 };
 
-// Panels lower than this cannot show a figure (about a 6 pt head).
-constexpr double kMinPanelHeight = 24;
-
 void run(const TimebarOptions& options) {
   const RenderOptions render = render_options(options.render, options.input.path);
   const double width = length_option("--width", options.width);
   const double height = length_option("--height", options.height);
-  if (timebar_figure_bar(width) < height / 2)
-    throw UsageError("--width " + options.width + ": too narrow for a time bar of " +
-                     options.height + " panels");
-  if (height < kMinPanelHeight)
-    throw UsageError("--height " + options.height + ": panels need 24pt (8.5mm) at least");
+  name_option_values({{"width", options.width}, {"panel_height", options.height}});
   // Everything the command line names is checked before the motion is read.
+  const Layout figure = timebar_figure_layout(width, height, !options.render.title.empty());
   const ComicTemplate look = load_template(options.render.look);
   const std::string inputs[] = {options.input.path, look.source};
   check_output_path("-o", options.render.output, inputs);
@@ -47,8 +40,7 @@ void run(const TimebarOptions& options) {
   const Poses poses = load_poses(options.input);
   const BodyAnalysis body = analyze_body(poses);
   const SnapshotTree tree = build_snapshot_tree(poses, body);
-  // The figure's page, planned as `comic --timebar` plans a layout's (§6.2).
-  const Layout figure = timebar_figure_layout(width, height, !options.render.title.empty());
+  // The figure's page is planned as `comic --timebar` plans a layout's (§6.2).
   PlanRequest request;
   request.mode = PlanRequest::Mode::kTimebar;
   request.timebar_width = timebar_figure_bar(width);
@@ -84,13 +76,7 @@ void add_timebar_command(CLI::App& app) {
       ->add_option("--height", options->height, "Height of the panels, with a unit (default 25mm)")
       ->type_name("LEN");
   add_render_output(*command, options->render, /*output_required=*/true, "none");
-  command->callback([options] {
-    try {
-      run(*options);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-  });
+  command->callback([options] { run(*options); });
 }
 
 }  // namespace dyncomic::cli

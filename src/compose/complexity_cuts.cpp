@@ -2,9 +2,10 @@
 
 #include <cassert>
 #include <queue>
-#include <stdexcept>
 #include <string>
 #include <utility>
+
+#include "dyncomic/common/error.h"
 
 namespace dyncomic {
 namespace {
@@ -116,9 +117,9 @@ std::vector<Cut> cut_sequence(const SnapshotTree& tree) {
 Cut cut_with_panels(const SnapshotTree& tree, int panels) {
   const std::vector<int> order = expansion_order(tree);
   if (panels < 1 || panels > static_cast<int>(order.size()) + 1) {
-    throw std::invalid_argument("cut_with_panels: " + std::to_string(panels) +
-                                " panels asked of a tree of " + std::to_string(order.size() + 1) +
-                                " leaves");
+    throw RequestError("panels", std::to_string(panels),
+                       "the tree has " + std::to_string(order.size() + 1) + " leaves, so 1 to " +
+                           std::to_string(order.size() + 1) + " panels");
   }
   return cut_after_expansions(tree, order, panels - 1);
 }

@@ -35,7 +35,8 @@ Cut cut_by_threshold(const SnapshotTree& tree, double threshold);
 // displayed node of greatest complexity (§6.1).
 std::vector<Cut> cut_sequence(const SnapshotTree& tree);
 
-// The comic of exactly `panels` panels from that sequence; 1 <= panels <= leaf count.
+// The comic of exactly `panels` panels from that sequence. Throws
+// RequestError ("panels") unless 1 <= panels <= leaf count.
 Cut cut_with_panels(const SnapshotTree& tree, int panels);
 
 // The internal nodes in the order the lengthening rule expands them, starting

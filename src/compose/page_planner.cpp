@@ -5,11 +5,11 @@
 #include <cmath>
 #include <numeric>
 #include <sstream>
-#include <stdexcept>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "dyncomic/common/error.h"
 #include "dyncomic/compose/complexity_cuts.h"
 #include "dyncomic/compose/panel_width.h"
 #include "dyncomic/compose/row_wrapping.h"
@@ -18,6 +18,17 @@
 
 namespace dyncomic {
 namespace {
+
+// A time bar may exceed the content width by this fraction (rounding of a
+// strip page computed for it).
+constexpr double kContentWidthRounding = 1e-12;
+
+// "0.5", "inf": a threshold as a message quotes it.
+std::string number_text(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
 
 // The vertical space one row takes: its panels, their caption band, and the
 // gap to the next row.
@@ -190,23 +201,42 @@ std::string plan_mode_name(PlanRequest::Mode mode) {
   return "default";
 }
 
+void check_plan_request(const PageGeometry& geometry, const PlanRequest& request) {
+  using Mode = PlanRequest::Mode;
+  if (request.mode == Mode::kPanels && request.panels < 1)
+    throw RequestError("panels", std::to_string(request.panels), "a comic has 1 panel or more");
+  if (request.mode == Mode::kThreshold && !std::isfinite(request.threshold)) {
+    throw RequestError("threshold", number_text(request.threshold),
+                       "the complexity threshold must be a finite number");
+  }
+  if (request.mode == Mode::kTimebar) {
+    const std::string bar = points_text(request.timebar_width);
+    if (!(request.timebar_width > 0) || !std::isfinite(request.timebar_width))
+      throw RequestError("timebar_width", bar, "the time bar must be longer than 0");
+  }
+  // The request's own values first: a strip page made for a bar of 0 has no room.
+  if (const std::string problem = page_geometry_problem(geometry); !problem.empty())
+    throw RequestError("page", problem);
+  if (request.mode == Mode::kTimebar) {
+    const std::string bar = points_text(request.timebar_width);
+    // Within rounding of the content width (a strip page made for the bar),
+    // the bar keeps its width.
+    if (request.timebar_width > geometry.content_width() * (1 + kContentWidthRounding)) {
+      throw RequestError("timebar_width", bar,
+                         "the time bar is longer than the page is wide inside its margins (" +
+                             points_text(geometry.content_width()) + ")");
+    }
+  }
+}
+
 PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
                       const PlanRequest& request) {
-  if (const std::string problem = page_geometry_problem(geometry); !problem.empty())
-    throw std::invalid_argument(problem);
+  check_plan_request(geometry, request);
   assert(tree.root >= 0);
   const PageGeometry& g = geometry;
   using Mode = PlanRequest::Mode;
 
   if (request.mode == Mode::kTimebar) {
-    if (!(request.timebar_width > 0) || !std::isfinite(request.timebar_width))
-      throw std::invalid_argument("the time bar must be wider than 0");
-    if (request.timebar_width > g.content_width() * (1 + 1e-12))
-      throw std::invalid_argument("a time bar " + points_text(request.timebar_width) +
-                                  " wide does not fit the page's content width (" +
-                                  points_text(g.content_width()) + ")");
-    // Within rounding of the content width (a strip page made for the bar), the bar keeps its
-    // width.
     PageLayout layout = plan_timebar(tree, g, request.timebar_width);
     layout.mode = plan_mode_name(request.mode);
     return layout;
@@ -219,15 +249,14 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
   Cut cut;
   switch (request.mode) {
     case Mode::kPanels:
-      if (request.panels < 1 || request.panels > tree.leaf_count())
-        throw std::invalid_argument("asked for " + std::to_string(request.panels) +
-                                    " panels; this motion's tree gives 1 to " +
-                                    std::to_string(tree.leaf_count()));
+      if (request.panels > tree.leaf_count()) {
+        throw RequestError("panels", std::to_string(request.panels),
+                           "the motion's snapshot tree has " + std::to_string(tree.leaf_count()) +
+                               " leaves, so 1 to " + std::to_string(tree.leaf_count()) + " panels");
+      }
       cut = cut_with_panels(tree, request.panels);
       break;
     case Mode::kThreshold:
-      if (std::isnan(request.threshold))
-        throw std::invalid_argument("the complexity threshold must be a number");
       cut = cut_by_threshold(tree, request.threshold);
       break;
     case Mode::kDefault:

@@ -46,11 +46,16 @@ inline constexpr double kDefaultComplexityThreshold = 0.5;
 // height. 0 when not even one fits.
 int rows_per_page(const PageGeometry& geometry);
 
-// Lays the requested comic out on pages of `geometry`. Throws
-// std::invalid_argument, with a message for the user, when the geometry has a
-// problem (page_geometry_problem), kPanels asks for fewer than 1 or more panels
-// than the tree has leaves, the threshold is not a number, or the time bar is
-// not positive or wider than the page's content width.
+// Everything about a request that can be checked without the tree: throws
+// RequestError naming the field when the geometry has a problem ("page",
+// page_geometry_problem), kPanels asks for fewer than 1 panel ("panels"),
+// the threshold is not a finite number ("threshold"), or the time bar is not
+// positive or longer than the page's content width ("timebar_width").
+void check_plan_request(const PageGeometry& geometry, const PlanRequest& request);
+
+// Lays the requested comic out on pages of `geometry`. Throws RequestError
+// as check_plan_request does, and ("panels") when kPanels asks for more
+// panels than the tree has leaves.
 PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
                       const PlanRequest& request);
 

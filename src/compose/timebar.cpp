@@ -4,8 +4,8 @@
 #include <cassert>
 #include <cmath>
 #include <numeric>
-#include <stdexcept>
 
+#include "dyncomic/common/error.h"
 #include "dyncomic/compose/panel_width.h"
 
 namespace dyncomic {
@@ -170,8 +170,10 @@ Cut timebar_search(const SnapshotTree& tree, const Cut& start, double bar_width,
 }
 
 TimebarComic fit_timebar(const SnapshotTree& tree, double bar_width, double panel_height) {
-  if (!(bar_width > 0) || !(panel_height > 0))
-    throw std::invalid_argument("fit_timebar: bar width and panel height must be positive");
+  if (!(bar_width > 0) || !std::isfinite(bar_width))
+    throw RequestError("timebar_width", "the time bar must be longer than 0");
+  if (!(panel_height > 0) || !std::isfinite(panel_height))
+    throw RequestError("panel_height", "panels must be higher than 0");
   TimebarComic comic;
   comic.cut = timebar_search(tree, least_mismatch_cut(tree, bar_width, panel_height), bar_width,
                              panel_height);

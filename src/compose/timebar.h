@@ -42,7 +42,8 @@ inline constexpr double kTimebarMaxStretch = 1.25;
 // one collapse or expansion away matches better. The final widths fill the
 // bar exactly (Σ widths == bar_width) and move each panel towards its frames
 // within kTimebarMaxStretch. Natural widths are natural_panel_width() limited
-// to the bar. Requires bar_width > 0 and panel_height > 0.
+// to the bar. Throws RequestError ("timebar_width", "panel_height") unless
+// both are positive and finite.
 TimebarComic fit_timebar(const SnapshotTree& tree, double bar_width, double panel_height);
 
 // The cut of least Eq. 10 mismatch among all cuts of the tree, exactly:

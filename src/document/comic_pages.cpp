@@ -15,7 +15,7 @@ constexpr const char* kComicSubject = "Dynamic comic (Choi et al. 2013)";
 // A band of `format` in `area`: each part names where its text came from,
 // the request's title, the motion file, or else the layout itself.
 DocumentBand make_band(const DocumentBand& format, const PageText& values, const TextOrigin& motion,
-                   const Layout& layout) {
+                       const Layout& layout) {
   DocumentBand band = format;
   for (std::size_t k = 0; k < band.parts.size(); ++k) {
     const std::string& source = format.parts[k];

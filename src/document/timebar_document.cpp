@@ -84,8 +84,15 @@ PageGeometry timebar_page(PageGeometry page, double bar_width, bool fit_to_bar) 
 double timebar_figure_bar(double width) { return width - 2 * kTimebarMargin; }
 
 Layout timebar_figure_layout(double width, double panel_height, bool titled) {
-  if (!(timebar_figure_bar(width) > 0))
-    throw RequestError("width", points_text(width), "the figure leaves no room for a bar");
+  if (!(timebar_figure_bar(width) >= panel_height / 2) || !(timebar_figure_bar(width) > 0)) {
+    throw RequestError(
+        "width", points_text(width),
+        "too narrow for a time bar of panels " + points_text(panel_height) + " high");
+  }
+  if (!(panel_height >= kMinTimebarPanelHeight) || !std::isfinite(panel_height)) {
+    throw RequestError("panel_height", points_text(panel_height),
+                       "panels need 24 pt (8.5 mm) at least");
+  }
   Layout layout;
   layout.name = "timebar";
   layout.source = "timebar";

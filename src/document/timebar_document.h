@@ -42,10 +42,15 @@ inline constexpr double kTimebarTitleHeight = 13;
 // The bar of a time-bar figure `width` points wide: width − 2 × kTimebarMargin.
 double timebar_figure_bar(double width);
 
+// Panels of the time-bar figure are at least this high, points: lower ones
+// cannot show a figure (its head would be about 1.5 pt across).
+inline constexpr double kMinTimebarPanelHeight = 24;
+
 // The page of the time-bar figure: `width` points wide, kTimebarMargin all
 // round, panels `panel_height` high, a title line when `titled`, no header,
 // footer or captions. Its bar is width − 2 × kTimebarMargin long. Throws
-// RequestError ("width") when that leaves no bar.
+// RequestError when that bar is shorter than half a panel's height
+// ("width") or the panels lower than kMinTimebarPanelHeight ("panel_height").
 Layout timebar_figure_layout(double width, double panel_height, bool titled);
 
 // The time bar of `section` (its plan made by plan_pages in kTimebar mode

@@ -18,7 +18,10 @@ struct BackgroundPainter::Impl {
 BackgroundPainter::BackgroundPainter(const BackgroundSheet& sheet)
     : impl_(std::make_unique<Impl>()) {
   GError* error = nullptr;
-  const std::string absolute = std::filesystem::absolute(sheet.pdf).string();
+  std::error_code no_folder;  // no current folder: the path as given
+  std::filesystem::path path = std::filesystem::absolute(sheet.pdf, no_folder);
+  if (no_folder) path = sheet.pdf;
+  const std::string absolute = path.string();
   gchar* uri = g_filename_to_uri(absolute.c_str(), nullptr, &error);
   if (uri != nullptr) {
     impl_->document = poppler_document_new_from_file(uri, nullptr, &error);

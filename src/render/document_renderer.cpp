@@ -162,6 +162,7 @@ std::string render_document(const ComicDocument& document, const ComicTemplate& 
   request.title = document.title;
   request.subject = document.subject;
   request.outline = document.outline;
+  request.source = look.source;
   return render_pages(request, options, [&](cairo_t* cr, int page) {
     if (document.pages.empty()) {
       set_color(cr, look.page_color);

@@ -2,6 +2,7 @@
 
 #include <map>
 #include <memory>
+#include <new>
 #include <tuple>
 #include <utility>
 
@@ -25,7 +26,8 @@ FT_Library freetype() {
   // One library for the process, never released (see FontFace).
   static FT_Library library = [] {
     FT_Library lib = nullptr;
-    if (FT_Init_FreeType(&lib) != 0) throw std::runtime_error("cannot initialise FreeType");
+    // FreeType fails to start only when memory runs out.
+    if (FT_Init_FreeType(&lib) != 0) throw std::bad_alloc();
     return lib;
   }();
   return library;

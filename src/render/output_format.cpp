@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <sstream>
 #include <string>
 #include <sys/stat.h>
 
 #include "dyncomic/common/ascii.h"
+#include "dyncomic/common/error.h"
 
 namespace dyncomic {
 
@@ -28,6 +30,16 @@ std::optional<std::int64_t> file_timestamp(const std::string& path) {
   struct stat info {};
   if (path.empty() || path == "-" || ::stat(path.c_str(), &info) != 0) return std::nullopt;
   return static_cast<std::int64_t>(info.st_mtime);
+}
+
+void check_render_options(const RenderOptions& options) {
+  if (!(options.dpi >= kMinDpi && options.dpi <= kMaxDpi)) {
+    std::ostringstream value;
+    value << options.dpi;
+    std::ostringstream range;
+    range << "expected " << kMinDpi << " to " << kMaxDpi << " pixels per inch";
+    throw RequestError("dpi", value.str(), range.str());
+  }
 }
 
 std::optional<OutputFormat> output_format_for_path(std::string_view path) {

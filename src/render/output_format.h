@@ -44,4 +44,7 @@ inline constexpr int kMaxPngSide = 32767;
 inline constexpr double kMaxPngPixels = 120e6;
 inline constexpr double kMinDpi = 10, kMaxDpi = 2400;
 
+// Throws RequestError ("dpi") unless kMinDpi <= options.dpi <= kMaxDpi.
+void check_render_options(const RenderOptions& options);
+
 }  // namespace dyncomic

@@ -6,7 +6,8 @@
 #include <cstdlib>
 #include <ctime>
 #include <map>
-#include <stdexcept>
+#include <new>
+#include <sstream>
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -22,9 +23,12 @@ cairo_status_t append_bytes(void* closure, const unsigned char* data, unsigned i
   return CAIRO_STATUS_SUCCESS;
 }
 
-void check(cairo_status_t status, const char* what) {
-  if (status != CAIRO_STATUS_SUCCESS)
-    throw std::runtime_error(str_cat(what, ": ", cairo_status_to_string(status)));
+// Cairo's verdict on a drawing: memory, or what it was asked to draw (the
+// template's dashes, widths and fonts) at `source`.
+void check(cairo_status_t status, const char* what, const std::string& source) {
+  if (status == CAIRO_STATUS_SUCCESS) return;
+  if (status == CAIRO_STATUS_NO_MEMORY) throw std::bad_alloc();
+  throw InputError({source, 0, 0}, str_cat(what, ": ", cairo_status_to_string(status)));
 }
 
 std::string iso_date(std::int64_t seconds) {
@@ -40,14 +44,15 @@ std::string creator() { return str_cat("dyncomic ", DYNCOMIC_VERSION); }
 
 // Releases the context and the stream surface of a PDF or SVG, flushing the
 // document into its stream; throws if drawing or writing failed.
-void finish_stream_surface(cairo_t* cr, cairo_surface_t* surface, const char* format) {
+void finish_stream_surface(cairo_t* cr, cairo_surface_t* surface, const char* format,
+                           const std::string& source) {
   const cairo_status_t status = cairo_status(cr);
   cairo_destroy(cr);
   cairo_surface_finish(surface);
   const cairo_status_t finished = cairo_surface_status(surface);
   cairo_surface_destroy(surface);
-  check(status, str_cat("drawing the ", format).c_str());
-  check(finished, str_cat("writing the ", format).c_str());
+  check(status, str_cat("drawing the ", format).c_str(), source);
+  check(finished, str_cat("writing the ", format).c_str(), source);
 }
 
 std::string render_pdf(const SurfaceRequest& request, const RenderOptions& options,
@@ -88,7 +93,7 @@ std::string render_pdf(const SurfaceRequest& request, const RenderOptions& optio
                                                     ? CAIRO_PDF_OUTLINE_FLAG_OPEN
                                                     : static_cast<cairo_pdf_outline_flags_t>(0)));
   }
-  finish_stream_surface(cr, surface, "PDF");
+  finish_stream_surface(cr, surface, "PDF", request.source);
   return bytes;
 }
 
@@ -177,7 +182,7 @@ std::string render_svg(const SurfaceRequest& request,
   cairo_svg_surface_set_document_unit(surface, CAIRO_SVG_UNIT_PT);
   cairo_t* cr = cairo_create(surface);
   paint_stacked_pages(cr, surface, request, 1.0, paint);
-  finish_stream_surface(cr, surface, "SVG");
+  finish_stream_surface(cr, surface, "SVG", request.source);
   renumber_svg_surfaces(bytes);
   add_svg_title(bytes, request.title);
   return bytes;
@@ -189,15 +194,19 @@ std::string render_png(const SurfaceRequest& request, const RenderOptions& optio
   const double width = std::round(request.page_width * scale);
   const double height = std::round(request.page_height * request.pages * scale);
   if (width > kMaxPngSide || height > kMaxPngSide || width * height > kMaxPngPixels) {
-    throw InputError({"<output>", 0, 0},
-                     str_cat("a PNG of ", std::to_string(static_cast<long long>(width)), " × ",
-                             std::to_string(static_cast<long long>(height)), " pixels (",
-                             std::to_string(request.pages),
-                             " pages) is too large; lower --dpi, show fewer frames, or write PDF"));
+    std::ostringstream dpi;
+    dpi << options.dpi;
+    throw RequestError(
+        "dpi", dpi.str(),
+        str_cat("a PNG of ", std::to_string(static_cast<long long>(width)), " × ",
+                std::to_string(static_cast<long long>(height)), " pixels (",
+                std::to_string(request.pages), request.pages == 1 ? " page" : " pages",
+                ") is too large; lower the resolution, show fewer frames, "
+                "or write PDF"));
   }
   cairo_surface_t* surface = cairo_image_surface_create(
       CAIRO_FORMAT_ARGB32, static_cast<int>(width), static_cast<int>(height));
-  check(cairo_surface_status(surface), "creating the PNG image");
+  check(cairo_surface_status(surface), "creating the PNG image", request.source);
   cairo_t* cr = cairo_create(surface);
   paint_stacked_pages(cr, surface, request, scale, paint);
   const cairo_status_t status = cairo_status(cr);
@@ -205,8 +214,8 @@ std::string render_png(const SurfaceRequest& request, const RenderOptions& optio
   std::string bytes;
   const cairo_status_t written = cairo_surface_write_to_png_stream(surface, append_bytes, &bytes);
   cairo_surface_destroy(surface);
-  check(status, "drawing the PNG");
-  check(written, "writing the PNG");
+  check(status, "drawing the PNG", request.source);
+  check(written, "writing the PNG", request.source);
   return bytes;
 }
 
@@ -224,6 +233,7 @@ std::int64_t document_timestamp(const RenderOptions& options) {
 
 std::string render_pages(const SurfaceRequest& request, const RenderOptions& options,
                          const std::function<void(cairo_t*, int)>& paint) {
+  check_render_options(options);
   switch (options.format) {
     case OutputFormat::kPdf:
       return render_pdf(request, options, paint);

@@ -13,6 +13,9 @@
 namespace dyncomic {
 
 struct SurfaceRequest {
+  // The file named when Cairo fails to draw (the template, whose colours,
+  // dashes and fonts the drawing follows).
+  std::string source;
   double page_width = 0, page_height = 0;  // points
   int pages = 1;
   std::string title;  // PDF metadata (and the SVG's <title>)
@@ -22,8 +25,10 @@ struct SurfaceRequest {
 
 // Calls `paint(cr, page)` for every page on a fresh context whose origin is
 // the page's top-left corner in points, then returns the file's bytes.
-// Throws InputError ("<output>") when a PNG would exceed kMaxPngSide or
-// kMaxPngPixels, or std::runtime_error when Cairo fails.
+// Throws RequestError ("dpi") for a resolution out of range or a PNG that
+// would exceed kMaxPngSide or kMaxPngPixels, std::bad_alloc when Cairo runs
+// out of memory, and InputError at request.source when Cairo cannot draw
+// what it was given.
 std::string render_pages(const SurfaceRequest& request, const RenderOptions& options,
                          const std::function<void(cairo_t*, int)>& paint);
 

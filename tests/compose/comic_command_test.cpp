@@ -117,9 +117,8 @@ TEST(ComicCommand, PanelsGivesExactlyNPanelsForEveryN) {
       run_dyncomic({"comic", kExample, "--plan", "-", "--panels", std::to_string(leaves + 1)});
   EXPECT_EQ(too_many.exit_code, 2);
   EXPECT_EQ(too_many.err, "dyncomic: --panels " + std::to_string(leaves + 1) +
-                              ": the snapshot tree of " + kExample + " has " +
-                              std::to_string(leaves) + " leaves, so 1 to " +
-                              std::to_string(leaves) + " panels\n");
+                              ": the motion's snapshot tree has " + std::to_string(leaves) +
+                              " leaves, so 1 to " + std::to_string(leaves) + " panels\n");
   EXPECT_EQ(too_many.out, "");
 }
 
@@ -204,8 +203,8 @@ TEST(ComicCommand, TimebarIsOneRowAsLongAsTheBar) {
       run_dyncomic({"comic", kExample, "--plan", "-", "--timebar", "200mm", "--page", "A4"});
   EXPECT_EQ(too_long.exit_code, 2);
   EXPECT_EQ(too_long.err,
-            "dyncomic: --timebar 200mm is longer than the page is wide inside its margins; give a "
-            "wider --page or leave --page out for a strip page\n");
+            "dyncomic: --timebar 200mm: the time bar is longer than the page is wide inside its "
+            "margins (527.244 pt)\n");
 }
 
 TEST(ComicCommand, PageSizesTakeUnitsAndNames) {
@@ -272,11 +271,13 @@ TEST(ComicCommand, BadUsageExitsTwoAndWritesNothing) {
     std::vector<std::string> args;
     std::string message;
   } cases[] = {
-      {{"--panels", "0"}, "dyncomic: --panels must be 1 or more\n"},
+      {{"--panels", "0"}, "dyncomic: --panels 0: a comic has 1 panel or more\n"},
+      {{"--threshold", "inf"},
+       "dyncomic: --threshold inf: the complexity threshold must be a finite number\n"},
       {{"--timebar", "12qq"},
        "dyncomic: --timebar: '12qq' is no length (expected a number with a unit: mm, cm, in, pt, "
        "px, such as 210mm or 8.5in)\n"},
-      {{"--timebar", "0mm"}, "dyncomic: --timebar: the bar must be longer than 0\n"},
+      {{"--timebar", "0mm"}, "dyncomic: --timebar 0mm: the time bar must be longer than 0\n"},
       {{"--page", "210x297"},
        "dyncomic: --page: '210x297': the width '210' is no length (expected a number with a unit: "
        "mm, cm, in, pt, px, such as 210mmx297mm)\n"},

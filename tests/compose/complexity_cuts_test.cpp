@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "dyncomic/common/error.h"
+
 #include "synthetic_tree.h"
 
 namespace dyncomic {
@@ -78,8 +80,8 @@ TEST(ComplexityCuts, OneLeafTreeHasOneComic) {
   EXPECT_EQ(cut_sequence(tree), (std::vector<Cut>{Cut{{0}}}));
   EXPECT_EQ(cut_with_panels(tree, 1).nodes, (std::vector<int>{0}));
   EXPECT_EQ(cut_by_threshold(tree, 0.5).nodes, (std::vector<int>{0}));
-  EXPECT_THROW(cut_with_panels(tree, 2), std::invalid_argument);
-  EXPECT_THROW(cut_with_panels(tree, 0), std::invalid_argument);
+  EXPECT_THROW(cut_with_panels(tree, 2), RequestError);
+  EXPECT_THROW(cut_with_panels(tree, 0), RequestError);
 }
 
 // The node `next` expands in `cut` (next = cut with one node replaced by its

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "dyncomic/common/error.h"
 #include "dyncomic/compose/complexity_cuts.h"
 #include "dyncomic/compose/panel_width.h"
 #include "dyncomic/compose/row_wrapping.h"
@@ -96,7 +97,7 @@ TEST(PagePlanner, GeometryProblemsAreNamed) {
     c.change(changed);
     EXPECT_EQ(page_geometry_problem(changed), c.problem);
     std::mt19937 rng(1);
-    EXPECT_THROW(plan_pages(random_tree(rng, {}), changed, fit()), std::invalid_argument);
+    EXPECT_THROW(plan_pages(random_tree(rng, {}), changed, fit()), RequestError);
   }
 }
 
@@ -112,9 +113,8 @@ TEST(PagePlanner, PanelsModeGivesExactlyNPanelsForEveryN) {
       expect_valid_layout(tree, layout);
       if (::testing::Test::HasFailure()) return;
     }
-    EXPECT_THROW(plan_pages(tree, PageGeometry{}, panels(0)), std::invalid_argument);
-    EXPECT_THROW(plan_pages(tree, PageGeometry{}, panels(tree.leaf_count() + 1)),
-                 std::invalid_argument);
+    EXPECT_THROW(plan_pages(tree, PageGeometry{}, panels(0)), RequestError);
+    EXPECT_THROW(plan_pages(tree, PageGeometry{}, panels(tree.leaf_count() + 1)), RequestError);
   }
 }
 
@@ -295,10 +295,8 @@ TEST(PagePlanner, TimebarIsOneRowAsWideAsTheBar) {
     x += panel.panel.w;
   }
   EXPECT_NEAR(x, g.margin_left + 500, 1e-9);
-  EXPECT_THROW(plan_pages(tree, g, {.mode = Mode::kTimebar, .timebar_width = 600}),
-               std::invalid_argument);
-  EXPECT_THROW(plan_pages(tree, g, {.mode = Mode::kTimebar, .timebar_width = 0}),
-               std::invalid_argument);
+  EXPECT_THROW(plan_pages(tree, g, {.mode = Mode::kTimebar, .timebar_width = 600}), RequestError);
+  EXPECT_THROW(plan_pages(tree, g, {.mode = Mode::kTimebar, .timebar_width = 0}), RequestError);
 }
 
 TEST(PagePlanner, DefaultAndThresholdModesShowTheThresholdCut) {
@@ -317,8 +315,15 @@ TEST(PagePlanner, DefaultAndThresholdModesShowTheThresholdCut) {
     expect_valid_layout(tree, layout);
     EXPECT_EQ(panel_count(layout), cut_by_threshold(tree, t).panel_count());
   }
-  EXPECT_THROW(plan_pages(tree, PageGeometry{}, {.mode = Mode::kThreshold, .threshold = NAN}),
-               std::invalid_argument);
+  // The threshold must be a finite number, here and on the command line.
+  for (const double t : {NAN, INFINITY, -INFINITY}) {
+    try {
+      plan_pages(tree, PageGeometry{}, {.mode = Mode::kThreshold, .threshold = t});
+      ADD_FAILURE() << "no error for " << t;
+    } catch (const RequestError& e) {
+      EXPECT_EQ(e.field(), "threshold");
+    }
+  }
 }
 
 TEST(PagePlanner, JsonHoldsExactlyTheSchema) {

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "dyncomic/common/error.h"
 #include "dyncomic/compose/complexity_cuts.h"
 #include "dyncomic/compose/panel_width.h"
 
@@ -160,8 +161,8 @@ TEST(Timebar, PaperSearchStopsWhereNoStepHelps) {
 
 TEST(Timebar, RefusesEmptyBars) {
   const SnapshotTree tree = walk_tree();
-  EXPECT_THROW(fit_timebar(tree, 0, 100), std::invalid_argument);
-  EXPECT_THROW(fit_timebar(tree, 100, 0), std::invalid_argument);
+  EXPECT_THROW(fit_timebar(tree, 0, 100), RequestError);
+  EXPECT_THROW(fit_timebar(tree, 100, 0), RequestError);
 }
 
 }  // namespace

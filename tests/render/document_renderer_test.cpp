@@ -299,7 +299,18 @@ TEST(RenderDocument, HugePngIsAnError) {
   const Layout layout = load_layout("a4-storyboard");
   const ComicDocument document =
       testing::synthetic_document(layout, testing::synthetic_plan(layout, 60), "Many");
-  EXPECT_THROW(render(document, load_template("classic"), OutputFormat::kPng, 1200), InputError);
+  try {
+    render(document, load_template("classic"), OutputFormat::kPng, 1200);
+    ADD_FAILURE() << "no error";
+  } catch (const RequestError& e) {
+    // A usage error of the resolution, not bad input.
+    EXPECT_EQ(e.field(), "dpi");
+    EXPECT_EQ(e.value(), "1200");
+    EXPECT_TRUE(e.message().starts_with("a PNG of ")) << e.message();
+  }
+  RenderOptions options;
+  options.dpi = 5;
+  EXPECT_THROW(render_document(document, load_template("classic"), options), RequestError);
 }
 
 // Bleed: the output page is the trim page plus bleed, and the page colour

@@ -126,6 +126,40 @@ TEST_F(RenderCli, BadUsage) {
   EXPECT_FALSE(fs::exists(path("x.pdf")));
 }
 
+// The library names the parameter, the command line its option and what
+// was typed: every one of these is bad usage (exit 2), never bad input.
+TEST_F(RenderCli, RequestErrorsNameTheOption) {
+  const std::string example =
+      (testing::test_source_dir().parent_path() / "examples/walk_and_wave.bvh").string();
+  const struct {
+    std::vector<std::string> args;
+    std::string message;
+  } cases[] = {
+      {{"timebar", example, "-o", path("t.svg"), "--height", "5mm"},
+       "dyncomic: --height 5mm: panels need 24 pt (8.5 mm) at least\n"},
+      {{"timebar", example, "-o", path("t.svg"), "--width", "10mm"},
+       "dyncomic: --width 10mm: too narrow for a time bar of panels 70.8661 pt high\n"},
+      {{"demo", "-o", path("t.png"), "--dpi", "5"},
+       "dyncomic: --dpi 5: expected 10 to 2400 pixels per inch\n"},
+      // Too large a PNG is a --dpi problem, known only once the pages are.
+      {{"comic", example, "-o", path("t.png"), "--dpi", "2400", "--panels", "20"},
+       "dyncomic: --dpi 2400: a PNG of 19843 × 28063 pixels (1 page) is too large; lower the "
+       "resolution, show fewer frames, or write PDF\n"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.args[0] + " " + c.args[c.args.size() - 1]);
+    const auto result = run_dyncomic(c.args);
+    EXPECT_EQ(result.exit_code, 2);
+    EXPECT_EQ(result.err, c.message);
+    EXPECT_FALSE(fs::exists(path("t.svg")) || fs::exists(path("t.png")));
+  }
+  // A title no font can draw: the --title option, not a file.
+  const auto title = run_dyncomic({"demo", "-o", path("t.pdf"), "--title", "\xF3\xB0\x80\x80"});
+  EXPECT_EQ(title.exit_code, 2);
+  EXPECT_TRUE(title.err.starts_with("dyncomic: --title: no installed font has a glyph for U+F0000"))
+      << title.err;
+}
+
 TEST_F(RenderCli, TimebarOnRealData) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   const std::string motion = (testing::shared_data_dir() / "cmu-131" / "131_03.bvh").string();
