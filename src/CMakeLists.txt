@@ -17,11 +17,7 @@ function(dyncomic_stage name)
   add_library(dyncomic_${name} STATIC ${STAGE_SOURCES})
   add_library(dyncomic::${name} ALIAS dyncomic_${name})
   target_include_directories(dyncomic_${name} PUBLIC $<BUILD_INTERFACE:${DYNCOMIC_BUILD_INCLUDE_DIR}>)
-  target_link_libraries(dyncomic_${name} PUBLIC Eigen3::Eigen ${STAGE_DEPENDS}
-                        PRIVATE ${STAGE_PRIVATE_LIBS})
-  target_compile_definitions(dyncomic_${name} PUBLIC
-    DYNCOMIC_VERSION="${PROJECT_VERSION}"
-    DYNCOMIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(dyncomic_${name} PUBLIC ${STAGE_DEPENDS} PRIVATE ${STAGE_PRIVATE_LIBS})
 endfunction()
 
 add_subdirectory(common)

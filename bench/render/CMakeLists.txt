@@ -3,3 +3,5 @@
 # times it; dyncomic_render_bench FILE.bvh times the stages through the library.
 add_executable(dyncomic_render_bench render_bench.cpp)
 target_link_libraries(dyncomic_render_bench PRIVATE dyncomic::pipeline benchmark::benchmark)
+# The shipped layout and template it draws with.
+target_compile_definitions(dyncomic_render_bench PRIVATE DYNCOMIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

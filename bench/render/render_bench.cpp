@@ -108,8 +108,9 @@ int main(int argc, char** argv) {
   in->poses = load_motion(argv[1]).poses;
   in->body = analyze_body(in->poses);
   in->tree = build_snapshot_tree(in->poses, in->body);
-  in->layout = load_layout("a4-storyboard");
-  in->look = load_template("classic");
+  const DataDirs dirs{DYNCOMIC_SOURCE_DIR};
+  in->layout = load_layout("a4-storyboard", dirs);
+  in->look = load_template("classic", dirs);
   input() = std::move(in);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -4,6 +4,7 @@ add_executable(dyncomic
   main.cpp
   output.cpp
   request_errors.cpp
+  data_folders.cpp
   motion_input.cpp
   option_values.cpp
   render_output.cpp
@@ -15,3 +16,6 @@ add_executable(dyncomic
   demo_command.cpp)
 target_link_libraries(dyncomic PRIVATE dyncomic::pipeline CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(dyncomic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Only the command knows the source tree it was built from (its last place
+# to look for data, cli/data_folders.h); the library does not.
+target_compile_definitions(dyncomic PRIVATE DYNCOMIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

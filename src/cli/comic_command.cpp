@@ -10,6 +10,7 @@
 #include <string>
 
 #include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/data_folders.h"
 #include "dyncomic/cli/motion_input.h"
 #include "dyncomic/cli/option_values.h"
 #include "dyncomic/cli/output.h"
@@ -109,13 +110,13 @@ CheckedOptions check_options(const ComicOptions& options, const PageGeometry& la
 void run_comic(const ComicOptions& options) {
   name_option_values({{"timebar_width", options.timebar}, {"page", options.page}});
   // Everything the command line names is checked before the motion is read.
-  const Layout layout = load_layout(options.layout);
+  const Layout layout = load_layout(options.layout, data_dirs());
   const CheckedOptions checked = check_options(options, layout.geometry);
   std::optional<RenderOptions> render;
   std::optional<ComicTemplate> look;
   if (!options.render.output.empty()) {
     render = render_options(options.render, options.input.path);
-    look = load_template(options.render.look);
+    look = load_template(options.render.look, data_dirs());
   }
 
   const std::string inputs[] = {options.input.path, layout.source, look ? look->source : ""};

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/data_folders.h"
 #include "dyncomic/cli/motion_input.h"
 #include "dyncomic/cli/output.h"
 #include "dyncomic/cli/render_output.h"
@@ -28,15 +29,15 @@ struct DemoOptions {
 };
 
 void run(const DemoOptions& options) {
-  const std::filesystem::path motion = find_data_file(kDemoMotion);
+  const std::filesystem::path motion = find_data_file(data_dirs(), kDemoMotion);
   if (motion.empty()) {
     throw InputError(
         {kDemoMotion, 0, 0},
         "the shipped example motion is missing (set DYNCOMIC_DATA_DIR to the source tree)");
   }
   const RenderOptions render = render_options(options.render, motion.string());
-  const Layout layout = load_layout(options.layout);
-  const ComicTemplate look = load_template(options.render.look);
+  const Layout layout = load_layout(options.layout, data_dirs());
+  const ComicTemplate look = load_template(options.render.look, data_dirs());
   const std::string inputs[] = {motion.string(), layout.source, look.source};
   check_output_path("-o", options.render.output, inputs);
   MotionInput input;

@@ -11,6 +11,7 @@
 
 #include "dyncomic/cli/commands.h"
 #include "dyncomic/common/error.h"
+#include "dyncomic/common/version.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -18,7 +19,7 @@ int main(int argc, char** argv) {
       "a tree of 2D snapshots (Choi et al. 2013) from which it lays out full-frame comics\n"
       "of any length and publishes them as PDF, SVG or PNG pages.",
       "dyncomic"};
-  app.set_version_flag("--version", std::string("dyncomic ") + DYNCOMIC_VERSION);
+  app.set_version_flag("--version", "dyncomic " + std::string(dyncomic::version()));
   app.require_subcommand(1);
   app.fallthrough(false);
   app.footer("Run 'dyncomic COMMAND --help' for the options of one command.");

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/data_folders.h"
 #include "dyncomic/layout/resources.h"
 
 namespace dyncomic::cli {
@@ -42,7 +43,9 @@ RenderOptions render_options(const RenderOutput& output, const std::string& moti
   options.format = *format;
   options.dpi = output.dpi;
   check_render_options(options);
-  options.timestamp = file_timestamp(motion_path);
+  // The date is the caller's to choose, so the same inputs give the same bytes.
+  options.timestamp = source_date_epoch();
+  if (!options.timestamp) options.timestamp = file_timestamp(motion_path);
   return options;
 }
 

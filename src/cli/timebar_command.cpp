@@ -5,6 +5,7 @@
 #include <string>
 
 #include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/data_folders.h"
 #include "dyncomic/cli/motion_input.h"
 #include "dyncomic/cli/option_values.h"
 #include "dyncomic/cli/output.h"
@@ -33,7 +34,7 @@ void run(const TimebarOptions& options) {
   name_option_values({{"width", options.width}, {"panel_height", options.height}});
   // Everything the command line names is checked before the motion is read.
   const Layout figure = timebar_figure_layout(width, height, !options.render.title.empty());
-  const ComicTemplate look = load_template(options.render.look);
+  const ComicTemplate look = load_template(options.render.look, data_dirs());
   const std::string inputs[] = {options.input.path, look.source};
   check_output_path("-o", options.render.output, inputs);
 

@@ -24,14 +24,14 @@ constexpr std::string_view kDefaultBoldFontFile = "dejavu/DejaVuSans-Bold.ttf";
 // A file the template names: beside the template, else in the shipped
 // `folder` of the data directories.
 std::string resolve(const ElementReader& element, std::string_view attribute,
-                    const std::string& value, std::string_view folder) {
+                    const std::string& value, std::string_view folder, const DataDirs& dirs) {
   const fs::path given(value);
   std::vector<fs::path> candidates;
   if (given.is_absolute()) {
     candidates.push_back(given);
   } else {
     candidates.push_back(element.file().directory() / given);
-    if (const fs::path shipped = find_data_file(fs::path(folder) / given); !shipped.empty())
+    if (const fs::path shipped = find_data_file(dirs, fs::path(folder) / given); !shipped.empty())
       candidates.push_back(shipped);
   }
   for (const fs::path& candidate : candidates) {
@@ -45,8 +45,8 @@ std::string resolve(const ElementReader& element, std::string_view attribute,
               ")"));
 }
 
-std::string default_font(std::string_view relative) {
-  const fs::path found = find_data_file(fs::path("fonts") / relative);
+std::string default_font(const DataDirs& dirs, std::string_view relative) {
+  const fs::path found = find_data_file(dirs, fs::path("fonts") / relative);
   return found.empty() ? std::string() : found.string();
 }
 
@@ -55,12 +55,12 @@ void read_page(const ElementReader& e, ComicTemplate& t) {
   if (const auto c = e.color("color")) t.page_color = *c;
 }
 
-void read_background(const ElementReader& e, ComicTemplate& t) {
+void read_background(const ElementReader& e, ComicTemplate& t, const DataDirs& dirs) {
   e.children({});
   const auto pdf = e.string("pdf");
   if (!pdf) e.fail("", "<background> needs a pdf=\"FILE\" attribute");
   BackgroundSheet sheet;
-  sheet.pdf = resolve(e, "pdf", *pdf, "templates");
+  sheet.pdf = resolve(e, "pdf", *pdf, "templates", dirs);
   sheet.page = e.integer("page", 1, 100000).value_or(1);
   sheet.where = e.file().where(e.node(), e.string("page") ? "page" : "pdf");
   t.background = sheet;
@@ -125,9 +125,9 @@ void read_ground(const ElementReader& e, ComicTemplate::Ground& g) {
   if (const auto v = e.length("width", 0, kMaxStroke)) g.width = *v;
 }
 
-void read_font(const ElementReader& e, FontStyle& f) {
+void read_font(const ElementReader& e, FontStyle& f, const DataDirs& dirs) {
   e.children({});
-  if (const auto v = e.string("file")) f.file = resolve(e, "file", *v, "fonts");
+  if (const auto v = e.string("file")) f.file = resolve(e, "file", *v, "fonts", dirs);
   if (const auto v = e.integer("face", 0, 1000)) f.face_index = *v;
   if (const auto v = e.length("size", 1, kMaxFontSize)) f.size = *v;
   if (const auto v = e.color("color")) f.color = *v;
@@ -137,9 +137,9 @@ void read_font(const ElementReader& e, FontStyle& f) {
     f.align = *v;
 }
 
-void read_fonts(const ElementReader& e, ComicTemplate& t) {
+void read_fonts(const ElementReader& e, ComicTemplate& t, const DataDirs& dirs) {
   if (const auto file = e.string("file")) {
-    const std::string path = resolve(e, "file", *file, "fonts");
+    const std::string path = resolve(e, "file", *file, "fonts", dirs);
     t.caption_font.file = t.header_font.file = t.footer_font.file = path;
   }
   for (const pugi::xml_node child : e.children({"caption", "header", "footer"})) {
@@ -147,7 +147,8 @@ void read_fonts(const ElementReader& e, ComicTemplate& t) {
     FontStyle& font = role == "caption"  ? t.caption_font
                       : role == "header" ? t.header_font
                                          : t.footer_font;
-    read_font(ElementReader(e.file(), child, {"file", "face", "size", "color", "align"}), font);
+    read_font(ElementReader(e.file(), child, {"file", "face", "size", "color", "align"}), font,
+              dirs);
   }
 }
 
@@ -158,17 +159,21 @@ void read_timebar(const ElementReader& e, ComicTemplate::Timebar& b) {
   if (const auto v = e.length("axis-width", 0, kMaxStroke)) b.axis_width = *v;
 }
 
-ComicTemplate default_template() {
+ComicTemplate default_template(const DataDirs& dirs) {
   ComicTemplate t;
-  t.caption_font = {default_font(kDefaultFontFile), 0, 6.5, {0.2, 0.2, 0.2, 1}, TextAlign::kCenter};
-  t.header_font = {default_font(kDefaultBoldFontFile), 0, 10, {0, 0, 0, 1}, TextAlign::kCenter};
-  t.footer_font = {default_font(kDefaultFontFile), 0, 7, {0.3, 0.3, 0.3, 1}, TextAlign::kCenter};
+  t.caption_font = {
+      default_font(dirs, kDefaultFontFile), 0, 6.5, {0.2, 0.2, 0.2, 1}, TextAlign::kCenter};
+  t.header_font = {
+      default_font(dirs, kDefaultBoldFontFile), 0, 10, {0, 0, 0, 1}, TextAlign::kCenter};
+  t.footer_font = {
+      default_font(dirs, kDefaultFontFile), 0, 7, {0.3, 0.3, 0.3, 1}, TextAlign::kCenter};
   return t;
 }
 
 }  // namespace
 
-ComicTemplate parse_template(std::string_view text, const std::string& file_name) {
+ComicTemplate parse_template(std::string_view text, const std::string& file_name,
+                             const DataDirs& dirs) {
   const XmlFile file{std::string(text), file_name};
   const pugi::xml_node root_node = file.root();
   if (std::string_view(root_node.name()) != "template") {
@@ -177,7 +182,7 @@ ComicTemplate parse_template(std::string_view text, const std::string& file_name
         str_cat("expected <template> as the root element, found <", root_node.name(), ">"));
   }
   const ElementReader root(file, root_node, {"name", "description"});
-  ComicTemplate t = default_template();
+  ComicTemplate t = default_template(dirs);
   t.source = file_name;
   t.name = root.string("name").value_or(fs::path(file_name).stem().string());
   t.description = root.string("description").value_or("");
@@ -191,7 +196,7 @@ ComicTemplate parse_template(std::string_view text, const std::string& file_name
     if (name == "page") {
       read_page(ElementReader(file, child, {"color"}), t);
     } else if (name == "background") {
-      read_background(ElementReader(file, child, {"pdf", "page"}), t);
+      read_background(ElementReader(file, child, {"pdf", "page"}), t, dirs);
     } else if (name == "panel") {
       read_panel(ElementReader(
                      file, child,
@@ -207,7 +212,7 @@ ComicTemplate parse_template(std::string_view text, const std::string& file_name
     } else if (name == "ground") {
       read_ground(ElementReader(file, child, {"style", "color", "width"}), t.ground);
     } else if (name == "fonts") {
-      read_fonts(ElementReader(file, child, {"file"}), t);
+      read_fonts(ElementReader(file, child, {"file"}), t, dirs);
     } else {
       read_timebar(ElementReader(file, child, {"axis-color", "link-color", "axis-width"}),
                    t.timebar);
@@ -217,14 +222,14 @@ ComicTemplate parse_template(std::string_view text, const std::string& file_name
     if (font->file.empty()) {
       throw InputError({file_name, 0, 0},
                        str_cat("no font given and the shipped fonts/", kDefaultFontFile,
-                               " is missing (set DYNCOMIC_DATA_DIR)"));
+                               " is in none of the data folders searched"));
     }
   }
   return t;
 }
 
-ComicTemplate read_template_file(const std::string& path) {
-  return parse_template(read_text_file(path), path);
+ComicTemplate read_template_file(const std::string& path, const DataDirs& dirs) {
+  return parse_template(read_text_file(path), path, dirs);
 }
 
 }  // namespace dyncomic

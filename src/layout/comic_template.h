@@ -11,11 +11,12 @@
 
 #include "dyncomic/common/error.h"
 #include "dyncomic/layout/color.h"
+#include "dyncomic/layout/data_dirs.h"
 
 namespace dyncomic {
 
 enum class FrameStyle { kNone, kSquare, kRounded };
-// How a trajectory shows which way time runs (DESIGN §3.6).
+// How a trajectory shows which way time runs (docs/template-format.md).
 enum class DirectionCue { kNone, kArrow, kTaper, kArrowAndTaper };
 enum class GroundStyle { kNone, kLine, kShadow };
 enum class TextAlign { kLeft, kCenter, kRight };
@@ -94,12 +95,14 @@ struct ComicTemplate {
 };
 
 // Parses a template; relative paths (fonts, background PDF) are looked up
-// beside `file_name` first, then in the shipped fonts/ (layout/resources.h).
+// beside `file_name` first, then in the fonts/ (templates/ for a background)
+// of `dirs`, where the default fonts are too.
 // Throws InputError (file:line:col) for malformed XML, unknown elements or
 // attributes, bad values and files that do not exist.
-ComicTemplate parse_template(std::string_view text, const std::string& file_name);
+ComicTemplate parse_template(std::string_view text, const std::string& file_name,
+                             const DataDirs& dirs);
 
 // Reads and parses the template file at `path`.
-ComicTemplate read_template_file(const std::string& path);
+ComicTemplate read_template_file(const std::string& path, const DataDirs& dirs);
 
 }  // namespace dyncomic

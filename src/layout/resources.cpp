@@ -1,7 +1,6 @@
 #include "dyncomic/layout/resources.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <set>
 
 #include "dyncomic/common/error.h"
@@ -16,13 +15,14 @@ bool names_a_file(std::string_view argument) {
   return argument.find('/') != std::string_view::npos || argument.ends_with(".xml");
 }
 
-fs::path find_named(std::string_view kind, std::string_view name) {
-  return find_data_file(fs::path(kind) / str_cat(name, ".xml"));
+fs::path find_named(const DataDirs& dirs, std::string_view kind, std::string_view name) {
+  return find_data_file(dirs, fs::path(kind) / str_cat(name, ".xml"));
 }
 
-[[noreturn]] void no_such(std::string_view kind, std::string_view singular, std::string_view name) {
+[[noreturn]] void no_such(const DataDirs& dirs, std::string_view kind, std::string_view singular,
+                          std::string_view name) {
   std::string shipped;
-  for (const std::string& n : shipped_names(kind))
+  for (const std::string& n : shipped_names(dirs, kind))
     shipped += str_cat(shipped.empty() ? "" : ", ", n);
   throw InputError({std::string(name), 0, 0},
                    str_cat("no such ", singular,
@@ -32,26 +32,9 @@ fs::path find_named(std::string_view kind, std::string_view name) {
 
 }  // namespace
 
-std::vector<fs::path> data_dirs() {
-  std::vector<fs::path> dirs;
-  if (const char* env = std::getenv("DYNCOMIC_DATA_DIR"); env != nullptr && *env != '\0')
-    dirs.emplace_back(env);
-  dirs.emplace_back(DYNCOMIC_SOURCE_DIR);
-  return dirs;
-}
-
-fs::path find_data_file(const fs::path& relative) {
-  for (const fs::path& dir : data_dirs()) {
-    std::error_code error;
-    const fs::path candidate = dir / relative;
-    if (fs::is_regular_file(candidate, error)) return candidate.lexically_normal();
-  }
-  return {};
-}
-
-std::vector<std::string> shipped_names(std::string_view kind) {
+std::vector<std::string> shipped_names(const DataDirs& dirs, std::string_view kind) {
   std::set<std::string> names;
-  for (const fs::path& dir : data_dirs()) {
+  for (const fs::path& dir : dirs) {
     std::error_code error;
     for (fs::directory_iterator it(dir / kind, error), end; !error && it != end;
          it.increment(error)) {
@@ -61,18 +44,18 @@ std::vector<std::string> shipped_names(std::string_view kind) {
   return {names.begin(), names.end()};
 }
 
-Layout load_layout(std::string_view name_or_path) {
+Layout load_layout(std::string_view name_or_path, const DataDirs& dirs) {
   if (names_a_file(name_or_path)) return read_layout_file(std::string(name_or_path));
-  const fs::path file = find_named("layouts", name_or_path);
-  if (file.empty()) no_such("layouts", "layout", name_or_path);
+  const fs::path file = find_named(dirs, "layouts", name_or_path);
+  if (file.empty()) no_such(dirs, "layouts", "layout", name_or_path);
   return read_layout_file(file.string());
 }
 
-ComicTemplate load_template(std::string_view name_or_path) {
-  if (names_a_file(name_or_path)) return read_template_file(std::string(name_or_path));
-  const fs::path file = find_named("templates", name_or_path);
-  if (file.empty()) no_such("templates", "template", name_or_path);
-  return read_template_file(file.string());
+ComicTemplate load_template(std::string_view name_or_path, const DataDirs& dirs) {
+  if (names_a_file(name_or_path)) return read_template_file(std::string(name_or_path), dirs);
+  const fs::path file = find_named(dirs, "templates", name_or_path);
+  if (file.empty()) no_such(dirs, "templates", "template", name_or_path);
+  return read_template_file(file.string(), dirs);
 }
 
 }  // namespace dyncomic

@@ -2,13 +2,14 @@
 
 #include <map>
 #include <memory>
+#include <mutex>
 #include <new>
 #include <tuple>
 #include <utility>
 
 #include <cairo-ft.h>
 #include <fontconfig/fontconfig.h>
-#include <hb-ft.h>
+#include <hb.h>
 
 #include FT_TRUETYPE_TABLES_H
 
@@ -22,8 +23,22 @@ namespace {
 constexpr double kDefaultAscender = 0.8;
 constexpr double kDefaultDescender = 0.2;
 
+// Guards the loaded faces and the FreeType library, which FreeType allows
+// to be shared by threads as long as faces are created one at a time.
+std::mutex& faces_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+// Guards the fallback cache (and the fontconfig searches that fill it).
+std::mutex& fallback_mutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
 FT_Library freetype() {
-  // One library for the process, never released (see FontFace).
+  // One library for the process, never released (see FontFace); created
+  // under faces_mutex().
   static FT_Library library = [] {
     FT_Library lib = nullptr;
     // FreeType fails to start only when memory runs out.
@@ -55,9 +70,13 @@ void read_metrics(FontFace& face) {
 
 }  // namespace
 
-bool FontFace::has_glyph(char32_t c) const { return FT_Get_Char_Index(ft, c) != 0; }
+bool FontFace::has_glyph(char32_t c) const {
+  hb_codepoint_t glyph = 0;
+  return hb_font_get_nominal_glyph(hb, c, &glyph) != 0 && glyph != 0;
+}
 
 const FontFace& load_font_face(const std::string& path, int index) {
+  const std::lock_guard<std::mutex> lock(faces_mutex());
   auto& faces = loaded_faces();
   const auto key = std::make_pair(path, index);
   if (const auto found = faces.find(key); found != faces.end()) return *found->second;
@@ -75,11 +94,19 @@ const FontFace& load_font_face(const std::string& path, int index) {
   }
   face->units_per_em = face->ft->units_per_EM > 0 ? face->ft->units_per_EM : 1000;
   read_metrics(*face);
-  // HarfBuzz reads the font's tables through FreeType and shapes in font
-  // units (no hinting), so text measures the same at every size and resolution.
-  hb_face_t* hb_face = hb_ft_face_create_referenced(face->ft);
+  // HarfBuzz reads the font file on its own (not through the FreeType face,
+  // which Cairo locks while it draws) and shapes in font units (no
+  // hinting), so text measures the same at every size and resolution.
+  hb_blob_t* blob = hb_blob_create_from_file_or_fail(path.c_str());
+  if (blob == nullptr) {
+    FT_Done_Face(face->ft);
+    throw InputError({path, 0, 0}, "cannot be read");
+  }
+  hb_face_t* hb_face = hb_face_create(blob, static_cast<unsigned>(index));
+  hb_blob_destroy(blob);
   face->hb = hb_font_create(hb_face);
   hb_face_destroy(hb_face);
+  hb_font_make_immutable(face->hb);
   const int upem = static_cast<int>(face->units_per_em);
   hb_font_set_scale(face->hb, upem, upem);
   face->cairo = cairo_ft_font_face_create_for_ft_face(face->ft, FT_LOAD_NO_HINTING);
@@ -87,6 +114,7 @@ const FontFace& load_font_face(const std::string& path, int index) {
 }
 
 const FontFace* fallback_font_face(char32_t c, const FontFace& primary, std::string_view language) {
+  const std::lock_guard<std::mutex> lock(fallback_mutex());
   static std::map<std::tuple<char32_t, std::string, std::string>, const FontFace*> cache;
   const auto key = std::make_tuple(c, primary.path, std::string(language));
   if (const auto found = cache.find(key); found != cache.end()) return found->second;

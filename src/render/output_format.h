@@ -31,9 +31,10 @@ std::optional<std::int64_t> file_timestamp(const std::string& path);
 struct RenderOptions {
   OutputFormat format = OutputFormat::kPdf;
   double dpi = 150;  // PNG only: pixels per inch
-  // The document's date (PDF CreationDate/ModDate), seconds since 1970 UTC.
-  // $SOURCE_DATE_EPOCH, when set, wins; without either the date is
-  // 1970-01-01, so that output depends on nothing but its inputs.
+  // The document's date (PDF CreationDate/ModDate), seconds since 1970 UTC;
+  // without it 1970-01-01, so that output depends on nothing but its
+  // inputs. The library reads no environment: the command line sets it from
+  // $SOURCE_DATE_EPOCH, else from the motion file's modification time.
   std::optional<std::int64_t> timestamp;
 };
 

@@ -1,9 +1,6 @@
 #include "dyncomic/render/render_surface.h"
 
-#include <cerrno>
-#include <charconv>
 #include <cmath>
-#include <cstdlib>
 #include <ctime>
 #include <map>
 #include <new>
@@ -14,6 +11,7 @@
 
 #include "dyncomic/common/error.h"
 #include "dyncomic/common/str_cat.h"
+#include "dyncomic/common/version.h"
 
 namespace dyncomic {
 namespace {
@@ -40,7 +38,7 @@ std::string iso_date(std::int64_t seconds) {
   return text;
 }
 
-std::string creator() { return str_cat("dyncomic ", DYNCOMIC_VERSION); }
+std::string creator() { return str_cat("dyncomic ", version()); }
 
 // Releases the context and the stream surface of a PDF or SVG, flushing the
 // document into its stream; throws if drawing or writing failed.
@@ -222,12 +220,6 @@ std::string render_png(const SurfaceRequest& request, const RenderOptions& optio
 }  // namespace
 
 std::int64_t document_timestamp(const RenderOptions& options) {
-  if (const char* epoch = std::getenv("SOURCE_DATE_EPOCH"); epoch != nullptr && *epoch != '\0') {
-    std::int64_t seconds = 0;
-    const char* end = epoch + std::char_traits<char>::length(epoch);
-    const auto [stop, error] = std::from_chars(epoch, end, seconds);
-    if (error == std::errc() && stop == end && seconds >= 0) return seconds;
-  }
   return options.timestamp.value_or(0);
 }
 

@@ -32,8 +32,7 @@ struct SurfaceRequest {
 std::string render_pages(const SurfaceRequest& request, const RenderOptions& options,
                          const std::function<void(cairo_t*, int)>& paint);
 
-// The document date: $SOURCE_DATE_EPOCH if set and valid, else
-// options.timestamp, else 0; seconds since 1970 UTC.
+// The document date: options.timestamp, else 0; seconds since 1970 UTC.
 std::int64_t document_timestamp(const RenderOptions& options);
 
 }  // namespace dyncomic

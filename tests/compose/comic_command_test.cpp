@@ -184,7 +184,7 @@ TEST(ComicCommand, TimebarIsOneRowAsLongAsTheBar) {
   // Without --page the page is a strip just big enough for the bar, with
   // the layout's margins, header, one row of panels over the time axis
   // band (in place of the captions), footer.
-  const Layout layout = load_layout(kDefaultLayout);
+  const Layout layout = load_layout(kDefaultLayout, testing::project_data_dirs());
   const PageGeometry& page = layout.geometry;
   EXPECT_NEAR(strip["page"]["width"].get<double>(), bar + page.margin_left + page.margin_right,
               1e-9);
@@ -223,7 +223,7 @@ TEST(ComicCommand, PageSizesTakeUnitsAndNames) {
     EXPECT_NEAR(plan["page"]["width"].get<double>(), c.width, 1e-9);
     EXPECT_NEAR(plan["page"]["height"].get<double>(), c.height, 1e-9);
     // --page changes the size only: margins and gutters stay the layout's.
-    const PageGeometry page = load_layout(kDefaultLayout).geometry;
+    const PageGeometry page = load_layout(kDefaultLayout, testing::project_data_dirs()).geometry;
     EXPECT_EQ(plan["page"]["margins"], (std::vector<double>{page.margin_top, page.margin_right,
                                                             page.margin_bottom, page.margin_left}));
     EXPECT_EQ(plan["page"]["gutter"], page.gutter);

@@ -34,7 +34,7 @@ const Example& example() {
 // several; every page of every motion in one document.
 TEST(ComicDocument, OutlinePerMotion) {
   const Example& e = example();
-  const Layout layout = load_layout("letter-landscape");
+  const Layout layout = load_layout("letter-landscape", testing::project_data_dirs());
   PlanRequest all;
   all.mode = PlanRequest::Mode::kPanels;
   all.panels = e.tree.leaf_count();
@@ -61,7 +61,7 @@ TEST(ComicDocument, OutlinePerMotion) {
 // their placeholders replaced, and where each text came from.
 TEST(ComicDocument, PagesCarryTheirBandsAndCaptions) {
   const Example& e = example();
-  const Layout layout = load_layout("comic-book");
+  const Layout layout = load_layout("comic-book", testing::project_data_dirs());
   PlanRequest request;
   request.mode = PlanRequest::Mode::kPanels;
   request.panels = e.tree.leaf_count();

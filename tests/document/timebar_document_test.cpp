@@ -66,7 +66,7 @@ TEST(TimebarDocument, TheComicModeAndTheFigureAreOneTimeBar) {
   const double bar = timebar_figure_bar(width);
   const PageLayout figure_plan = plan_timebar(e.tree, figure.geometry, bar);
 
-  Layout layout = load_layout("a4-storyboard");
+  Layout layout = load_layout("a4-storyboard", testing::project_data_dirs());
   layout.geometry.panel_height = height;
   const PageGeometry strip = timebar_page(layout.geometry, bar, /*fit_to_bar=*/true);
   EXPECT_EQ(page_geometry_problem(strip), "");

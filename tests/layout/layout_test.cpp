@@ -7,6 +7,8 @@
 #include "dyncomic/common/error.h"
 #include "dyncomic/layout/resources.h"
 
+#include "support/shared_data.h"
+
 namespace dyncomic {
 namespace {
 
@@ -151,18 +153,18 @@ TEST(ShippedLayouts, SizesAndBands) {
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
-    const Layout layout = load_layout(c.name);
+    const Layout layout = load_layout(c.name, testing::project_data_dirs());
     EXPECT_EQ(layout.name, c.name);
     EXPECT_NEAR(layout.media_width(), c.width, 1e-6);
     EXPECT_NEAR(layout.media_height(), c.height, 1e-6);
     EXPECT_EQ(layout.geometry.rows_per_page, c.rows);
     EXPECT_FALSE(layout.caption.empty());
   }
-  EXPECT_GT(load_layout("a4-storyboard").geometry.height,
-            load_layout("a4-storyboard").geometry.width);
-  EXPECT_GT(load_layout("letter-landscape").geometry.width,
-            load_layout("letter-landscape").geometry.height);
-  EXPECT_TRUE(load_layout("figure-strip").header.empty());
+  EXPECT_GT(load_layout("a4-storyboard", testing::project_data_dirs()).geometry.height,
+            load_layout("a4-storyboard", testing::project_data_dirs()).geometry.width);
+  EXPECT_GT(load_layout("letter-landscape", testing::project_data_dirs()).geometry.width,
+            load_layout("letter-landscape", testing::project_data_dirs()).geometry.height);
+  EXPECT_TRUE(load_layout("figure-strip", testing::project_data_dirs()).header.empty());
 }
 
 }  // namespace

@@ -8,56 +8,65 @@
 
 #include "dyncomic/common/error.h"
 
+#include "support/shared_data.h"
+
 namespace dyncomic {
 namespace {
 
 namespace fs = std::filesystem;
 
 TEST(Resources, ShippedNames) {
-  EXPECT_EQ(shipped_names("layouts"),
+  EXPECT_EQ(shipped_names(testing::project_data_dirs(), "layouts"),
             (std::vector<std::string>{"a4-storyboard", "comic-book", "figure-strip",
                                       "letter-landscape"}));
-  const auto templates = shipped_names("templates");
+  const auto templates = shipped_names(testing::project_data_dirs(), "templates");
   for (const char* name : {"blueprint", "classic", "paper"})
     EXPECT_NE(std::find(templates.begin(), templates.end(), name), templates.end()) << name;
 }
 
 TEST(Resources, UnknownNameListsShipped) {
   try {
-    load_layout("a5-booklet");
+    load_layout("a5-booklet", testing::project_data_dirs());
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
                  "a5-booklet: no such layout (shipped: a4-storyboard, comic-book, figure-strip, "
                  "letter-landscape; or give the path of an XML file)");
   }
-  EXPECT_THROW(load_template("nope"), InputError);
+  EXPECT_THROW(load_template("nope", testing::project_data_dirs()), InputError);
 }
 
 TEST(Resources, PathsAreFiles) {
-  const fs::path file = find_data_file("layouts/figure-strip.xml");
+  const fs::path file = find_data_file(testing::project_data_dirs(), "layouts/figure-strip.xml");
   ASSERT_FALSE(file.empty());
-  EXPECT_EQ(load_layout(file.string()).name, "figure-strip");
+  EXPECT_EQ(load_layout(file.string(), testing::project_data_dirs()).name, "figure-strip");
   // A missing file given by path names the path.
   try {
-    load_layout("missing/layout.xml");
+    load_layout("missing/layout.xml", testing::project_data_dirs());
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_EQ(e.where().file, "missing/layout.xml");
   }
 }
 
-// $DYNCOMIC_DATA_DIR is searched before the source tree.
-TEST(Resources, DataDirOverride) {
+// The data folders are searched in the order given, the first holding a
+// name winning; the library reads no environment to find them.
+TEST(Resources, DataFoldersInOrder) {
   const fs::path dir = fs::temp_directory_path() / "dyncomic-data-dir-test";
   fs::create_directories(dir / "layouts");
   std::ofstream(dir / "layouts" / "studio.xml")
       << R"(<layout name="studio"><page size="A3"/></layout>)";
+  std::ofstream(dir / "layouts" / "a4-storyboard.xml")
+      << R"(<layout name="studio-a4"><page size="A4"/></layout>)";
+  DataDirs dirs{dir};
+  dirs.insert(dirs.end(), testing::project_data_dirs().begin(), testing::project_data_dirs().end());
+  EXPECT_EQ(load_layout("studio", dirs).name, "studio");
+  EXPECT_EQ(load_layout("a4-storyboard", dirs).name, "studio-a4");  // the first folder wins
+  EXPECT_EQ(load_layout("letter-landscape", dirs).name, "letter-landscape");  // the next one
+  EXPECT_EQ(shipped_names(dirs, "layouts").front(), "a4-storyboard");
   ::setenv("DYNCOMIC_DATA_DIR", dir.c_str(), 1);
-  EXPECT_EQ(load_layout("studio").name, "studio");
-  EXPECT_EQ(load_layout("a4-storyboard").name, "a4-storyboard");  // still found in the source tree
+  EXPECT_THROW(load_layout("studio", testing::project_data_dirs()), InputError);
   ::unsetenv("DYNCOMIC_DATA_DIR");
-  EXPECT_THROW(load_layout("studio"), InputError);
   fs::remove_all(dir);
 }
 

@@ -8,6 +8,8 @@
 #include "dyncomic/layout/comic_template.h"
 #include "dyncomic/layout/resources.h"
 
+#include "support/shared_data.h"
+
 namespace dyncomic {
 namespace {
 
@@ -15,7 +17,7 @@ namespace fs = std::filesystem;
 
 std::string error_of(const std::string& xml) {
   try {
-    parse_template(xml, "t.xml");
+    parse_template(xml, "t.xml", testing::project_data_dirs());
   } catch (const InputError& e) {
     return e.what();
   }
@@ -38,7 +40,7 @@ TEST(ParseTemplate, ReadsEveryPart) {
   </fonts>
   <timebar axis-color="#222" link-color="#999" axis-width="1.5pt"/>
 </template>)",
-                                         "t.xml");
+                                         "t.xml", testing::project_data_dirs());
   EXPECT_EQ(t.name, "x");
   EXPECT_NEAR(t.page_color.g, 0x20 / 255.0, 1e-12);
   EXPECT_EQ(t.panel.frame, FrameStyle::kRounded);
@@ -63,7 +65,7 @@ TEST(ParseTemplate, ReadsEveryPart) {
 }
 
 TEST(ParseTemplate, EmptyTemplateHasDefaults) {
-  const ComicTemplate t = parse_template("<template/>", "plain.xml");
+  const ComicTemplate t = parse_template("<template/>", "plain.xml", testing::project_data_dirs());
   EXPECT_EQ(t.name, "plain");
   EXPECT_TRUE(fs::is_regular_file(t.caption_font.file));
   EXPECT_TRUE(fs::is_regular_file(t.header_font.file));
@@ -117,12 +119,12 @@ TEST(ParseTemplate, ErrorsAreLocated) {
 TEST(ParseTemplate, PathsBesideTheTemplate) {
   const fs::path dir = fs::temp_directory_path() / "dyncomic-template-test";
   fs::create_directories(dir);
-  const fs::path font = find_data_file("fonts/dejavu/DejaVuSans.ttf");
+  const fs::path font = find_data_file(testing::project_data_dirs(), "fonts/dejavu/DejaVuSans.ttf");
   ASSERT_FALSE(font.empty());
   fs::copy_file(font, dir / "mine.ttf", fs::copy_options::overwrite_existing);
   const fs::path file = dir / "look.xml";
   std::ofstream(file) << R"(<template><fonts><caption file="mine.ttf"/></fonts></template>)";
-  const ComicTemplate t = read_template_file(file.string());
+  const ComicTemplate t = read_template_file(file.string(), testing::project_data_dirs());
   EXPECT_EQ(fs::path(t.caption_font.file), (dir / "mine.ttf").lexically_normal());
   fs::remove_all(dir);
 }
@@ -130,20 +132,24 @@ TEST(ParseTemplate, PathsBesideTheTemplate) {
 TEST(ShippedTemplates, AllParseWithTheirFonts) {
   for (const char* name : {"classic", "paper", "blueprint"}) {
     SCOPED_TRACE(name);
-    const ComicTemplate t = load_template(name);
+    const ComicTemplate t = load_template(name, testing::project_data_dirs());
     EXPECT_EQ(t.name, name);
     for (const FontStyle* font : {&t.caption_font, &t.header_font, &t.footer_font})
       EXPECT_TRUE(fs::is_regular_file(font->file)) << font->file;
     // Two trajectories that differ (DESIGN §3.6).
     EXPECT_NE(t.trajectories[0].color, t.trajectories[1].color);
   }
-  EXPECT_NE(load_template("classic").caption_font.file.find("ComicNeue"), std::string::npos);
-  EXPECT_NE(load_template("paper").caption_font.file.find("LinLibertine"), std::string::npos);
+  EXPECT_NE(
+      load_template("classic", testing::project_data_dirs()).caption_font.file.find("ComicNeue"),
+      std::string::npos);
+  EXPECT_NE(
+      load_template("paper", testing::project_data_dirs()).caption_font.file.find("LinLibertine"),
+      std::string::npos);
 }
 
 // Greyscale-safe: the paper template's trajectories differ in dash, not only in hue.
 TEST(ShippedTemplates, PaperTellsTrajectoriesApartWithoutColour) {
-  const ComicTemplate t = load_template("paper");
+  const ComicTemplate t = load_template("paper", testing::project_data_dirs());
   EXPECT_NE(t.trajectories[0].dash.empty(), t.trajectories[1].dash.empty());
   EXPECT_GT(luminance(t.page_color) - luminance(t.figure.color), 0.6);
 }

@@ -9,4 +9,5 @@ dyncomic_test_suite(dyncomic_render_tests
     document_renderer_test.cpp
     real_data_test.cpp
     render_cli_test.cpp
-  LIBS dyncomic::render dyncomic_test_motion dyncomic_test_cli PkgConfig::POPPLER_GLIB)
+    threads_test.cpp
+  LIBS dyncomic::render dyncomic_examples dyncomic_test_motion dyncomic_test_cli PkgConfig::POPPLER_GLIB)

@@ -11,6 +11,7 @@
 #include <pugixml.hpp>
 
 #include "dyncomic/common/error.h"
+#include "dyncomic/common/version.h"
 #include "dyncomic/compose/page_planner.h"
 #include "dyncomic/document/comic_pages.h"
 #include "dyncomic/document/timebar_document.h"
@@ -51,8 +52,8 @@ bool inside(const Rect& inner, const Rect& outer, double slack) {
 // The page count and size, each caption's text, ink in every panel, the
 // metadata and the outline: read back by Poppler.
 TEST(RenderDocument, PdfReadsBack) {
-  const Layout layout = load_layout("a4-storyboard");
-  const ComicTemplate look = load_template("classic");
+  const Layout layout = load_layout("a4-storyboard", testing::project_data_dirs());
+  const ComicTemplate look = load_template("classic", testing::project_data_dirs());
   const PageLayout plan = testing::synthetic_plan(layout, 23);
   ASSERT_GE(plan.pages.size(), 2u);
   const ComicDocument document = testing::synthetic_document(layout, plan, "Walk test");
@@ -60,7 +61,7 @@ TEST(RenderDocument, PdfReadsBack) {
   const PdfInfo info = testing::read_pdf(pdf);
   ASSERT_EQ(info.pages.size(), plan.pages.size());
   EXPECT_EQ(info.title, "Walk test");
-  EXPECT_EQ(info.creator, "dyncomic " DYNCOMIC_VERSION);
+  EXPECT_EQ(info.creator, "dyncomic " + std::string(version()));
   ASSERT_FALSE(info.outline.empty());
   EXPECT_EQ(info.outline[0], "Walk test");
   for (std::size_t p = 0; p < plan.pages.size(); ++p) {
@@ -86,8 +87,8 @@ TEST(RenderDocument, PdfReadsBack) {
 // character Poppler finds lies inside its own caption box, the header or the
 // footer: text never overlaps a neighbour.
 TEST(RenderDocument, LongCaptionsStayInTheirBoxes) {
-  const Layout layout = load_layout("a4-storyboard");
-  const ComicTemplate look = load_template("paper");
+  const Layout layout = load_layout("a4-storyboard", testing::project_data_dirs());
+  const ComicTemplate look = load_template("paper", testing::project_data_dirs());
   ComicDocument document =
       testing::synthetic_document(layout, testing::synthetic_plan(layout, 9), "Captions");
   int k = 0;
@@ -123,7 +124,7 @@ TEST(RenderDocument, OutlineReadsBack) {
       testing::load_poses(testing::test_source_dir().parent_path() / "examples/walk_and_wave.bvh");
   const BodyAnalysis body = analyze_body(poses);
   const SnapshotTree tree = build_snapshot_tree(poses, body);
-  const Layout layout = load_layout("letter-landscape");
+  const Layout layout = load_layout("letter-landscape", testing::project_data_dirs());
   PlanRequest all;
   all.mode = PlanRequest::Mode::kPanels;
   all.panels = tree.leaf_count();
@@ -132,7 +133,8 @@ TEST(RenderDocument, OutlineReadsBack) {
   const std::vector<ComicSection> sections{{&poses, &body.body, &tree, &many, "all leaves"},
                                            {&poses, &body.body, &tree, &few, ""}};
   const ComicDocument document = make_comic_document(sections, layout, "Two comics");
-  const PdfInfo info = testing::read_pdf(render(document, load_template("classic")));
+  const PdfInfo info =
+      testing::read_pdf(render(document, load_template("classic", testing::project_data_dirs())));
   EXPECT_EQ(info.pages.size(), document.pages.size());
   ASSERT_GE(info.outline.size(), 3u);
   EXPECT_EQ(info.outline[0], "all leaves");
@@ -155,7 +157,8 @@ TEST(RenderDocument, TimebarFigure) {
   const PageLayout plan = plan_pages(tree, figure.geometry, request);
   const ComicSection section{&poses, &body.body, &tree, &plan, ""};
   const ComicDocument document = make_timebar_document(section, figure, "Bar", true);
-  const PdfInfo info = testing::read_pdf(render(document, load_template("paper")));
+  const PdfInfo info =
+      testing::read_pdf(render(document, load_template("paper", testing::project_data_dirs())));
   ASSERT_EQ(info.pages.size(), 1u);
   EXPECT_NEAR(info.pages[0].width, width, 0.01);
   EXPECT_NEAR(info.pages[0].height, figure.geometry.height, 0.01);
@@ -169,11 +172,12 @@ TEST(RenderDocument, TimebarFigure) {
 TEST(RenderDocument, ShippedLooksPassQpdfAndPdffonts) {
   if (!testing::have_tool("qpdf") || !testing::have_tool("pdffonts"))
     GTEST_SKIP() << "qpdf or pdffonts (poppler-utils) not installed";
-  for (const std::string& layout_name : shipped_names("layouts")) {
-    for (const std::string& template_name : shipped_names("templates")) {
+  for (const std::string& layout_name : shipped_names(testing::project_data_dirs(), "layouts")) {
+    for (const std::string& template_name :
+         shipped_names(testing::project_data_dirs(), "templates")) {
       SCOPED_TRACE(layout_name + " × " + template_name);
-      const Layout layout = load_layout(layout_name);
-      const ComicTemplate look = load_template(template_name);
+      const Layout layout = load_layout(layout_name, testing::project_data_dirs());
+      const ComicTemplate look = load_template(template_name, testing::project_data_dirs());
       const ComicDocument document = testing::synthetic_document(
           layout, testing::synthetic_plan(layout, 7), std::string("Look ") + kJapaneseTitle);
       const std::string pdf = render(document, look);
@@ -196,22 +200,23 @@ TEST(RenderDocument, ShippedLooksPassQpdfAndPdffonts) {
 }
 
 TEST(RenderDocument, JapaneseTitleIsExtractableText) {
-  const Layout layout = load_layout("a4-storyboard");
+  const Layout layout = load_layout("a4-storyboard", testing::project_data_dirs());
   const ComicDocument document =
       testing::synthetic_document(layout, testing::synthetic_plan(layout, 3), kJapaneseTitle);
-  const PdfInfo info = testing::read_pdf(render(document, load_template("classic")));
+  const PdfInfo info =
+      testing::read_pdf(render(document, load_template("classic", testing::project_data_dirs())));
   EXPECT_EQ(info.title, kJapaneseTitle);
   ASSERT_EQ(info.pages.size(), 1u);
   EXPECT_NE(info.pages[0].text.find(kJapaneseTitle), std::string::npos) << info.pages[0].text;
 }
 
 TEST(RenderDocument, TextWithoutAnyFontIsAnError) {
-  const Layout layout = load_layout("figure-strip");
+  const Layout layout = load_layout("figure-strip", testing::project_data_dirs());
   ComicDocument document =
       testing::synthetic_document(layout, testing::synthetic_plan(layout, 2), "x");
   document.pages[0].panels[0].caption->text = "\xF3\xB0\x80\x80";  // U+F0000
   try {
-    render(document, load_template("paper"));
+    render(document, load_template("paper", testing::project_data_dirs()));
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_TRUE(std::string(e.what()).starts_with(
@@ -223,8 +228,8 @@ TEST(RenderDocument, TextWithoutAnyFontIsAnError) {
 // Same inputs, same bytes: PDF (dates from SOURCE_DATE_EPOCH or the given
 // timestamp), SVG and PNG.
 TEST(RenderDocument, ByteIdentical) {
-  const Layout layout = load_layout("letter-landscape");
-  const ComicTemplate look = load_template("blueprint");
+  const Layout layout = load_layout("letter-landscape", testing::project_data_dirs());
+  const ComicTemplate look = load_template("blueprint", testing::project_data_dirs());
   const ComicDocument document =
       testing::synthetic_document(layout, testing::synthetic_plan(layout, 8), "Same");
   for (const OutputFormat format : {OutputFormat::kPdf, OutputFormat::kSvg, OutputFormat::kPng}) {
@@ -233,27 +238,29 @@ TEST(RenderDocument, ByteIdentical) {
 }
 
 TEST(RenderDocument, SourceDateEpoch) {
-  const Layout layout = load_layout("figure-strip");
-  const ComicTemplate look = load_template("paper");
+  const Layout layout = load_layout("figure-strip", testing::project_data_dirs());
+  const ComicTemplate look = load_template("paper", testing::project_data_dirs());
   const ComicDocument document =
       testing::synthetic_document(layout, testing::synthetic_plan(layout, 3), "Dated");
   RenderOptions options;
   options.timestamp = 1600000000;
-  ::unsetenv("SOURCE_DATE_EPOCH");
-  EXPECT_EQ(testing::read_pdf(render_document(document, look, options)).creation_date, 1600000000);
-  ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
   const std::string first = render_document(document, look, options);
-  EXPECT_EQ(testing::read_pdf(first).creation_date, 1700000000);
-  EXPECT_EQ(first, render_document(document, look, options));
+  EXPECT_EQ(testing::read_pdf(first).creation_date, 1600000000);
+  // The library reads no environment: the command line turns
+  // $SOURCE_DATE_EPOCH into options.timestamp.
+  ::setenv("SOURCE_DATE_EPOCH", "1700000000", 1);
+  EXPECT_EQ(render_document(document, look, options), first);
   ::unsetenv("SOURCE_DATE_EPOCH");
+  EXPECT_EQ(testing::read_pdf(render_document(document, look, RenderOptions{})).creation_date, 0);
 }
 
 // SVG: well-formed XML of the layout's size (pages stacked), and rsvg-convert renders it.
 TEST(RenderDocument, SvgParsesAndRenders) {
-  const Layout layout = load_layout("figure-strip");
+  const Layout layout = load_layout("figure-strip", testing::project_data_dirs());
   const ComicDocument document =
       testing::synthetic_document(layout, testing::synthetic_plan(layout, 9), "Figure");
-  const std::string svg = render(document, load_template("paper"), OutputFormat::kSvg);
+  const std::string svg =
+      render(document, load_template("paper", testing::project_data_dirs()), OutputFormat::kSvg);
   pugi::xml_document xml;
   ASSERT_TRUE(xml.load_buffer(svg.data(), svg.size())) << svg.substr(0, 200);
   const pugi::xml_node root = xml.document_element();
@@ -276,11 +283,12 @@ TEST(RenderDocument, SvgParsesAndRenders) {
 
 // PNG: the pixel size the layout and --dpi ask for.
 TEST(RenderDocument, PngHasTheRequestedSize) {
-  const Layout layout = load_layout("a4-storyboard");
+  const Layout layout = load_layout("a4-storyboard", testing::project_data_dirs());
   const ComicDocument document =
       testing::synthetic_document(layout, testing::synthetic_plan(layout, 4), "Preview");
   for (const double dpi : {72.0, 150.0}) {
-    const std::string png = render(document, load_template("classic"), OutputFormat::kPng, dpi);
+    const std::string png = render(document, load_template("classic", testing::project_data_dirs()),
+                                   OutputFormat::kPng, dpi);
     ASSERT_GT(png.size(), 24u);
     ASSERT_EQ(png.substr(1, 3), "PNG");
     const auto be32 = [&](std::size_t at) {
@@ -296,11 +304,12 @@ TEST(RenderDocument, PngHasTheRequestedSize) {
 
 // A PNG larger than one image can be is refused, not half-drawn.
 TEST(RenderDocument, HugePngIsAnError) {
-  const Layout layout = load_layout("a4-storyboard");
+  const Layout layout = load_layout("a4-storyboard", testing::project_data_dirs());
   const ComicDocument document =
       testing::synthetic_document(layout, testing::synthetic_plan(layout, 60), "Many");
   try {
-    render(document, load_template("classic"), OutputFormat::kPng, 1200);
+    render(document, load_template("classic", testing::project_data_dirs()), OutputFormat::kPng,
+           1200);
     ADD_FAILURE() << "no error";
   } catch (const RequestError& e) {
     // A usage error of the resolution, not bad input.
@@ -310,15 +319,17 @@ TEST(RenderDocument, HugePngIsAnError) {
   }
   RenderOptions options;
   options.dpi = 5;
-  EXPECT_THROW(render_document(document, load_template("classic"), options), RequestError);
+  EXPECT_THROW(
+      render_document(document, load_template("classic", testing::project_data_dirs()), options),
+      RequestError);
 }
 
 // Bleed: the output page is the trim page plus bleed, and the page colour
 // reaches its edge.
 TEST(RenderDocument, BleedEnlargesThePage) {
-  const Layout layout = load_layout("comic-book");
+  const Layout layout = load_layout("comic-book", testing::project_data_dirs());
   ASSERT_GT(layout.bleed, 0);
-  const ComicTemplate look = load_template("blueprint");
+  const ComicTemplate look = load_template("blueprint", testing::project_data_dirs());
   const ComicDocument document =
       testing::synthetic_document(layout, testing::synthetic_plan(layout, 3), "Bleed");
   const std::string pdf = render(document, look);
@@ -347,9 +358,10 @@ TEST(RenderDocument, BackgroundSheet) {
     cairo_surface_destroy(s);
   }
   std::ofstream(dir / "sheet.xml") << R"(<template><background pdf="sheet.pdf"/></template>)";
-  const ComicTemplate look = read_template_file((dir / "sheet.xml").string());
+  const ComicTemplate look =
+      read_template_file((dir / "sheet.xml").string(), testing::project_data_dirs());
   ASSERT_TRUE(look.background);
-  const Layout layout = load_layout("a4-storyboard");
+  const Layout layout = load_layout("a4-storyboard", testing::project_data_dirs());
   ComicDocument document =
       testing::synthetic_document(layout, testing::synthetic_plan(layout, 30), "Sheet");
   const std::string pdf = render(document, look);
@@ -364,7 +376,8 @@ TEST(RenderDocument, BackgroundSheet) {
   // A page the sheet does not have is an error at the template's line.
   std::ofstream(dir / "bad.xml")
       << "<template>\n  <background pdf=\"sheet.pdf\" page=\"3\"/>\n</template>";
-  const ComicTemplate bad = read_template_file((dir / "bad.xml").string());
+  const ComicTemplate bad =
+      read_template_file((dir / "bad.xml").string(), testing::project_data_dirs());
   try {
     render(document, bad);
     FAIL() << "no error";
@@ -394,8 +407,8 @@ namespace {
 // Pages stacked on one canvas (SVG, PNG) each keep their own band: a later
 // page's background does not cover an earlier page.
 TEST(RenderDocument, StackedPagesKeepTheirContent) {
-  const Layout layout = load_layout("figure-strip");
-  const ComicTemplate look = load_template("classic");
+  const Layout layout = load_layout("figure-strip", testing::project_data_dirs());
+  const ComicTemplate look = load_template("classic", testing::project_data_dirs());
   const ComicDocument document =
       testing::synthetic_document(layout, testing::synthetic_plan(layout, 12), "Stack");
   ASSERT_GE(document.pages.size(), 2u);

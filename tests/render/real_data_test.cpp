@@ -49,12 +49,13 @@ TEST(RealData, EveryMotionEveryLayoutEveryTemplate) {
     const Poses poses = testing::load_poses(file);
     const BodyAnalysis body = analyze_body(poses);
     const SnapshotTree tree = build_snapshot_tree(poses, body);
-    for (const std::string& layout_name : shipped_names("layouts")) {
-      const Layout layout = load_layout(layout_name);
+    for (const std::string& layout_name : shipped_names(testing::project_data_dirs(), "layouts")) {
+      const Layout layout = load_layout(layout_name, testing::project_data_dirs());
       const PageLayout plan = plan_pages(tree, layout.geometry, PlanRequest{});
-      for (const std::string& template_name : shipped_names("templates")) {
+      for (const std::string& template_name :
+           shipped_names(testing::project_data_dirs(), "templates")) {
         SCOPED_TRACE(layout_name + " x " + template_name);
-        const ComicTemplate look = load_template(template_name);
+        const ComicTemplate look = load_template(template_name, testing::project_data_dirs());
         RenderOptions options;
         const ComicSection section{&poses, &body.body, &tree, &plan, ""};
         const std::string pdf =

@@ -1,4 +1,5 @@
 // `dyncomic demo` and `dyncomic timebar` run as a user runs them.
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -59,6 +60,34 @@ TEST_F(RenderCli, DemoIsByteIdentical) {
     ASSERT_EQ(run_dyncomic({"demo", "-o", path(name), "--layout", "figure-strip"}).exit_code, 0);
   EXPECT_EQ(read(path("a.pdf")), read(path("b.pdf")));
   EXPECT_EQ(read(path("a.svg")), read(path("b.svg")));
+}
+
+// The document date: $SOURCE_DATE_EPOCH when set, else the motion file's
+// modification time (the command line resolves both; the library reads no
+// environment).
+TEST_F(RenderCli, SourceDateEpochDatesTheDocument) {
+  ::setenv("SOURCE_DATE_EPOCH", "1600000000", 1);
+  ASSERT_EQ(run_dyncomic({"demo", "-o", path("dated.pdf")}).exit_code, 0);
+  ::unsetenv("SOURCE_DATE_EPOCH");
+  EXPECT_EQ(testing::read_pdf(read(path("dated.pdf"))).creation_date, 1600000000);
+  ASSERT_EQ(run_dyncomic({"demo", "-o", path("undated.pdf")}).exit_code, 0);
+  const auto modified = fs::last_write_time(testing::example_motion());
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(
+      std::chrono::file_clock::to_sys(modified).time_since_epoch());
+  EXPECT_EQ(testing::read_pdf(read(path("undated.pdf"))).creation_date, seconds.count());
+}
+
+// $DYNCOMIC_DATA_DIR is searched first: a studio's own layouts by name.
+TEST_F(RenderCli, DataDirFromTheEnvironment) {
+  fs::create_directories(path("data") + "/layouts");
+  std::ofstream(path("data") + "/layouts/studio.xml")
+      << R"(<layout name="studio"><page size="A5"/></layout>)";
+  ::setenv("DYNCOMIC_DATA_DIR", path("data").c_str(), 1);
+  const auto studio = run_dyncomic({"demo", "-o", path("studio.pdf"), "--layout", "studio"});
+  ::unsetenv("DYNCOMIC_DATA_DIR");
+  ASSERT_EQ(studio.exit_code, 0) << studio.err;
+  EXPECT_NEAR(testing::read_pdf(read(path("studio.pdf"))).pages.at(0).width, 419.53, 0.01);
+  EXPECT_EQ(run_dyncomic({"demo", "-o", path("none.pdf"), "--layout", "studio"}).exit_code, 1);
 }
 
 TEST_F(RenderCli, DemoToStandardOutputAndPng) {
@@ -249,7 +278,8 @@ TEST_F(RenderCli, ComicOnRealDataInEveryLayout) {
                       path("c.json"), "--template", "blueprint"});
     ASSERT_EQ(result.exit_code, 0) << result.err;
     const auto plan = nlohmann::json::parse(read(path("c.json")));
-    const double bleed = load_layout(layout).bleed;  // comic-book: 1/8 in
+    const double bleed =
+        load_layout(layout, testing::project_data_dirs()).bleed;  // comic-book: 1/8 in
     expect_pdf_follows_plan(read(path("c.pdf")), plan, bleed);
   }
 }

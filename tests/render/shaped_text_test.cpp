@@ -5,11 +5,15 @@
 #include "dyncomic/common/error.h"
 #include "dyncomic/layout/resources.h"
 
+#include "support/shared_data.h"
+
 namespace dyncomic {
 namespace {
 
 const FontFace& comic_neue() {
-  return load_font_face(find_data_file("fonts/comic-neue/ComicNeue-Regular.otf").string());
+  return load_font_face(
+      find_data_file(testing::project_data_dirs(), "fonts/comic-neue/ComicNeue-Regular.otf")
+          .string());
 }
 
 TEST(ShapeLine, LatinInTheShippedFont) {

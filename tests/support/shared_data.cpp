@@ -28,4 +28,13 @@ std::vector<std::filesystem::path> shared_bvh_files(const std::string& relative)
 
 std::filesystem::path test_source_dir() { return DYNCOMIC_TEST_SOURCE_DIR; }
 
+const std::vector<std::filesystem::path>& project_data_dirs() {
+  static const std::vector<std::filesystem::path> dirs{DYNCOMIC_SOURCE_DIR};
+  return dirs;
+}
+
+std::filesystem::path example_motion() {
+  return std::filesystem::path(DYNCOMIC_SOURCE_DIR) / "examples/walk_and_wave.bvh";
+}
+
 }  // namespace dyncomic::testing

@@ -21,6 +21,13 @@ std::vector<std::filesystem::path> shared_bvh_files(const std::string& relative 
 // The folder of this test suite's hand-written fixtures (tests/).
 std::filesystem::path test_source_dir();
 
+// The project's own data folder, the source tree (layouts/, templates/,
+// fonts/, examples/), as the library's lookups take it (layout/data_dirs.h).
+const std::vector<std::filesystem::path>& project_data_dirs();
+
+// The motion the project ships: examples/walk_and_wave.bvh.
+std::filesystem::path example_motion();
+
 }  // namespace dyncomic::testing
 
 // Skips the current test, with the reason, unless ../shared/data is present.
