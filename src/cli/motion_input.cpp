@@ -6,13 +6,34 @@
 #include <string_view>
 
 #include "dyncomic/cli/commands.h"
+#include "dyncomic/motion/motion_format.h"
 #include "dyncomic/motion/normalize.h"
 
 namespace dyncomic::cli {
 
 void add_motion_input(CLI::App& command, MotionInput& input, bool with_up, bool with_frames) {
-  command.add_option("MOTION", input.path, "BVH motion file ('-' reads standard input)")
+  command
+      .add_option("MOTION", input.path,
+                  "Motion file: BVH, FBX, glTF (.gltf, .glb), Collada (.dae), joint positions "
+                  "(.npy, .npz, with --skeleton) or `dyncomic poses` JSON; '-' reads standard "
+                  "input")
       ->required();
+  command.add_option("--input-format", input.format,
+                     "The motion's format when its extension does not say: bvh, fbx, gltf, glb, "
+                     "collada, npy, npz or json");
+  command
+      .add_option("--fps", input.fps,
+                  "Frames per second: replaces a BVH's Frame Time, samples an FBX/glTF/Collada "
+                  "animation at this rate instead of its key rate, gives arrays their rate")
+      ->check(CLI::PositiveNumber);
+  command.add_option("--animation", input.animation,
+                     "FBX, glTF, Collada: the animation to read, by name or 0-based index "
+                     "(default: the first; `info` lists them)");
+  command.add_option("--skeleton", input.skeleton,
+                     "Joint-position arrays: humanml3d (22 SMPL joints, 20 fps), kit (21, 12.5 "
+                     "fps), smpl24, or a JSON file {\"joints\", \"parents\", \"fps\", \"up\"}");
+  command.add_option("--array", input.array,
+                     ".npz: the array to read (default: the first of shape (frames, joints, 3))");
   if (with_up) {
     command.add_option("--up", input.up,
                        "The file's up axis: y, z, x, -y, -z or -x (default: detected from the "
@@ -27,10 +48,21 @@ void add_motion_input(CLI::App& command, MotionInput& input, bool with_up, bool 
 LoadOptions load_options(const MotionInput& input, PoseSpace space) {
   LoadOptions options;
   options.space = space;
+  if (!input.format.empty()) {
+    const auto format = parse_motion_format(input.format);
+    if (!format) {
+      throw UsageError("--input-format expects " + std::string(motion_format_names()) + ", got '" +
+                       input.format + "'");
+    }
+    options.format = *format;
+  }
+  if (input.fps > 0) options.fps = input.fps;
+  options.animation = input.animation;
+  options.skeleton = input.skeleton;
+  options.array = input.array;
   if (!input.up.empty()) {
     options.up = parse_up_axis(input.up);
-    if (!options.up)
-      throw UsageError("--up expects y, z, x, -y, -z or -x, got '" + input.up + "'");
+    if (!options.up) throw UsageError("--up expects y, z, x, -y, -z or -x, got '" + input.up + "'");
   }
   if (!input.frames.empty()) {
     // "A:B", either side may be empty; whether the frames exist is the
@@ -44,8 +76,8 @@ LoadOptions load_options(const MotionInput& input, PoseSpace space) {
       int value = 0;
       const auto result = std::from_chars(side.data(), side.data() + side.size(), value);
       if (result.ec != std::errc() || result.ptr != side.data() + side.size() || value < 0) {
-        throw UsageError("--frames expects non-negative frame numbers A:B, got '" +
-                         input.frames + "'");
+        throw UsageError("--frames expects non-negative frame numbers A:B, got '" + input.frames +
+                         "'");
       }
       return value;
     };

@@ -10,17 +10,22 @@
 namespace dyncomic::cli {
 
 struct MotionInput {
-  std::string path;    // the motion file; "-" for standard input
-  std::string up;      // --up: "" = detect, else y, z, -y, ...
-  std::string frames;  // --frames A:B: "" = all
+  std::string path;                        // the motion file; "-" for standard input
+  std::string up;                          // --up: "" = detect, else y, z, -y, ...
+  std::string frames;                      // --frames A:B: "" = all
+  std::string format;                      // --input-format: "" = from the extension
+  double fps = 0;                          // --fps: 0 = the file's own rate
+  std::string animation, skeleton, array;  // --animation, --skeleton, --array
 };
 
-// Adds the positional MOTION argument; with_up/with_frames add --up and --frames.
+// Adds the positional MOTION argument and the options of every format
+// (--input-format, --fps, --animation, --skeleton, --array); with_up and
+// with_frames add --up and --frames.
 void add_motion_input(CLI::App& command, MotionInput& input, bool with_up = true,
                       bool with_frames = true);
 
 // The library's options for `input` in `space`. Throws UsageError for an
-// --up or --frames that does not parse.
+// --up, --frames or --input-format that does not parse.
 LoadOptions load_options(const MotionInput& input, PoseSpace space = PoseSpace::kNormalized);
 
 // load_motion (motion/load.h) with the warnings on stderr.

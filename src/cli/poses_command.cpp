@@ -91,13 +91,18 @@ std::string to_json(const Poses& poses, const std::vector<int>& frames, const st
   json["frame_count"] = poses.frame_count;
   json["frame_time"] = poses.frame_time;
   json["joints"] = poses.joint_names;
-  auto& frame_list = json["frames"] = nlohmann::ordered_json::array();
-  auto& positions = json["positions"] = nlohmann::ordered_json::array();
+  json["parents"] = poses.parents;
+  // Built apart, then moved in: an ordered_json object is a vector, so a
+  // reference to one member dies when the next member is added.
+  auto frame_list = nlohmann::ordered_json::array();
+  auto positions = nlohmann::ordered_json::array();
   for (int f : frames) {
     frame_list.push_back(poses.first_source_frame + f);
     auto& frame = positions.emplace_back(nlohmann::ordered_json::array());
     for (const Eigen::Vector3d& p : poses.frame(f)) frame.push_back({p.x(), p.y(), p.z()});
   }
+  json["frames"] = std::move(frame_list);
+  json["positions"] = std::move(positions);
   return json.dump() + "\n";
 }
 
@@ -127,7 +132,9 @@ void add_poses_command(CLI::App& app) {
       "Export the world position of every joint and end site at every frame (after forward "
       "kinematics).\nJSON: {source, space, up_axis, frame_count, frame_time, joints (file order, "
       "end sites "
-      "named 'End Site'), frames (0-based file frames), positions[i][j] = [x, y, z]}.\n"
+      "named 'End Site'), parents (index of each joint's parent, -1 for a root), frames "
+      "(0-based file frames), positions[i][j] = [x, y, z]}; dyncomic reads it back as a "
+      "motion.\n"
       "CSV: one row per frame: frame,time,<joint>.x,<joint>.y,<joint>.z,... (end sites are "
       "named after their parent plus '_end').");
   add_motion_input(*command, options->input);

@@ -1,4 +1,13 @@
+# Assimp (FBX, glTF, Collada), xtensor (.npy headers) and libzip (.npz; through
+# pkg-config: Debian's CMake package names tools it does not install) stay
+# private to this stage: every reader returns the same Motion/Poses types.
+find_package(assimp REQUIRED)
+find_package(xtensor REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 dyncomic_stage(motion
   SOURCES bvh_reader.cpp forward_kinematics.cpp frame_sampling.cpp normalize.cpp load.cpp
+          motion_format.cpp input_file.cpp assimp_reader.cpp npy_reader.cpp
+          skeleton_presets.cpp joint_positions.cpp json_input.cpp poses_json_reader.cpp
   DEPENDS dyncomic::common
-  PRIVATE_LIBS FastFloat::fast_float)
+  PRIVATE_LIBS FastFloat::fast_float assimp::assimp xtensor PkgConfig::LIBZIP
+               nlohmann_json::nlohmann_json)

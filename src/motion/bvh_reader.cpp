@@ -6,6 +6,14 @@
 // CR line ends, blank lines, a UTF-8 BOM, `Frames:` followed by tabs, numbers
 // such as `.0083333` or `1.2E-16`.
 //
+// Where at least two of the readers users compare us with (Assimp, Blender,
+// three.js) load a file and read the same motion from it, this reader loads
+// it too, with a one-line warning wherever the data may be off (docs/motion.md
+// lists the cases): frame lines beyond the declared count, text after the
+// last frame, no final line end, extra values on a frame line, values that
+// are not finite, a channel listed twice, a fractional frame count, and, with
+// a frame rate given, an unusable frame time. `Frames: 0` is a skeleton only.
+//
 // The hierarchy is small and read token by token; the motion section is most
 // of the file and is read line by line with fast_float. Nothing recurses
 // (nesting depth is bounded only by the file), nothing is allocated from a
@@ -15,24 +23,17 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
-#include <cerrno>
 #include <cmath>
-#include <fcntl.h>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
-#include <iterator>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <span>
-#include <sys/mman.h>
-#include <sys/stat.h>
 #include <thread>
-#include <unistd.h>
 
 #include <fast_float/fast_float.h>
 
 #include "dyncomic/common/error.h"
+#include "dyncomic/motion/input_file.h"
 
 namespace dyncomic {
 namespace {
@@ -45,6 +46,13 @@ constexpr double kMaxAbsValue = 1e9;
 constexpr double kMaxFrameTime = 60.0;
 // Quoted text in messages is cut to this many characters.
 constexpr std::size_t kMaxQuote = 40;
+
+// A frame rate for messages: "20", "29.97".
+std::string rate_text(double fps) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", fps);
+  return text;
+}
 
 std::string quote(std::string_view text) {
   std::string shown(text.substr(0, kMaxQuote));
@@ -175,7 +183,8 @@ std::optional<double> parse_number(const char* first, const char* last) {
 
 class HierarchyReader {
  public:
-  explicit HierarchyReader(Cursor& cursor) : in_(cursor) {}
+  HierarchyReader(Cursor& cursor, std::vector<std::string>* warnings)
+      : in_(cursor), warnings_(warnings) {}
 
   Skeleton read() {
     const std::size_t start = (in_.skip_white(), in_.pos());
@@ -337,8 +346,15 @@ class HierarchyReader {
                               " (expected Xposition, Yposition, Zposition, Xrotation, "
                               "Yrotation or Zrotation)");
       }
-      if (std::find(joint.channels.begin(), joint.channels.end(), *channel) != joint.channels.end())
-        in_.fail(name_at, "channel " + quote(name) + " listed twice");
+      // Assimp and three.js apply a channel listed twice twice, in the order
+      // listed (forward_kinematics.h does too); Blender keeps one of them.
+      if (std::find(joint.channels.begin(), joint.channels.end(), *channel) !=
+              joint.channels.end() &&
+          warnings_) {
+        warnings_->push_back(in_.where(name_at).to_string() + ": warning: channel " + quote(name) +
+                             " listed twice in joint " + quote(joint.name) +
+                             ": both apply, in the order listed");
+      }
       joint.channels.push_back(*channel);
     }
     joint.first_channel = skeleton_.channel_count;
@@ -346,6 +362,7 @@ class HierarchyReader {
   }
 
   Cursor& in_;
+  std::vector<std::string>* warnings_;
   Skeleton skeleton_;
   std::vector<char> offsets_seen_, channels_seen_;
 };
@@ -353,8 +370,14 @@ class HierarchyReader {
 // Reads "Frames: N" and "Frame Time: T", the colon attached or not.
 struct MotionHeader {
   long long frames = 0;
-  double frame_time = 0;
   int frames_line = 0;
+  // The frame time as written; frame_time_usable is false where it is not a
+  // positive number of at most kMaxFrameTime seconds (a frame rate given with
+  // the request then replaces it, BvhReadOptions::fps).
+  double frame_time = 0;
+  bool frame_time_usable = false;
+  std::string frame_time_text;
+  SourceLocation frame_time_at;
 };
 
 void expect_colon(Cursor& in, std::string_view& after_keyword) {
@@ -363,7 +386,7 @@ void expect_colon(Cursor& in, std::string_view& after_keyword) {
   if (!in.at_end() && in.text()[in.pos()] == ':') in.rewind_to(in.pos() + 1);
 }
 
-MotionHeader read_motion_header(Cursor& in) {
+MotionHeader read_motion_header(Cursor& in, std::vector<std::string>* warnings) {
   MotionHeader header;
   in.skip_white();
   std::size_t at = in.pos();
@@ -377,10 +400,16 @@ MotionHeader read_motion_header(Cursor& in) {
   at = in.pos();
   const std::string_view count = in.word();
   const auto frames = parse_number(count.data(), count.data() + count.size());
-  if (!frames || *frames != std::floor(*frames) || *frames < 0)
+  if (!frames || !std::isfinite(*frames) || *frames < 0)
     in.fail(at, "expected a frame count after 'Frames:', found " + quote(count));
   if (*frames > std::numeric_limits<int>::max())
     in.fail(at, "frame count " + quote(count) + " is out of range");
+  // Assimp and three.js read "Frames: 2.5" as 2 frames.
+  if (*frames != std::floor(*frames) && warnings) {
+    warnings->push_back(in.where(at).to_string() + ": warning: frame count " + quote(count) +
+                        " is not a whole number; reading it as " +
+                        std::to_string(static_cast<long long>(*frames)));
+  }
   header.frames = static_cast<long long>(*frames);
 
   in.skip_white();
@@ -400,11 +429,11 @@ MotionHeader read_motion_header(Cursor& in) {
   const std::string_view time = in.word();
   const auto frame_time = parse_number(time.data(), time.data() + time.size());
   if (!frame_time) in.fail(at, "expected a number after 'Frame Time:', found " + quote(time));
-  if (!std::isfinite(*frame_time) || *frame_time <= 0)
-    in.fail(at, "frame time must be positive, found " + quote(time));
-  if (*frame_time > kMaxFrameTime)
-    in.fail(at, "frame time " + quote(time) + " is out of range (at most 60 seconds)");
   header.frame_time = *frame_time;
+  header.frame_time_usable =
+      std::isfinite(*frame_time) && *frame_time > 0 && *frame_time <= kMaxFrameTime;
+  header.frame_time_text = std::string(time);
+  header.frame_time_at = in.where(at);
   // Whatever else is on this line is not a frame.
   in.skip_spaces();
   if (const std::size_t extra = in.pos(); !in.at_end() && !is_line_end(in.text()[extra]))
@@ -420,17 +449,27 @@ constexpr unsigned kMaxParseThreads = 8;
 
 // What went wrong first in a chunk of frame lines.
 struct ChunkError {
-  enum class Kind { kNotANumber, kOutOfRange, kTooManyValues, kTooFewValues };
+  enum class Kind { kNotANumber, kTooFewValues };
   Kind kind;
   std::size_t offset;       // of the token (or of the line, for kTooFewValues)
   std::size_t line_offset;  // of the line's start
   std::size_t values = 0;   // kTooFewValues: how many the line had
 };
 
+// Something a chunk read and repaired: a value out of range (kept as NaN,
+// replaced later) or a frame line with more values than channels (the first
+// ones kept). Rare, so kept one by one.
+struct Repair {
+  std::size_t offset;       // the value, or the first extra value
+  std::size_t line_offset;  // its line
+  std::size_t values = 0;   // long lines: how many values the line had
+};
+
 struct ChunkResult {
   std::size_t value_count = 0;           // values written
   std::vector<std::size_t> frame_lines;  // offset of each frame line's start
   std::optional<ChunkError> error;
+  std::vector<Repair> bad_values, long_lines;
 };
 
 // White-space-separated tokens in [begin, end): the most values the chunk
@@ -457,12 +496,27 @@ std::size_t next_line_start(std::string_view text, std::size_t p) {
   return p;
 }
 
-// Parses the frame lines in [begin, end): each non-blank line must hold
-// exactly `width` finite numbers. Stops at the first error.
+// Parses the number token at `p` (< end); returns where it stops, or nullopt
+// when the token is not a number.
+std::optional<std::size_t> parse_token(std::string_view text, std::size_t p, std::size_t end,
+                                       double& value) {
+  const char* const base = text.data();
+  const char* first = base + p;
+  if (*first == '+') ++first;  // as strtod accepts it
+  const auto parsed = fast_float::from_chars(first, base + end, value);
+  const auto stop = static_cast<std::size_t>(parsed.ptr - base);
+  if (parsed.ec != std::errc() || (stop < end && !is_space(text[stop]) && !is_line_end(text[stop])))
+    return std::nullopt;
+  return stop;
+}
+
+// Parses the frame lines in [begin, end): each non-blank line holds at least
+// `width` numbers. Values that are not finite or beyond kMaxAbsValue are
+// written as NaN and listed; values beyond `width` on a line are skipped, as
+// Blender and three.js skip them, and listed. Stops at the first error.
 ChunkResult parse_frame_lines(std::string_view text, std::size_t begin, std::size_t end,
                               std::size_t width, double* out) {
   ChunkResult result;
-  const char* const base = text.data();
   std::size_t p = begin;
   while (p < end) {
     const std::size_t line_start = p;
@@ -471,33 +525,30 @@ ChunkResult parse_frame_lines(std::string_view text, std::size_t begin, std::siz
       while (p < end && is_space(text[p])) ++p;
       if (p >= end || is_line_end(text[p])) break;
       const std::size_t token = p;
-      const char* first = base + p;
-      if (*first == '+') ++first;  // as strtod accepts it
       double value = 0;
-      const auto parsed = fast_float::from_chars(first, base + end, value);
-      const auto stop = static_cast<std::size_t>(parsed.ptr - base);
-      if (parsed.ec != std::errc() ||
-          (stop < end && !is_space(text[stop]) && !is_line_end(text[stop]))) {
+      const auto stop = parse_token(text, p, end, value);
+      if (!stop) {
         result.error = ChunkError{ChunkError::Kind::kNotANumber, token, line_start};
         return result;
       }
-      if (!std::isfinite(value) || std::abs(value) > kMaxAbsValue) {
-        result.error = ChunkError{ChunkError::Kind::kOutOfRange, token, line_start};
-        return result;
+      if (values < width) {
+        if (!std::isfinite(value) || std::abs(value) > kMaxAbsValue) {
+          result.bad_values.push_back({token, line_start});
+          value = std::numeric_limits<double>::quiet_NaN();
+        }
+        out[result.value_count++] = value;
+      } else if (values == width) {
+        result.long_lines.push_back({token, line_start});
       }
-      if (values == width) {
-        result.error = ChunkError{ChunkError::Kind::kTooManyValues, token, line_start};
-        return result;
-      }
-      out[result.value_count++] = value;
       ++values;
-      p = stop;
+      p = *stop;
     }
     if (values > 0) {
       if (values < width) {
         result.error = ChunkError{ChunkError::Kind::kTooFewValues, line_start, line_start, values};
         return result;
       }
+      if (values > width) result.long_lines.back().values = values;
       result.frame_lines.push_back(line_start);
     }
     p = next_line_start(text, p);
@@ -516,7 +567,60 @@ int line_of(std::string_view text, std::size_t from, int line, std::size_t offse
   return line;
 }
 
-// Reads the frame lines: each non-blank line holds exactly one number per channel.
+// The text of the token at `offset`.
+std::string_view token_at(std::string_view text, std::size_t offset) {
+  std::size_t end = offset;
+  while (end < text.size() && !is_space(text[end]) && !is_line_end(text[end])) ++end;
+  return text.substr(offset, end - offset);
+}
+
+// Whether the line at `p` is blank, and whether it holds at least `width`
+// numbers and nothing else (a frame line).
+struct LineKind {
+  bool blank = true;
+  bool frame = false;
+};
+LineKind classify_line(std::string_view text, std::size_t p, std::size_t width) {
+  LineKind kind;
+  std::size_t values = 0;
+  for (;;) {
+    while (p < text.size() && is_space(text[p])) ++p;
+    if (p >= text.size() || is_line_end(text[p])) break;
+    kind.blank = false;
+    double value = 0;
+    const auto stop = parse_token(text, p, text.size(), value);
+    if (!stop) return kind;
+    ++values;
+    p = *stop;
+  }
+  kind.frame = !kind.blank && values >= width;
+  return kind;
+}
+
+// Replaces every NaN (a value out of range) by its channel's value in the
+// frame before; before a channel's first good value, by that value (0 when
+// it has none).
+void hold_previous_values(ChannelValues& values, std::size_t width, std::size_t frames) {
+  for (std::size_t c = 0; c < width; ++c) {
+    double held = 0;
+    for (std::size_t f = 0; f < frames; ++f) {
+      if (!std::isnan(values[f * width + c])) {
+        held = values[f * width + c];
+        break;
+      }
+    }
+    for (std::size_t f = 0; f < frames; ++f) {
+      double& value = values[f * width + c];
+      if (std::isnan(value))
+        value = held;
+      else
+        held = value;
+    }
+  }
+}
+
+// Reads the frame lines: each non-blank line holds one number per channel.
+// Keeps at most the declared frames; what follows them is reported, not read.
 void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
                  std::vector<std::string>* warnings) {
   const auto width = static_cast<std::size_t>(motion.skeleton.channel_count);
@@ -524,6 +628,21 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
   in.next_line();  // frames start on the line after the frame time
   const std::size_t data_start = in.pos();
   const int data_line = in.line();
+  const auto declared = static_cast<std::size_t>(header.frames);
+  auto warn = [&](std::size_t line_offset, std::size_t offset, const std::string& message) {
+    if (!warnings) return;
+    const int line = line_of(text, data_start, data_line, line_offset);
+    std::string where = motion.source + ":" + std::to_string(line);
+    if (offset != std::string_view::npos)
+      where += ":" + std::to_string(static_cast<int>(offset - line_offset) + 1);
+    warnings->push_back(where + ": warning: " + message);
+  };
+
+  // With no channels a frame line is empty: the declared count is all there is.
+  if (width == 0) {
+    motion.frame_count = static_cast<int>(declared);
+    return;
+  }
 
   // Split at line starts, parse the chunks side by side.
   const std::size_t bytes = text.size() - data_start;
@@ -536,7 +655,8 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
         std::max(bounds.back(), next_line_start(text, data_start + bytes * c / chunks)));
   bounds.push_back(text.size());
   // Two passes over the chunks: count the tokens, then parse each chunk
-  // into its own slice of the values (no copies, nothing over-allocated).
+  // into its own slice of the values (no copies, nothing over-allocated
+  // beyond the tokens present).
   std::vector<std::size_t> first_value(chunks + 1, 0);
   auto in_parallel = [chunks](const auto& work) {
     std::vector<std::jthread> workers;
@@ -553,153 +673,167 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
                                    motion.channel_values.data() + first_value[c]);
   });
 
-  // Report what a front-to-back reading meets first: a bad line, or a
-  // frame line beyond the declared count.
-  const auto declared = static_cast<std::size_t>(header.frames);
-  std::size_t frames = 0;
+  // Read front to back: a bad line before the declared frames are complete
+  // is an error; whatever follows them is left.
   auto fail_at = [&](std::size_t offset, std::size_t line_offset, const std::string& message,
                      bool with_column) -> void {
     const int line = line_of(text, data_start, data_line, line_offset);
     const int column = with_column ? static_cast<int>(offset - line_offset) + 1 : 0;
     throw InputError({motion.source, line, column}, message);
   };
-  for (const ChunkResult& chunk : results) {
+  std::size_t frames = 0;
+  std::size_t kept_end = data_start;  // after the last kept frame line
+  std::size_t last_frame_line = std::string_view::npos;
+  std::size_t write = 0;  // values compacted so far
+  std::size_t bad_value_count = 0, long_line_count = 0;
+  std::optional<Repair> first_bad_value, first_long_line;
+  for (std::size_t c = 0; c < chunks && frames < declared; ++c) {
+    const ChunkResult& chunk = results[c];
     const std::size_t error_at = chunk.error ? chunk.error->line_offset : text.size();
+    std::size_t chunk_frames = 0;
     for (std::size_t line_offset : chunk.frame_lines) {
-      if (line_offset >= error_at) break;
-      if (frames == declared) {
-        fail_at(line_offset, line_offset,
-                "more frame lines than 'Frames: " + std::to_string(declared) + "' declares (line " +
-                    std::to_string(header.frames_line) + ")",
-                false);
-      }
-      ++frames;
+      if (line_offset >= error_at || frames == declared) break;
+      ++frames, ++chunk_frames;
+      last_frame_line = line_offset;
+      kept_end = next_line_start(text, line_offset);
     }
-    if (const auto& error = chunk.error) {
-      if (frames == declared && error->kind != ChunkError::Kind::kTooFewValues) {
-        fail_at(error->line_offset, error->line_offset,
-                "more frame lines than 'Frames: " + std::to_string(declared) + "' declares (line " +
-                    std::to_string(header.frames_line) + ")",
-                false);
-      }
-      std::size_t token_end = error->offset;
-      while (token_end < text.size() && !is_space(text[token_end]) && !is_line_end(text[token_end]))
-        ++token_end;
-      const std::string_view token = text.substr(error->offset, token_end - error->offset);
-      std::string message;
-      switch (error->kind) {
-        case ChunkError::Kind::kNotANumber:
-          message = "expected a number, found " + quote(token);
-          break;
-        case ChunkError::Kind::kOutOfRange:
-          message = "value out of range: " + quote(token);
-          break;
-        case ChunkError::Kind::kTooManyValues:
-          message = "frame line has more than the " + std::to_string(width) +
-                    " values the CHANNELS declare";
-          break;
-        case ChunkError::Kind::kTooFewValues:
-          message = "frame line has " + std::to_string(error->values) + " values, expected " +
-                    std::to_string(width) + " (one per channel)";
-          break;
-      }
-      fail_at(error->offset, error->line_offset, message,
-              error->kind != ChunkError::Kind::kTooFewValues);
+    const auto kept = [&](const Repair& repair) {
+      return last_frame_line != std::string_view::npos && repair.line_offset <= last_frame_line;
+    };
+    for (const Repair& repair : chunk.bad_values) {
+      if (!kept(repair)) break;
+      if (!first_bad_value) first_bad_value = repair;
+      ++bad_value_count;
     }
+    for (const Repair& repair : chunk.long_lines) {
+      if (!kept(repair)) break;
+      if (!first_long_line) first_long_line = repair;
+      ++long_line_count;
+    }
+    // Move this chunk's kept values after the previous chunk's.
+    const std::size_t count = chunk_frames * width;
+    std::copy_n(motion.channel_values.data() + first_value[c], count,
+                motion.channel_values.data() + write);
+    write += count;
+    if (frames < declared && chunk.error) {
+      const ChunkError& error = *chunk.error;
+      if (error.kind == ChunkError::Kind::kNotANumber) {
+        fail_at(error.offset, error.line_offset,
+                "expected a number, found " + quote(token_at(text, error.offset)), true);
+      }
+      fail_at(error.offset, error.line_offset,
+              "frame line has " + std::to_string(error.values) + " values, expected " +
+                  std::to_string(width) + " (one per channel)",
+              false);
+    }
+  }
+  motion.channel_values.resize(write);
+  motion.channel_values.shrink_to_fit();
+  motion.frame_count = static_cast<int>(frames);
+
+  if (first_long_line) {
+    warn(first_long_line->line_offset, std::string_view::npos,
+         "frame line has " + std::to_string(first_long_line->values) + " values, more than the " +
+             std::to_string(width) + " the CHANNELS declare; keeping the first " +
+             std::to_string(width) +
+             (long_line_count > 1 ? " (" + std::to_string(long_line_count) + " such lines)" : ""));
+  }
+  if (first_bad_value) {
+    hold_previous_values(motion.channel_values, width, frames);
+    warn(first_bad_value->line_offset, first_bad_value->offset,
+         "value out of range: " + quote(token_at(text, first_bad_value->offset)) +
+             (bad_value_count > 1 ? " (" + std::to_string(bad_value_count) + " such values)" : "") +
+             "; replaced by its channel's value in the frame before");
   }
 
-  // Without errors every token was a value: the slices are full.
-  for (std::size_t c = 0; c < chunks; ++c)
-    assert(results[c].value_count == first_value[c + 1] - first_value[c]);
-  // With no channels a frame line is empty: the declared count is all there is.
-  if (width == 0) frames = declared;
-  if (frames < declared && warnings) {
-    // Name the last complete frame line (or the Frames: line when none is).
-    std::size_t last_frame_line = 0;
-    for (const ChunkResult& chunk : results)
-      if (!chunk.frame_lines.empty()) last_frame_line = chunk.frame_lines.back();
-    const int last_line =
-        frames == 0 ? header.frames_line : line_of(text, data_start, data_line, last_frame_line);
-    warnings->push_back(motion.source + ":" + std::to_string(last_line) +
-                        ": warning: the file ends after " + std::to_string(frames) + " of the " +
-                        std::to_string(declared) + " frames declared; keeping the complete frames");
+  if (frames < declared) {
+    if (warnings) {
+      // Name the last complete frame line (or the Frames: line when none is).
+      const int last_line =
+          frames == 0 ? header.frames_line : line_of(text, data_start, data_line, last_frame_line);
+      warnings->push_back(motion.source + ":" + std::to_string(last_line) +
+                          ": warning: the file ends after " + std::to_string(frames) + " of the " +
+                          std::to_string(declared) +
+                          " frames declared; keeping the complete frames");
+    }
+    return;
   }
-  motion.frame_count = static_cast<int>(frames);
+
+  // The declared frames are complete: say what follows them. Assimp and
+  // three.js read exactly the declared frames and ignore the rest.
+  std::size_t extra_frames = 0;
+  std::size_t first_extra = std::string_view::npos, first_text = std::string_view::npos;
+  for (std::size_t p = kept_end; p < text.size(); p = next_line_start(text, p)) {
+    const LineKind kind = classify_line(text, p, width);
+    if (kind.blank) continue;
+    if (!kind.frame) {
+      first_text = p;
+      break;
+    }
+    if (extra_frames++ == 0) first_extra = p;
+  }
+  const std::string frames_declared = "'Frames: " + std::to_string(declared) + "' (line " +
+                                      std::to_string(header.frames_line) + ")";
+  if (first_text != std::string_view::npos) {
+    std::size_t line_end = first_text;
+    while (line_end < text.size() && !is_line_end(text[line_end])) ++line_end;
+    std::string_view shown = text.substr(first_text, line_end - first_text);
+    while (!shown.empty() && is_space(shown.front())) shown.remove_prefix(1);
+    while (!shown.empty() && is_space(shown.back())) shown.remove_suffix(1);
+    warn(first_text, std::string_view::npos,
+         "text after the last of the " + std::to_string(declared) + " frames " + frames_declared +
+             " is ignored: " + quote(shown) +
+             (extra_frames > 0 ? " (after " + std::to_string(extra_frames) + " more frame line" +
+                                     (extra_frames == 1 ? "" : "s") + ")"
+                               : ""));
+  } else if (extra_frames > 0) {
+    warn(first_extra, std::string_view::npos,
+         std::to_string(extra_frames) + " frame line" + (extra_frames == 1 ? "" : "s") +
+             " more than " + frames_declared + " declares; keeping the " +
+             std::to_string(declared) + " declared frames");
+  } else if (frames > 0 && !text.empty() && !is_line_end(text.back())) {
+    // The last line may have been cut short when the file was written.
+    warn(last_frame_line, std::string_view::npos,
+         "the file does not end with a line end: its last frame may be cut short");
+  }
 }
 
 }  // namespace
 
 Motion read_bvh(std::string_view text, const std::string& file_name,
-                std::vector<std::string>* warnings) {
+                std::vector<std::string>* warnings, const BvhReadOptions& options) {
   Motion motion;
   motion.source = file_name;
   Cursor cursor(text, motion.source);
-  motion.skeleton = HierarchyReader(cursor).read();
-  const MotionHeader header = read_motion_header(cursor);
-  motion.frame_time = header.frame_time;
+  motion.skeleton = HierarchyReader(cursor, warnings).read();
+  const MotionHeader header = read_motion_header(cursor, warnings);
+  motion.frames_line = header.frames_line;
+  if (options.fps) {
+    if (!header.frame_time_usable && warnings) {
+      warnings->push_back(header.frame_time_at.to_string() + ": warning: frame time " +
+                          quote(header.frame_time_text) + " is not usable; using the frame rate " +
+                          "given (" + rate_text(*options.fps) + " fps)");
+    }
+    motion.frame_time = 1.0 / *options.fps;
+  } else if (!header.frame_time_usable) {
+    const std::string hint = "; give the frame rate (--fps) to read the file anyway";
+    if (header.frame_time > kMaxFrameTime) {
+      throw InputError(header.frame_time_at, "frame time " + quote(header.frame_time_text) +
+                                                 " is out of range (at most 60 seconds)" + hint);
+    }
+    throw InputError(header.frame_time_at,
+                     "frame time must be positive, found " + quote(header.frame_time_text) + hint);
+  } else {
+    motion.frame_time = header.frame_time;
+  }
   read_frames(cursor, header, motion, warnings);
-  if (motion.frame_count == 0)
-    throw InputError({file_name, header.frames_line, 0}, "the motion has no frames");
   return motion;
 }
 
-namespace {
-
-// A read-only view of a whole file: mapped where the file is a regular one
-// (no copy of a large capture), read into memory otherwise (pipes).
-class FileText {
- public:
-  explicit FileText(const std::string& path) {
-    std::error_code error;
-    if (path == "-") {
-      owned_.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-      return;
-    }
-    if (std::filesystem::is_directory(path, error))
-      throw InputError({path, 0, 0}, "is a folder, not a motion file");
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw InputError({path, 0, 0}, "cannot open the motion file");
-    struct stat status {};
-    if (::fstat(fd, &status) == 0 && S_ISREG(status.st_mode) && status.st_size > 0) {
-      size_ = static_cast<std::size_t>(status.st_size);
-      void* mapped = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-      if (mapped != MAP_FAILED) {
-        mapped_ = static_cast<const char*>(mapped);
-        ::close(fd);
-        return;
-      }
-    }
-    size_ = 0;
-    char buffer[1 << 16];
-    for (ssize_t n; (n = ::read(fd, buffer, sizeof buffer)) != 0;) {
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        ::close(fd);
-        throw InputError({path, 0, 0}, "cannot read the motion file");
-      }
-      owned_.append(buffer, static_cast<std::size_t>(n));
-    }
-    ::close(fd);
-  }
-  ~FileText() {
-    if (mapped_) ::munmap(const_cast<char*>(mapped_), size_);
-  }
-  FileText(const FileText&) = delete;
-  FileText& operator=(const FileText&) = delete;
-
-  std::string_view text() const { return mapped_ ? std::string_view(mapped_, size_) : owned_; }
-
- private:
-  const char* mapped_ = nullptr;
-  std::size_t size_ = 0;
-  std::string owned_;
-};
-
-}  // namespace
-
-Motion read_bvh_file(const std::string& path, std::vector<std::string>* warnings) {
-  const FileText file(path);
-  return read_bvh(file.text(), path, warnings);
+Motion read_bvh_file(const std::string& path, std::vector<std::string>* warnings,
+                     const BvhReadOptions& options) {
+  const InputFile file(path);
+  return read_bvh(file.bytes(), path, warnings, options);
 }
 
 }  // namespace dyncomic

@@ -111,9 +111,9 @@ void pose_frame(const std::vector<JointStep>& steps, std::span<const double> val
   }
 }
 
-// Marks links that keep their length over the frames and are not points
-// (bones), and links whose length changes (helper links).
-void find_bones(Poses& poses) {
+}  // namespace
+
+void mark_bones(Poses& poses) {
   const int joints = poses.joint_count();
   std::vector<double> min_length(joints, std::numeric_limits<double>::infinity());
   std::vector<double> max_length(joints, 0.0), sum_length(joints, 0.0);
@@ -148,8 +148,6 @@ void find_bones(Poses& poses) {
     poses.is_helper_link[j] = !rigid;
   }
 }
-
-}  // namespace
 
 namespace {
 
@@ -206,7 +204,7 @@ Poses compute_world_positions(const Motion& motion, std::span<const int> frames)
       if (begin < end) workers.emplace_back(pose_range, begin, end);
     }
   }
-  find_bones(poses);
+  mark_bones(poses);
   return poses;
 }
 

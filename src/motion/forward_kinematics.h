@@ -16,6 +16,13 @@ namespace dyncomic {
 // Throws InputError when the poses would be absurdly large.
 Poses compute_world_positions(const Motion& motion);
 
+// Marks Poses::is_bone and Poses::is_helper_link from the positions, judged
+// on evenly spaced frames (frame_sampling.h): a link is a bone when its
+// length stays within 0.1% of its mean and is not a point (shorter than
+// 1/1000 of the median link). compute_world_positions calls it; readers of
+// formats that store positions call it themselves.
+void mark_bones(Poses& poses);
+
 // The same for only `frames` (valid indices, in the order given):
 // Poses::frame_count is frames.size(). For quick looks such as `info`.
 Poses compute_world_positions(const Motion& motion, std::span<const int> frames);

@@ -40,7 +40,8 @@ struct Motion {
   std::string source;  // file name as given by the user, for messages and captions
   Skeleton skeleton;
   double frame_time = 0;  // seconds per frame, > 0
-  int frame_count = 0;
+  int frame_count = 0;    // 0 for a skeleton only (a rest pose, `Frames: 0`)
+  int frames_line = 0;    // line of the frame count in the file, for messages (0: none)
   // frame_count × skeleton.channel_count values, frame after frame, in file
   // order: degrees for rotations, file units for positions.
   ChannelValues channel_values;

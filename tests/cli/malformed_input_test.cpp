@@ -46,6 +46,63 @@ TEST(MalformedInput, EachCaseExitsOneWithAOneLineMessageNamingFileAndLine) {
   std::filesystem::remove_all(dir);
 }
 
+// What at least two of Assimp, Blender and three.js load: read, with one
+// warning line on stderr, the declared frames kept.
+TEST(MalformedInput, EachVariantOtherReadersAcceptIsReadWithOneWarning) {
+  const auto dir = temp_dir("variants");
+  for (const auto& c : testing::bvh_variant_cases()) {
+    SCOPED_TRACE(c.name);
+    const auto path = dir / (std::string(c.name) + ".bvh");
+    write_file(path, c.text);
+    std::vector<std::string> args{"info", "--json", path.string()};
+    if (c.fps > 0) args.insert(args.end(), {"--fps", std::to_string(static_cast<int>(c.fps))});
+    const auto result = testing::run_dyncomic(args);
+    EXPECT_EQ(result.exit_code, 0);
+    EXPECT_EQ(result.err, path.string() + ":" + c.warning + "\n");
+    EXPECT_NE(result.out.find("\"frames\": " + std::to_string(c.frames) + ","), std::string::npos)
+        << result.out;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+// Frames: 0, as rigging tools export a rest pose: `info` describes the
+// skeleton, commands that need frames say there are none.
+TEST(MalformedInput, ASkeletonOnlyFileIsDescribedAndHasNoFramesToDraw) {
+  const auto dir = temp_dir("skeleton");
+  const auto path = dir / "rest.bvh";
+  write_file(path, testing::kSkeletonOnlyBvh);
+  const auto info = testing::run_dyncomic({"info", path.string()});
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("frames      0: a skeleton only"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("joints      2 (+ 1 end sites)"), std::string::npos) << info.out;
+  for (const char* command : {"poses", "tree", "comic", "timebar"}) {
+    std::vector<std::string> args{command, path.string()};
+    if (std::string(command) == "comic" || std::string(command) == "timebar")
+      args.insert(args.end(), {"-o", (dir / "out.pdf").string()});
+    const auto result = testing::run_dyncomic(args);
+    EXPECT_EQ(result.exit_code, 1) << command;
+    EXPECT_EQ(result.err,
+              path.string() + ":17: the motion has no frames (the file holds a skeleton only)\n")
+        << command;
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MalformedInput, AFrameTimeOfZeroNeedsAFrameRate) {
+  const auto dir = temp_dir("zero");
+  const auto path = dir / "zero.bvh";
+  write_file(path, testing::valid_with("Frame Time: 0.033333", "Frame Time: 0"));
+  const auto without = testing::run_dyncomic({"info", path.string()});
+  EXPECT_EQ(without.exit_code, 1);
+  EXPECT_EQ(without.err, path.string() +
+                             ":18:13: frame time must be positive, found '0'; give the frame "
+                             "rate (--fps) to read the file anyway\n");
+  const auto with = testing::run_dyncomic({"info", "--json", "--fps", "24", path.string()});
+  EXPECT_EQ(with.exit_code, 0);
+  EXPECT_NE(with.out.find("\"fps\": 24.0"), std::string::npos) << with.out;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(MalformedInput, AFailedRunLeavesAnExistingOutputUntouched) {
   const auto dir = temp_dir("clobber");
   write_file(dir / "bad.bvh", testing::valid_with("Frames: 2", "Frames: x"));

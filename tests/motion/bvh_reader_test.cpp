@@ -1,5 +1,7 @@
 #include "dyncomic/motion/bvh_reader.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "dyncomic/common/error.h"
@@ -174,6 +176,64 @@ TEST(BvhReader, ReportsEveryMalformedCaseWithItsLineAndColumn) {
       EXPECT_EQ(error.message(), c.message);
     }
   }
+}
+
+// What other readers load, we load, saying where the data may be off.
+TEST(BvhReader, ReadsEveryVariantOtherReadersAcceptAndWarnsOnce) {
+  const auto cases = testing::bvh_variant_cases();
+  ASSERT_GE(cases.size(), 10u);
+  const Motion valid = read_bvh(kValidBvh, "valid.bvh");
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    std::vector<std::string> warnings;
+    BvhReadOptions options;
+    if (c.fps > 0) options.fps = c.fps;
+    const Motion motion = read_bvh(c.text, "variant.bvh", &warnings, options);
+    EXPECT_EQ(motion.frame_count, c.frames);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0], "variant.bvh:" + c.warning);
+    EXPECT_EQ(motion.channel_values.size(),
+              static_cast<std::size_t>(c.frames * motion.skeleton.channel_count));
+    if (c.fps > 0) {
+      EXPECT_DOUBLE_EQ(motion.frame_time, 1.0 / c.fps);
+    }
+    // No value is left out of range: bad ones take the frame before's.
+    for (double value : motion.channel_values) EXPECT_TRUE(std::isfinite(value));
+  }
+}
+
+TEST(BvhReader, KeepsTheDeclaredFramesOfALongerFile) {
+  std::vector<std::string> warnings;
+  const Motion motion = read_bvh(kValidBvh + "5 5 5 5 5 5 5 5 5\n", "longer.bvh", &warnings);
+  ASSERT_EQ(motion.frame_count, 2);
+  EXPECT_EQ(motion.frame(1)[0], 1.0);
+  EXPECT_EQ(motion.frame(1)[7], 90.0);
+}
+
+TEST(BvhReader, AValueOutOfRangeTakesItsChannelsValueInTheFrameBefore) {
+  std::vector<std::string> warnings;
+  const Motion three = read_bvh(
+      testing::valid_with("Frames: 2", "Frames: 3").substr(0, kValidBvh.find("0 0 0 0 0 0 0 0 0")) +
+          "nan 0 0 0 0 0 0 30 0\n1 0 0 0 0 0 0 nan 0\n3 0 0 0 0 0 0 45 0\n",
+      "held.bvh", &warnings);
+  ASSERT_EQ(three.frame_count, 3);
+  EXPECT_EQ(three.frame(0)[0], 1.0);   // before the first good value: that value
+  EXPECT_EQ(three.frame(1)[7], 30.0);  // the frame before's
+  EXPECT_EQ(three.frame(2)[7], 45.0);
+}
+
+TEST(BvhReader, ASkeletonOnlyFileHasNoFrames) {
+  std::vector<std::string> warnings;
+  const Motion motion = read_bvh(testing::kSkeletonOnlyBvh, "rest.bvh", &warnings);
+  EXPECT_EQ(motion.frame_count, 0);
+  EXPECT_EQ(motion.skeleton.joint_count(), 3);
+  EXPECT_EQ(motion.frames_line, 17);
+  EXPECT_TRUE(warnings.empty());
+}
+
+TEST(BvhReader, AFrameRateGivenReplacesTheFrameTime) {
+  const Motion motion = read_bvh(kValidBvh, "valid.bvh", nullptr, BvhReadOptions{50.0});
+  EXPECT_DOUBLE_EQ(motion.frame_time, 0.02);
 }
 
 TEST(BvhReader, ReportsAMissingFile) {

@@ -112,10 +112,6 @@ inline std::vector<MalformedCase> malformed_cases() {
        9, 26,
        "CHANNELS 3 lists 1 channel name, then 'Wrotation' (expected Xposition, Yposition, "
        "Zposition, Xrotation, Yrotation or Zrotation)"},
-      {"channel_listed_twice",
-       valid_with("Zrotation Xrotation Yrotation\n    End",
-                  "Zrotation Zrotation Yrotation\n    End"),
-       9, 26, "channel 'Zrotation' listed twice"},
       {"second_channels", valid_with("    End Site", "    CHANNELS 0\n    End Site"), 10, 5,
        "second CHANNELS in joint 'Chest'"},
       {"stray_brace_after_root", valid_with("}\nMOTION", "}\n}\nMOTION"), 16, 1,
@@ -124,44 +120,103 @@ inline std::vector<MalformedCase> malformed_cases() {
        "expected 'Frames:' after MOTION, found 'Frame:'"},
       {"frame_count_negative", valid_with("Frames: 2", "Frames: -2"), 17, 9,
        "expected a frame count after 'Frames:', found '-2'"},
-      {"frame_count_fractional", valid_with("Frames: 2", "Frames: 2.5"), 17, 9,
-       "expected a frame count after 'Frames:', found '2.5'"},
       {"frame_count_out_of_range", valid_with("Frames: 2", "Frames: 99999999999"), 17, 9,
        "frame count '99999999999' is out of range"},
       {"frame_time_missing", valid_with("Frame Time: 0.033333", "Frame Rate: 30"), 18, 7,
        "expected 'Frame Time:', found 'Frame Rate:'"},
       {"frame_time_zero", valid_with("Frame Time: 0.033333", "Frame Time: 0"), 18, 13,
-       "frame time must be positive, found '0'"},
+       "frame time must be positive, found '0'; give the frame rate (--fps) to read the file "
+       "anyway"},
       {"frame_time_negative", valid_with("Frame Time: 0.033333", "Frame Time: -0.03"), 18, 13,
-       "frame time must be positive, found '-0.03'"},
+       "frame time must be positive, found '-0.03'; give the frame rate (--fps) to read the file "
+       "anyway"},
       {"frame_time_nan", valid_with("Frame Time: 0.033333", "Frame Time: nan"), 18, 13,
-       "frame time must be positive, found 'nan'"},
+       "frame time must be positive, found 'nan'; give the frame rate (--fps) to read the file "
+       "anyway"},
       {"frame_time_absurd", valid_with("Frame Time: 0.033333", "Frame Time: 1e6"), 18, 13,
-       "frame time '1e6' is out of range (at most 60 seconds)"},
+       "frame time '1e6' is out of range (at most 60 seconds); give the frame rate (--fps) to read "
+       "the file anyway"},
       {"text_after_frame_time", valid_with("Frame Time: 0.033333", "Frame Time: 0.033333 fps"), 18,
        22, "unexpected 'fps' after the frame time"},
-      {"no_frames",
-       valid_with("Frames: 2", "Frames: 0").substr(0, kValidBvh.find("0 0 0 0 0 0 0 0 0")), 17, 0,
-       "the motion has no frames"},
       {"frame_line_too_short", valid_with("1 0 0 0 0 0 0 90 0", "1 0 0 0 0 0 0 90"), 20, 0,
        "frame line has 8 values, expected 9 (one per channel)"},
-      {"frame_line_too_long", valid_with("1 0 0 0 0 0 0 90 0", "1 0 0 0 0 0 0 90 0 7"), 20, 20,
-       "frame line has more than the 9 values the CHANNELS declare"},
       {"frame_value_not_a_number", valid_with("1 0 0 0 0 0 0 90 0", "1 0 abc 0 0 0 0 90 0"), 20, 5,
        "expected a number, found 'abc'"},
       {"frame_value_with_garbage", valid_with("1 0 0 0 0 0 0 90 0", "1 0 0 0 0 0 0 90x 0"), 20, 15,
        "expected a number, found '90x'"},
-      {"frame_value_nan", valid_with("1 0 0 0 0 0 0 90 0", "1 0 0 nan 0 0 0 90 0"), 20, 7,
-       "value out of range: 'nan'"},
-      {"frame_value_infinite", valid_with("1 0 0 0 0 0 0 90 0", "1 0 0 0 -inf 0 0 90 0"), 20, 9,
-       "value out of range: '-inf'"},
-      {"frame_value_overflow", valid_with("1 0 0 0 0 0 0 90 0", "1 0 0 0 0 1e400 0 90 0"), 20, 11,
-       "value out of range: '1e400'"},
-      {"frame_value_absurd", valid_with("1 0 0 0 0 0 0 90 0", "1 0 0 0 0 0 0 9e12 0"), 20, 15,
-       "value out of range: '9e12'"},
-      {"more_frames_than_declared", kValidBvh + "2 0 0 0 0 0 0 0 0\n", 21, 0,
-       "more frame lines than 'Frames: 2' declares (line 17)"},
+      // Split over two lines: only Assimp, which reads values as one stream, accepts it.
+      {"frame_values_split_over_lines", valid_with("1 0 0 0 0 0 0 90 0", "1 0 0 0 0\n0 0 90 0"), 20,
+       0, "frame line has 5 values, expected 9 (one per channel)"},
   };
 }
+
+// A file that other readers (at least two of Assimp, Blender and three.js)
+// load, read with a warning where its data may be off: the text, the one
+// warning it gives (after "file:"), and the frames kept.
+struct VariantCase {
+  const char* name;
+  std::string text;
+  std::string warning;  // "line[:col]: warning: ..."
+  int frames;           // frames read
+  double fps = 0;       // the frame rate given with the request (0: none)
+};
+
+inline std::vector<VariantCase> bvh_variant_cases() {
+  return {
+      // A real capture from another source declares 3069 frames and holds 3070.
+      {"one_frame_line_more_than_declared", kValidBvh + "2 0 0 0 0 0 0 0 0\n",
+       "21: warning: 1 frame line more than 'Frames: 2' (line 17) declares; keeping the 2 "
+       "declared frames",
+       2},
+      {"three_frame_lines_more_than_declared",
+       kValidBvh + "2 0 0 0 0 0 0 0 0\n\n3 0 0 0 0 0 0 0 0\n4 0 0 0 0 0 0 0 0\n",
+       "21: warning: 3 frame lines more than 'Frames: 2' (line 17) declares; keeping the 2 "
+       "declared frames",
+       2},
+      {"trailing_garbage", kValidBvh + "this is not a frame\n",
+       "21: warning: text after the last of the 2 frames 'Frames: 2' (line 17) is ignored: "
+       "'this is not a frame'",
+       2},
+      {"frame_line_then_garbage", kValidBvh + "2 0 0 0 0 0 0 0 0\n1 2 x\n",
+       "22: warning: text after the last of the 2 frames 'Frames: 2' (line 17) is ignored: "
+       "'1 2 x' (after 1 more frame line)",
+       2},
+      {"no_final_newline", kValidBvh.substr(0, kValidBvh.size() - 1),
+       "20: warning: the file does not end with a line end: its last frame may be cut short", 2},
+      {"frame_time_zero_with_fps", valid_with("Frame Time: 0.033333", "Frame Time: 0"),
+       "18:13: warning: frame time '0' is not usable; using the frame rate given (30 fps)", 2, 30},
+      {"frame_time_negative_with_fps", valid_with("Frame Time: 0.033333", "Frame Time: -1"),
+       "18:13: warning: frame time '-1' is not usable; using the frame rate given (25 fps)", 2, 25},
+      {"frame_line_too_long", valid_with("1 0 0 0 0 0 0 90 0", "1 0 0 0 0 0 0 90 0 7"),
+       "20: warning: frame line has 10 values, more than the 9 the CHANNELS declare; keeping "
+       "the first 9",
+       2},
+      {"frame_value_nan", valid_with("1 0 0 0 0 0 0 90 0", "1 0 0 nan 0 0 0 90 0"),
+       "20:7: warning: value out of range: 'nan'; replaced by its channel's value in the frame "
+       "before",
+       2},
+      {"frame_values_infinite_and_overflowing",
+       valid_with("1 0 0 0 0 0 0 90 0", "1 0 0 0 -inf 1e400 0 90 0"),
+       "20:9: warning: value out of range: '-inf' (2 such values); replaced by its channel's "
+       "value in the frame before",
+       2},
+      {"frame_value_absurd", valid_with("1 0 0 0 0 0 0 90 0", "1 0 0 0 0 0 0 9e12 0"),
+       "20:15: warning: value out of range: '9e12'; replaced by its channel's value in the "
+       "frame before",
+       2},
+      {"channel_listed_twice",
+       valid_with("Zrotation Xrotation Yrotation\n    End",
+                  "Zrotation Zrotation Yrotation\n    End"),
+       "9:26: warning: channel 'Zrotation' listed twice in joint 'Chest': both apply, in the "
+       "order listed",
+       2},
+      {"frame_count_fractional", valid_with("Frames: 2", "Frames: 2.5"),
+       "17:9: warning: frame count '2.5' is not a whole number; reading it as 2", 2},
+  };
+}
+
+// A skeleton-only file (`Frames: 0`, as rigging tools export a rest pose).
+inline const std::string kSkeletonOnlyBvh =
+    valid_with("Frames: 2", "Frames: 0").substr(0, kValidBvh.find("0 0 0 0 0 0 0 0 0"));
 
 }  // namespace dyncomic::testing
