@@ -39,6 +39,12 @@ pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 pkg_check_modules(POPPLER_GLIB REQUIRED IMPORTED_TARGET poppler-glib)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+# Motion formats other than BVH: Assimp (FBX, glTF, Collada), xtensor's xnpy
+# (.npy) and libzip (.npz, through pkg-config: Debian's CMake package for it
+# names command-line tools that libzip-dev does not install).
+find_package(assimp REQUIRED)
+find_package(xtensor REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
 # Where the shared real data lives (tests and benchmarks read it; it never enters the repo).
 set(DYNCOMIC_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH

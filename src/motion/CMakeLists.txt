@@ -1,9 +1,5 @@
-# Assimp (FBX, glTF, Collada), xtensor (.npy headers) and libzip (.npz; through
-# pkg-config: Debian's CMake package names tools it does not install) stay
-# private to this stage: every reader returns the same Motion/Poses types.
-find_package(assimp REQUIRED)
-find_package(xtensor REQUIRED)
-pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+# Assimp, xtensor and libzip stay private to this stage: every reader
+# returns the same Motion/Poses types.
 dyncomic_stage(motion
   SOURCES bvh_reader.cpp forward_kinematics.cpp frame_sampling.cpp normalize.cpp load.cpp
           motion_format.cpp input_file.cpp assimp_reader.cpp npy_reader.cpp

@@ -343,7 +343,15 @@ SceneMotion read_scene_file(const std::string& path, const SceneReadOptions& opt
     fail(path, "the import took longer than the " + std::to_string(options.time_limit->count()) +
                    " ms allowed");
   }
-  if (!scene) fail(path, "Assimp cannot read it: " + one_line(importer.GetErrorString()));
+  if (!scene) {
+    const std::string error = one_line(importer.GetErrorString());
+    // Assimp picks its reader by extension and content; none taking the
+    // file means it is not of the format its name says.
+    if (error.starts_with("No suitable reader found"))
+      fail(path, "not a " + std::string(format_title(options.format)) +
+                     " file Assimp can read (none of its readers accepts it)");
+    fail(path, "Assimp cannot read it: " + error);
+  }
   if (!scene->mRootNode) fail(path, "the file holds no nodes");
 
   SceneMotion result;
@@ -494,7 +502,8 @@ SceneMotion read_scene_file(const std::string& path, const SceneReadOptions& opt
   // on a key where the keys are evenly spaced: key times stored as float
   // seconds (glTF) drift from a period measured between two of them by a
   // fraction of a frame over a long take.
-  if (!options.fps && frames > 1) interval = (timing.last - timing.first) / static_cast<double>(frames - 1);
+  if (!options.fps && frames > 1)
+    interval = (timing.last - timing.first) / static_cast<double>(frames - 1);
   poses.frame_count = static_cast<int>(frames);
   poses.frame_time = interval / ticks_per_second;
   poses.positions.resize(frames * joint_count);

@@ -49,7 +49,7 @@ PosesFile read_poses_json_file(const std::string& path, std::optional<double> fp
   if (parents_json == json.end() || !parents_json->is_array()) {
     fail(path,
          "expected \"parents\": a list of parent indices (-1 for a root), one per joint "
-         "(dyncomic before 0.2 did not write it)");
+         "(older versions of dyncomic did not write it)");
   }
   if (parents_json->size() != names.size()) {
     fail(path, std::to_string(names.size()) + " joints but " +

@@ -1,5 +1,5 @@
 dyncomic_test_suite(motion_tests
   SOURCES bvh_reader_test.cpp forward_kinematics_test.cpp normalize_test.cpp
-          reference_positions_test.cpp examples_test.cpp
-  LIBS dyncomic::motion dyncomic_examples)
+          reference_positions_test.cpp examples_test.cpp scene_and_array_test.cpp
+  LIBS dyncomic::motion dyncomic_examples PkgConfig::LIBZIP)
 target_include_directories(motion_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
