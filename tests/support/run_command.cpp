@@ -1,7 +1,9 @@
 #include "support/run_command.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -21,6 +23,11 @@ void set_nonblocking(int fd) { ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) | O_NON
 
 CommandResult run_dyncomic(const std::vector<std::string>& args, const std::string& stdin_text,
                            int timeout_seconds) {
+  return run_program(DYNCOMIC_EXE, args, stdin_text, timeout_seconds);
+}
+
+CommandResult run_program(const std::string& program, const std::vector<std::string>& args,
+                          const std::string& stdin_text, int timeout_seconds) {
   int in[2], out[2], err[2];
   if (::pipe(in) != 0 || ::pipe(out) != 0 || ::pipe(err) != 0) throw std::runtime_error("pipe");
   posix_spawn_file_actions_t actions;
@@ -31,19 +38,19 @@ CommandResult run_dyncomic(const std::vector<std::string>& args, const std::stri
   for (int fd : {in[0], in[1], out[0], out[1], err[0], err[1]})
     posix_spawn_file_actions_addclose(&actions, fd);
 
-  std::vector<std::string> argv_storage{DYNCOMIC_EXE};
+  std::vector<std::string> argv_storage{program};
   argv_storage.insert(argv_storage.end(), args.begin(), args.end());
   std::vector<char*> argv;
   for (auto& a : argv_storage) argv.push_back(a.data());
   argv.push_back(nullptr);
 
   pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, DYNCOMIC_EXE, &actions, nullptr, argv.data(), environ);
+  const int spawned = posix_spawnp(&pid, program.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   ::close(in[0]);
   ::close(out[1]);
   ::close(err[1]);
-  if (spawned != 0) throw std::runtime_error("cannot start " DYNCOMIC_EXE);
+  if (spawned != 0) throw std::runtime_error("cannot start " + program);
 
   CommandResult result;
   std::size_t written = 0;
@@ -102,8 +109,20 @@ CommandResult run_dyncomic(const std::vector<std::string>& args, const std::stri
   int status = 0;
   ::waitpid(pid, &status, 0);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  if (timed_out) result.err += "\n[run_dyncomic: killed after timeout]";
+  if (timed_out) result.err += "\n[" + program + ": killed after timeout]";
   return result;
+}
+
+bool have_program(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::string dirs = path ? path : "";
+  for (std::size_t start = 0; start <= dirs.size();) {
+    const auto end = std::min(dirs.find(':', start), dirs.size());
+    const std::string dir = dirs.substr(start, end - start);
+    if (!dir.empty() && ::access((dir + "/" + program).c_str(), X_OK) == 0) return true;
+    start = end + 1;
+  }
+  return false;
 }
 
 }  // namespace dyncomic::testing

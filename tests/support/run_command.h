@@ -17,4 +17,12 @@ struct CommandResult {
 CommandResult run_dyncomic(const std::vector<std::string>& args, const std::string& stdin_text = "",
                            int timeout_seconds = 300);
 
+// The same for another program, found on PATH (e.g. Assimp's `assimp export`);
+// throws std::runtime_error when it cannot be started.
+CommandResult run_program(const std::string& program, const std::vector<std::string>& args,
+                          const std::string& stdin_text = "", int timeout_seconds = 300);
+
+// Whether `program` is on PATH.
+bool have_program(const std::string& program);
+
 }  // namespace dyncomic::testing
