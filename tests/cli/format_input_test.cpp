@@ -1,6 +1,9 @@
 // Every format other than BVH through the command, the way a user runs it:
 // the malformed corpus (exit 1, one line naming the file, nothing written),
 // the hand-made fixtures, and the real motions exported by Assimp.
+#include <algorithm>
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -8,6 +11,9 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "dyncomic/motion/load.h"
+#include "dyncomic/snapshot/body_model.h"
 
 #include "motion/format_fixtures.h"
 #include "support/run_command.h"
@@ -126,7 +132,9 @@ std::vector<std::array<int, 4>> tree_nodes(const fs::path& motion, const fs::pat
   EXPECT_EQ(result.exit_code, 0) << motion << ": " << result.err;
   std::vector<std::array<int, 4>> nodes;
   if (result.exit_code != 0) return nodes;
-  for (const auto& node : nlohmann::json::parse(read_text(json))["nodes"]) {
+  EXPECT_TRUE(fs::exists(json));
+  const nlohmann::json tree = nlohmann::json::parse(read_text(json));
+  for (const auto& node : tree["nodes"]) {
     const auto& children = node["children"];
     nodes.push_back({node["first"].get<int>(), node["last"].get<int>(),
                      children.empty() ? -1 : children[0].get<int>(),
@@ -195,6 +203,187 @@ TEST(FormatInput, RealMotionsExportedByAssimpReadBackAsTheBvh) {
       EXPECT_EQ(tree_nodes(e.file, dir / "exported.tree.json"), expected_tree);
     }
   }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace dyncomic
+
+namespace dyncomic {
+namespace {
+
+// HumanML3D's 22 joints (pelvis, left_hip, right_hip, spine1, ...,
+// right_wrist) as joints of a BVH skeleton: the subset a HumanML3D-style
+// array of that capture would hold.
+struct JointSubset {
+  const char* motion;
+  std::array<const char*, 22> joints;
+  // Cuts that may fall more than 3 frames from the capture's: Bandai's
+  // 22-joint body is HumanML3D's; CMU's has hands, fingers and thumbs the
+  // array lacks, which move one of 13 cuts of 131_03 by 32 frames (0.27 s).
+  int cuts_off = 0;
+};
+const JointSubset kHumanMl3dSubsets[] = {
+    {"cmu-131/131_03.bvh",
+     {"Hips",      "LeftHip",    "RightHip",    "lowerback", "LeftKnee",     "RightKnee",
+      "Chest",     "LeftAnkle",  "RightAnkle",  "Chest2",    "LeftToe",      "RightToe",
+      "Neck",      "LeftCollar", "RightCollar", "Head",      "LeftShoulder", "RightShoulder",
+      "LeftElbow", "RightElbow", "LeftWrist",   "RightWrist"},
+     1},
+    {"bandai-1/data/dataset-1_walk_normal_001.bvh",
+     {"Hips",       "UpperLeg_L", "UpperLeg_R", "Spine", "LowerLeg_L", "LowerLeg_R",
+      "Chest",      "Foot_L",     "Foot_R",     "Chest", "Toes_L",     "Toes_R",
+      "Neck",       "Shoulder_L", "Shoulder_R", "Head",  "UpperArm_L", "UpperArm_R",
+      "LowerArm_L", "LowerArm_R", "Hand_L",     "Hand_R"}},
+    {"bandai-1/data/dataset-1_dance-short_normal_001.bvh",
+     {"Hips",       "UpperLeg_L", "UpperLeg_R", "Spine", "LowerLeg_L", "LowerLeg_R",
+      "Chest",      "Foot_L",     "Foot_R",     "Chest", "Toes_L",     "Toes_R",
+      "Neck",       "Shoulder_L", "Shoulder_R", "Head",  "UpperArm_L", "UpperArm_R",
+      "LowerArm_L", "LowerArm_R", "Hand_L",     "Hand_R"}},
+};
+
+// The last frame of every leaf of a tree, in order.
+std::vector<int> leaf_ends(const std::vector<std::array<int, 4>>& nodes) {
+  std::vector<int> ends;
+  for (const auto& node : nodes)
+    if (node[2] < 0) ends.push_back(node[1]);
+  std::sort(ends.begin(), ends.end());
+  return ends;
+}
+
+TEST(FormatInput, AHumanMl3dArrayOfACaptureCutsWhereTheCaptureDoes) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
+  const auto dir = temp_dir("humanml3d");
+  for (const JointSubset& subset : kHumanMl3dSubsets) {
+    SCOPED_TRACE(subset.motion);
+    const fs::path bvh = testing::shared_data_dir() / subset.motion;
+    const nlohmann::json poses = run_json({"poses", "--space", "file", bvh.string()});
+    std::vector<std::size_t> columns;
+    for (const char* name : subset.joints) {
+      const auto& joints = poses["joints"];
+      const auto found = std::find(joints.begin(), joints.end(), name);
+      ASSERT_NE(found, joints.end()) << name;
+      columns.push_back(static_cast<std::size_t>(found - joints.begin()));
+    }
+    std::vector<double> values;
+    for (const auto& frame : poses["positions"])
+      for (std::size_t j : columns)
+        for (int axis = 0; axis < 3; ++axis) values.push_back(frame[j][axis].get<double>());
+    const std::size_t frames = poses["positions"].size();
+    const fs::path npy = dir / (bvh.stem().string() + ".npy");
+    testing::write_bytes(npy,
+                         testing::npy_bytes("(" + std::to_string(frames) + ", 22, 3)", values));
+    const double fps = 1.0 / poses["frame_time"].get<double>();
+    char fps_text[32];
+    std::snprintf(fps_text, sizeof fps_text, "%.9g", fps);
+    const std::vector<std::string> options{"--skeleton", "humanml3d", "--fps", fps_text};
+
+    const auto expected = leaf_ends(tree_nodes(bvh, dir / "bvh.tree.json"));
+    const auto cuts = leaf_ends(tree_nodes(npy, dir / "npy.tree.json", options));
+    ASSERT_EQ(cuts.size(), expected.size());
+    int worst = 0, off = 0;
+    for (std::size_t i = 0; i < cuts.size(); ++i) {
+      worst = std::max(worst, std::abs(cuts[i] - expected[i]));
+      off += std::abs(cuts[i] - expected[i]) > 3;
+    }
+    EXPECT_LE(off, subset.cuts_off);
+    std::cout << "[ humanml3d  ] " << subset.motion << ": " << cuts.size() << " leaves, " << off
+              << " cut(s) more than 3 frames from the BVH's (at most " << worst << ")\n";
+
+    // Its comic draws the whole figure: every bone but the zero-length
+    // ones, and a head disc (an SVG arc on each key pose's head).
+    const fs::path svg = dir / (bvh.stem().string() + ".svg");
+    std::vector<std::string> comic{"comic", npy.string(), "-o", svg.string(), "--panels", "3"};
+    comic.insert(comic.end(), options.begin(), options.end());
+    const auto drawn = testing::run_dyncomic(comic);
+    ASSERT_EQ(drawn.exit_code, 0) << drawn.err;
+    // The figure the comic draws: the body model of the array's poses.
+    LoadOptions load;
+    load.skeleton = "humanml3d";
+    load.fps = fps;
+    const Poses array_poses = load_motion(npy.string(), load).poses;
+    const BodyModel body = make_body_model(array_poses);
+    ASSERT_GE(body.head, 0);
+    EXPECT_EQ(array_poses.joint_names[static_cast<std::size_t>(body.head)], "head");
+    // 21 links, less Bandai's zero-length spine2 -> spine3 (both its Chest)
+    // and CMU's pelvis -> spine1 and spine3 -> collars (coincident joints).
+    std::size_t zero_links = 0;
+    for (std::size_t j = 1; j < 22; ++j) {
+      const int parent = array_poses.parents[j];
+      zero_links +=
+          (array_poses.at(0, static_cast<int>(j)) - array_poses.at(0, parent)).norm() < 1e-9;
+    }
+    EXPECT_EQ(body.bones.size(), 21 - zero_links);
+    EXPECT_LE(zero_links, 3u);
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace dyncomic
+
+namespace dyncomic {
+namespace {
+
+// What `poses --format json` writes reads back as the same motion: any
+// program can hand dyncomic positions that way.
+TEST(FormatInput, PosesJsonReadsBackAsTheMotionItCameFrom) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
+  const auto dir = temp_dir("poses-json");
+  const fs::path bvh = testing::shared_data_dir() / "bandai-1/data/dataset-1_walk_normal_001.bvh";
+  const fs::path json = dir / "walk.json";
+  ASSERT_EQ(testing::run_dyncomic({"poses", bvh.string(), "-o", json.string()}).exit_code, 0);
+  const nlohmann::json again = run_json({"poses", json.string()});
+  const nlohmann::json original = nlohmann::json::parse(read_text(json));
+  EXPECT_EQ(again["joints"], original["joints"]);
+  EXPECT_EQ(again["parents"], original["parents"]);
+  EXPECT_EQ(again["positions"], original["positions"]);
+  EXPECT_EQ(again["frame_time"], original["frame_time"]);
+  EXPECT_EQ(tree_nodes(json, dir / "json.tree.json"), tree_nodes(bvh, dir / "bvh.tree.json"));
+
+  // Every second frame: twice the frame time.
+  const fs::path every = dir / "every2.json";
+  ASSERT_EQ(testing::run_dyncomic({"poses", bvh.string(), "--every", "2", "-o", every.string()})
+                .exit_code,
+            0);
+  const nlohmann::json info = run_json({"info", "--json", every.string()});
+  EXPECT_EQ(info["frames"], 98);
+  EXPECT_NEAR(info["frame_time"].get<double>(), 2 * original["frame_time"].get<double>(), 1e-12);
+  EXPECT_EQ(info["format"], "dyncomic poses JSON");
+  fs::remove_all(dir);
+}
+
+TEST(FormatInput, InfoNamesTheFormatTheReaderAndTheAnimation) {
+  const auto dir = temp_dir("info");
+  const auto gltf = testing::write_gltf(dir, "two", true, true);
+  const auto text = testing::run_dyncomic({"info", gltf.string(), "--animation", "Idle"});
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("format      glTF 2.0 (read by Assimp 5."), std::string::npos)
+      << text.out;
+  EXPECT_NE(text.out.find("animation   1 'Idle' of 2: 0 'Walk' 1 'Idle'\n"), std::string::npos)
+      << text.out;
+  const nlohmann::json json = run_json({"info", "--json", gltf.string()});
+  EXPECT_EQ(json["animations"], nlohmann::json({"Walk", "Idle"}));
+  EXPECT_EQ(json["animation"], "Walk");
+
+  // Every command takes every format; a wrong option for the format is bad usage.
+  for (const char* command : {"tree", "comic", "timebar"}) {
+    std::vector<std::string> args{command, gltf.string()};
+    if (std::string(command) != "tree") args.insert(args.end(), {"-o", (dir / "x.svg").string()});
+    const auto result = testing::run_dyncomic(args);
+    EXPECT_EQ(result.exit_code, 0) << command << ": " << result.err;
+  }
+  const auto wrong = testing::run_dyncomic({"info", gltf.string(), "--skeleton", "kit"});
+  EXPECT_EQ(wrong.exit_code, 2);
+  EXPECT_EQ(wrong.err,
+            "dyncomic: --skeleton kit: glTF 2.0 files carry their skeleton; only .npy and .npz "
+            "arrays need one\n");
+  const auto missing = testing::run_dyncomic({"info", gltf.string(), "--animation", "Run"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.err,
+            "dyncomic: --animation Run: the file holds 2 animations: 0 'Walk', 1 'Idle'\n");
+  const auto format = testing::run_dyncomic({"info", gltf.string(), "--input-format", "obj"});
+  EXPECT_EQ(format.exit_code, 2);
   fs::remove_all(dir);
 }
 
