@@ -206,7 +206,9 @@ struct KeyTiming {
 KeyTiming key_timing(const aiAnimation& animation) {
   KeyTiming timing;
   std::vector<double> buffer;
-  double interval = std::numeric_limits<double>::infinity();
+  // Per key array: its median interval (which a key dropped here and there
+  // or rounding noise leaves alone) and how many intervals it has.
+  std::vector<std::pair<double, std::size_t>> medians;
   auto take = [&](const auto* keys, unsigned count) {
     if (!keys || count == 0) return;
     for (unsigned k = 0; k < count; ++k) {
@@ -214,10 +216,8 @@ KeyTiming key_timing(const aiAnimation& animation) {
       timing.first = std::min(timing.first, keys[k].mTime);
       timing.last = std::max(timing.last, keys[k].mTime);
     }
-    // The densest array sets the rate: its median interval, which a key
-    // dropped here and there or rounding noise leaves alone.
     const double median = median_interval(keys, count, buffer);
-    if (median > 0) interval = std::min(interval, median);
+    if (median > 0) medians.emplace_back(median, buffer.size());
   };
   for (unsigned c = 0; c < animation.mNumChannels; ++c) {
     const aiNodeAnim* channel = animation.mChannels ? animation.mChannels[c] : nullptr;
@@ -225,6 +225,24 @@ KeyTiming key_timing(const aiAnimation& animation) {
     take(channel->mPositionKeys, channel->mNumPositionKeys);
     take(channel->mRotationKeys, channel->mNumRotationKeys);
     take(channel->mScalingKeys, channel->mNumScalingKeys);
+  }
+  // The rate is the arrays' median interval weighted by their intervals: the
+  // dense, evenly keyed arrays outweigh a sparse one (two keys of a still
+  // joint) and one that Assimp subdivided (its FBX reader inserts keys where
+  // an Euler curve turns more than 180 degrees between two keys).
+  double interval = std::numeric_limits<double>::infinity();
+  if (!medians.empty()) {
+    std::sort(medians.begin(), medians.end());
+    std::size_t total = 0;
+    for (const auto& [median, weight] : medians) total += weight;
+    std::size_t seen = 0;
+    for (const auto& [median, weight] : medians) {
+      seen += weight;
+      if (2 * seen >= total) {
+        interval = median;
+        break;
+      }
+    }
   }
   timing.interval = std::isfinite(interval) ? interval : 0;
   return timing;
