@@ -104,7 +104,9 @@ class DeadlineHandler : public Assimp::ProgressHandler {
     if (std::chrono::steady_clock::now() > deadline_) expired_ = true;
     return !expired_;
   }
-  bool expired() const { return expired_; }
+  // Expired at a progress report or since: an import that ends late is
+  // refused as one stopped on time would be.
+  bool expired() const { return expired_ || std::chrono::steady_clock::now() > deadline_; }
 
  private:
   std::chrono::steady_clock::time_point deadline_;

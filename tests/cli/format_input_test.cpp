@@ -384,6 +384,12 @@ TEST(FormatInput, InfoNamesTheFormatTheReaderAndTheAnimation) {
             "dyncomic: --animation Run: the file holds 2 animations: 0 'Walk', 1 'Idle'\n");
   const auto format = testing::run_dyncomic({"info", gltf.string(), "--input-format", "obj"});
   EXPECT_EQ(format.exit_code, 2);
+  // Standard input in the format named.
+  const auto piped =
+      testing::run_dyncomic({"info", "-", "--input-format", "npy", "--skeleton", "humanml3d"},
+                            testing::npy_bytes("(4, 22, 3)", testing::chain_positions(4, 22)));
+  EXPECT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_NE(piped.out.find("frames      4 at 20 fps"), std::string::npos) << piped.out;
   fs::remove_all(dir);
 }
 

@@ -117,6 +117,19 @@ TEST(SceneReader, RefusesAnImportOverItsByteBudget) {
   }
 }
 
+TEST(SceneReader, RefusesAnImportPastItsDeadline) {
+  const TempDir dir("gltf-deadline");
+  const auto path = testing::write_gltf(dir.path(), "walk");
+  SceneReadOptions options;
+  options.time_limit = std::chrono::milliseconds(-1);
+  try {
+    read_scene_file(path.string(), options);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.message(), "the import took longer than the -1 ms allowed");
+  }
+}
+
 TEST(SceneReader, ReadsARealBinaryFbxRig) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   const auto path = testing::shared_data_dir() / "fbx" / "huesitos.fbx";
