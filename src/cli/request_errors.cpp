@@ -26,9 +26,20 @@ std::string describe_request_error(const RequestError& error) {
   // Library field → the option that sets it. A field without an option here
   // is printed as the library names it.
   static constexpr std::pair<std::string_view, std::string_view> kOptions[] = {
-      {"frames", "--frames"},         {"panels", "--panels"},       {"threshold", "--threshold"},
-      {"timebar_width", "--timebar"}, {"page", "--page"},           {"page_size", "--page"},
-      {"width", "--width"},           {"panel_height", "--height"}, {"dpi", "--dpi"},
+      {"frames", "--frames"},
+      {"format", "--input-format"},
+      {"fps", "--fps"},
+      {"animation", "--animation"},
+      {"skeleton", "--skeleton"},
+      {"array", "--array"},
+      {"panels", "--panels"},
+      {"threshold", "--threshold"},
+      {"timebar_width", "--timebar"},
+      {"page", "--page"},
+      {"page_size", "--page"},
+      {"width", "--width"},
+      {"panel_height", "--height"},
+      {"dpi", "--dpi"},
       {"title", "--title"},
   };
   std::string option = error.field();
