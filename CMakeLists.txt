@@ -13,6 +13,7 @@ endif()
 option(DYNCOMIC_BUILD_TESTS "Build the test suite" ON)
 option(DYNCOMIC_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 option(DYNCOMIC_WERROR "Treat warnings as errors" OFF)
+option(DYNCOMIC_SANITIZERS "Instrument with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Warnings on everywhere, none left (see docs/conventions.md).
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -23,6 +24,13 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 if(DYNCOMIC_WERROR)
   add_compile_options(-Werror)
+endif()
+# The checks a Release build leaves out: with asserts on (a Debug build),
+# every memory error and undefined behaviour aborts the test that meets it.
+if(DYNCOMIC_SANITIZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Dependencies: Debian 12 packages (see README and docs/dependencies.md).

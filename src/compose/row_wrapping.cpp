@@ -65,8 +65,14 @@ class RowLayers {
     if (r <= n_) fill(r, r, n_, r - 1, n_ - 1);
   }
 
-  // The breaks of the best wrapping of all panels in the rows added so far.
+  // The least cost of all panels in the rows added so far (infinite when no
+  // wrapping is allowed).
+  double cost() const { return current_[n_]; }
+
+  // The breaks of the best wrapping of all panels in the rows added so far;
+  // only when cost() is finite (else the splits lead nowhere).
   RowBreaks breaks() const {
+    assert(cost() < kInfinity);
     const int rows = static_cast<int>(split_.size());
     RowBreaks result;
     result.cost = current_[n_];
@@ -178,7 +184,12 @@ RowBreaks wrap_rows(std::span<const double> natural_widths, double gutter, doubl
   const RowCosts costs(natural_widths, gutter, row_width, min_row_scale);
   RowLayers layers(costs);
   for (int r = 1; r <= rows; ++r) layers.add_layer();
-  return layers.breaks();
+  if (layers.cost() < kInfinity) return layers.breaks();
+  // No wrapping keeps every row within the shrink limit: the best one
+  // without it, at the infinite cost that says so.
+  RowBreaks unlimited = wrap_rows(natural_widths, gutter, row_width, rows, 0);
+  unlimited.cost = kInfinity;
+  return unlimited;
 }
 
 RowBreaks wrap_rows_any_count(std::span<const double> natural_widths, double gutter,
@@ -186,6 +197,12 @@ RowBreaks wrap_rows_any_count(std::span<const double> natural_widths, double gut
   assert(1 <= max_rows && max_rows <= static_cast<int>(natural_widths.size()));
   const RowCosts costs(natural_widths, gutter, row_width, min_row_scale);
   RowBreaks result = wrap_free(costs);
+  if (!(result.cost < kInfinity)) {
+    // As wrap_rows: the best wrapping without the shrink limit, at infinite cost.
+    result = wrap_rows_any_count(natural_widths, gutter, row_width, max_rows, 0);
+    result.cost = kInfinity;
+    return result;
+  }
   // The least cost of k rows is convex in k: when the best wrapping needs
   // more rows than allowed, the best within the limit uses all of them.
   if (static_cast<int>(result.row_starts.size()) > max_rows)

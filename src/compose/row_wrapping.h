@@ -22,7 +22,8 @@ struct RowBreaks {
   std::vector<int> row_starts;
   // Σ over all rows (the last included) of (row_width − natural row length)²,
   // natural row length = Σ panel widths + gutters between them; points².
-  // Infinite when no wrapping keeps every row within the min_row_scale limit.
+  // Infinite when no wrapping keeps every row within the min_row_scale
+  // limit; row_starts are then those of the best wrapping without the limit.
   double cost = 0;
 };
 

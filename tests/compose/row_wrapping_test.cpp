@@ -70,6 +70,28 @@ TEST(RowWrapping, HandCases) {
   }
 }
 
+// Where no wrapping keeps every row within the shrink limit (four panels
+// of 200 pt, rows of 238 pt: two panels never shrink into a row, so three
+// rows cannot hold four panels), the cost says so and the breaks are still
+// breaks: from panel 0, increasing, those of the best wrapping without
+// the limit.
+TEST(RowWrapping, InfeasibleRowsGiveAnInfiniteCostAndValidBreaks) {
+  const std::vector<double> widths{200, 200, 200, 200};
+  const RowBreaks limited = wrap_rows(widths, 8, 238, 3, 0.8);
+  EXPECT_EQ(limited.cost, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(limited.row_starts, wrap_rows(widths, 8, 238, 3).row_starts);
+  ASSERT_EQ(limited.row_starts.size(), 3u);
+  EXPECT_EQ(limited.row_starts.front(), 0);
+  EXPECT_TRUE(std::is_sorted(limited.row_starts.begin(), limited.row_starts.end()));
+  // Four rows hold them, one each.
+  EXPECT_LT(wrap_rows(widths, 8, 238, 4, 0.8).cost, std::numeric_limits<double>::infinity());
+  // The free row count takes the four rows; with at most three none works.
+  const RowBreaks free = wrap_rows_any_count(widths, 8, 238, 3, 0.8);
+  EXPECT_EQ(free.cost, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(free.row_starts.front(), 0);
+  EXPECT_EQ(wrap_rows_any_count(widths, 8, 238, 4, 0.8).row_starts, (std::vector<int>{0, 1, 2, 3}));
+}
+
 TEST(RowWrapping, EqualsBruteForceOnThousandRandomInstances) {
   std::mt19937 rng(63);
   std::uniform_int_distribution<int> panel_count(1, 14);
