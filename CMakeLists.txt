@@ -30,6 +30,11 @@ endif()
 if(DYNCOMIC_SANITIZERS)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
+  # GCC 12 reports std::function inside std::regex as maybe uninitialised
+  # once instrumented (a false positive); the Release build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -1,3 +1,3 @@
-dyncomic_test_suite(dyncomic_layout_tests
+dyncomic_test_suite(layout
   SOURCES layout_test.cpp template_test.cpp resources_test.cpp color_test.cpp
   LIBS dyncomic::layout)

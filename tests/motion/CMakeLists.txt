@@ -1,5 +1,4 @@
-dyncomic_test_suite(motion_tests
+dyncomic_test_suite(motion
   SOURCES bvh_reader_test.cpp forward_kinematics_test.cpp normalize_test.cpp
           reference_positions_test.cpp examples_test.cpp scene_and_array_test.cpp
   LIBS dyncomic::motion dyncomic_examples dyncomic_test_motion PkgConfig::LIBZIP)
-target_include_directories(motion_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -3,6 +3,7 @@
 // Used by the reader test (library) and by the CLI test (exit code, stderr).
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -38,11 +39,15 @@ inline const std::string kValidBvh =
     "0 0 0 0 0 0 0 0 0\n"
     "1 0 0 0 0 0 0 90 0\n";
 
-// kValidBvh with the first occurrence of `from` replaced by `to`.
+// kValidBvh with the first occurrence of `from` replaced by `to`. A `from`
+// that kValidBvh does not hold is a mistake in the test, never the valid
+// file unchanged (which would let a case pass for the wrong reason).
 inline std::string valid_with(const std::string& from, const std::string& to) {
   std::string text = kValidBvh;
   const auto at = text.find(from);
-  if (at != std::string::npos) text.replace(at, from.size(), to);
+  if (at == std::string::npos)
+    throw std::logic_error("valid_with: the valid file holds no '" + from + "'");
+  text.replace(at, from.size(), to);
   return text;
 }
 

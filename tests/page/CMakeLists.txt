@@ -1,2 +1,2 @@
 # Lengths, page sizes and page geometry.
-dyncomic_test_suite(page_tests SOURCES length_test.cpp LIBS dyncomic::page)
+dyncomic_test_suite(page SOURCES length_test.cpp LIBS dyncomic::page)

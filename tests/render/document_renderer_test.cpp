@@ -18,8 +18,8 @@
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/tree/tree_builder.h"
 
-#include "pdf_inspect.h"
 #include "support/motion_files.h"
+#include "support/pdf_inspect.h"
 #include "support/shared_data.h"
 #include "synthetic_scene.h"
 
@@ -170,8 +170,7 @@ TEST(RenderDocument, TimebarFigure) {
 // Every shipped layout × template: qpdf finds no damage, pdffonts lists only
 // embedded fonts and no Type 3, the page size is the layout's.
 TEST(RenderDocument, ShippedLooksPassQpdfAndPdffonts) {
-  if (!testing::have_tool("qpdf") || !testing::have_tool("pdffonts"))
-    GTEST_SKIP() << "qpdf or pdffonts (poppler-utils) not installed";
+  if (!testing::expect_tool("qpdf") || !testing::expect_tool("pdffonts")) return;
   for (const std::string& layout_name : shipped_names(testing::project_data_dirs(), "layouts")) {
     for (const std::string& template_name :
          shipped_names(testing::project_data_dirs(), "templates")) {
@@ -269,8 +268,7 @@ TEST(RenderDocument, SvgParsesAndRenders) {
   EXPECT_NEAR(std::stod(root.attribute("width").value()), layout.media_width(), 0.01);
   EXPECT_NEAR(std::stod(root.attribute("height").value()), layout.media_height() * pages, 0.01);
   EXPECT_STREQ(root.child("title").text().get(), "Figure");
-  if (!testing::have_tool("rsvg-convert"))
-    GTEST_SKIP() << "rsvg-convert (librsvg2-bin) not installed";
+  if (!testing::expect_tool("rsvg-convert")) return;
   const std::string in = testing::write_temp_file(svg, ".svg");
   const std::string out = in + ".png";
   const testing::ToolResult converted =

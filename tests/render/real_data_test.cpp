@@ -13,8 +13,8 @@
 #include "dyncomic/render/document_renderer.h"
 #include "dyncomic/tree/tree_builder.h"
 
-#include "pdf_inspect.h"
 #include "support/motion_files.h"
+#include "support/pdf_inspect.h"
 #include "support/shared_data.h"
 
 namespace dyncomic {
@@ -39,8 +39,7 @@ using testing::squeeze;
 
 TEST(RealData, EveryMotionEveryLayoutEveryTemplate) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
-  const bool tools = testing::have_tool("qpdf") && testing::have_tool("pdffonts");
-  if (!tools) std::cerr << "qpdf or pdffonts missing: those two checks are skipped\n";
+  const bool tools = testing::expect_tool("qpdf") && testing::expect_tool("pdffonts");
   const std::vector<fs::path> files = motions();
   ASSERT_GE(files.size(), 14u);
   int documents = 0;

@@ -1,6 +1,6 @@
 # Tests of the snapshot stage (§4, §5.1). test_poses.h builds hand-made,
 # procedural and real motions for them and for the tree tests.
-dyncomic_test_suite(dyncomic_snapshot_tests
+dyncomic_test_suite(snapshot
   SOURCES
     body_analysis_test.cpp
     key_pose_selection_test.cpp

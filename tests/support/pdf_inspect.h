@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "dyncomic/compose/page_layout.h"
 #include "dyncomic/layout/color.h"
+#include "dyncomic/page/rect.h"
 
 namespace dyncomic::testing {
 
@@ -70,8 +70,10 @@ struct ToolResult {
 // Runs a shell command line (the tests build it from fixed tool names and temp paths).
 ToolResult run_tool(const std::string& command_line);
 
-// True when `tool` is on PATH.
-bool have_tool(const std::string& tool);
+// Whether `tool` (qpdf, pdffonts, rsvg-convert) is on the PATH; a test
+// failure when it is not, since the suite needs every tool of
+// .ci/debian-packages: a check never passes by being left out.
+bool expect_tool(const std::string& tool);
 
 // The fonts pdffonts lists: {name, type, embedded}.
 struct PdfFont {

@@ -1,4 +1,4 @@
-#include "pdf_inspect.h"
+#include "support/pdf_inspect.h"
 
 #include <algorithm>
 #include <cmath>
@@ -56,7 +56,10 @@ void walk_outline(PopplerIndexIter* iter, std::vector<std::string>& out) {
 PdfInfo read_pdf(const std::string& pdf) {
   PdfInfo info;
   PopplerDoc document(pdf);
-  if (document.doc == nullptr) return info;
+  if (document.doc == nullptr) {
+    ADD_FAILURE() << "Poppler cannot open the PDF (" << pdf.size() << " bytes)";
+    return info;
+  }
   if (gchar* t = poppler_document_get_title(document.doc)) {
     info.title = t;
     g_free(t);
@@ -139,7 +142,10 @@ double ink_fraction(const std::string& pdf, int page_index, const Rect& rect, un
 
 PdfRaster::PdfRaster(const std::string& pdf, double dpi) : scale_(dpi / 72.0) {
   PopplerDoc document(pdf);
-  if (document.doc == nullptr) return;
+  if (document.doc == nullptr) {
+    ADD_FAILURE() << "Poppler cannot open the PDF (" << pdf.size() << " bytes)";
+    return;
+  }
   for (int i = 0; i < poppler_document_get_n_pages(document.doc); ++i) {
     PopplerPage* page = poppler_document_get_page(document.doc, i);
     double w = 0, h = 0;
@@ -207,8 +213,13 @@ ToolResult run_tool(const std::string& command_line) {
   return result;
 }
 
-bool have_tool(const std::string& tool) {
-  return run_tool("command -v " + tool + " >/dev/null").exit_code == 0;
+bool expect_tool(const std::string& tool) {
+  const bool found = run_tool("command -v " + tool + " >/dev/null").exit_code == 0;
+  if (!found) {
+    ADD_FAILURE() << tool << " is missing: the tests need it (.ci/debian-packages; run "
+                  << ".ci/install-deps)";
+  }
+  return found;
 }
 
 std::vector<PdfFont> pdf_fonts(const std::string& pdf_path) {

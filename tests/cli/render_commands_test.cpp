@@ -10,7 +10,7 @@
 
 #include "dyncomic/layout/resources.h"
 
-#include "pdf_inspect.h"
+#include "support/pdf_inspect.h"
 #include "support/run_command.h"
 #include "support/shared_data.h"
 
@@ -259,7 +259,7 @@ TEST_F(RenderCli, ComicDrawsThePagesItPlans) {
   const auto plan = nlohmann::json::parse(read(path("walk.json")));
   EXPECT_NEAR(plan["page"]["width"].get<double>(), 595.276, 0.01);  // a4-storyboard
   expect_pdf_follows_plan(read(path("walk.pdf")), plan);
-  if (testing::have_tool("qpdf")) {
+  if (testing::expect_tool("qpdf")) {
     EXPECT_EQ(testing::run_tool("qpdf --check '" + path("walk.pdf") + "'").exit_code, 0);
     for (const testing::PdfFont& font : testing::pdf_fonts(path("walk.pdf"))) {
       EXPECT_TRUE(font.embedded) << font.name;
@@ -291,7 +291,7 @@ TEST_F(RenderCli, ComicWritesSvgAndPng) {
       0);
   const std::string svg = read(path("w.svg"));
   EXPECT_TRUE(svg.starts_with("<?xml")) << svg.substr(0, 40);
-  if (testing::have_tool("rsvg-convert")) {
+  if (testing::expect_tool("rsvg-convert")) {
     EXPECT_EQ(
         testing::run_tool("rsvg-convert -o '" + path("w.svg.png") + "' '" + path("w.svg") + "'")
             .exit_code,

@@ -12,7 +12,7 @@
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/page/length.h"
 
-#include "brute_force.h"
+#include "compose/brute_force.h"
 #include "support/run_command.h"
 #include "support/shared_data.h"
 
@@ -235,8 +235,11 @@ TEST(ComicCommand, FramesAndUpAxisSelectTheMotion) {
   // Frames count from the selection's first frame.
   const json plan = plan_of(kExample, {"--frames", "100:399", "--fit"});
   expect_valid_plan(plan, 300);
-  if (testing::shared_data_dir().empty()) return;
-  // A z-up motion read as z-up plans like its y-up source.
+}
+
+// A z-up motion read as z-up plans like its y-up source.
+TEST(ComicCommand, AZUpMotionReadAsZUpPlansLikeItsSource) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
   const json zup = plan_of(real_motion("zup/131_02_zup.bvh"), {"--up", "z", "--fit"});
   const json yup = plan_of(real_motion("cmu-131/131_02.bvh"), {"--fit"});
   EXPECT_EQ(zup["pages"][0]["rows"].size(), yup["pages"][0]["rows"].size());
