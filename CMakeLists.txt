@@ -63,8 +63,10 @@ pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 set(DYNCOMIC_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder with real motion capture for tests (../shared/data)")
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 add_subdirectory(examples)
+add_subdirectory(packaging)
 if(DYNCOMIC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -18,4 +18,14 @@ target_link_libraries(dyncomic PRIVATE dyncomic::pipeline CLI11::CLI11 nlohmann_
 set_target_properties(dyncomic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # Only the command knows the source tree it was built from (its last place
 # to look for data, cli/data_folders.h); the library does not.
-target_compile_definitions(dyncomic PRIVATE DYNCOMIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Where the command looks for its data (cli/data_folders.h): ../share/dyncomic
+# beside an installed copy (the data folder relative to the binary folder),
+# and, only when it runs from its build tree, the source tree it was built
+# from. The library knows neither.
+file(RELATIVE_PATH DYNCOMIC_DATA_FROM_BIN
+     ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/dyncomic)
+target_compile_definitions(dyncomic PRIVATE
+  DYNCOMIC_INSTALLED_DATA="${DYNCOMIC_DATA_FROM_BIN}"
+  DYNCOMIC_BUILD_DIR="${PROJECT_BINARY_DIR}"
+  DYNCOMIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+install(TARGETS dyncomic RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

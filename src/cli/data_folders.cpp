@@ -10,8 +10,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// An installed tree: bin/dyncomic and share/dyncomic/ under one prefix.
-constexpr std::string_view kInstalledData = "../share/dyncomic";
+// An installed tree: the data folder relative to the binary's
+// (../share/dyncomic for bin/dyncomic and share/dyncomic/ under one prefix).
+constexpr std::string_view kInstalledData = DYNCOMIC_INSTALLED_DATA;
 
 // The folder of the running executable (Linux: /proc/self/exe), empty when
 // it cannot be told.
@@ -28,9 +29,13 @@ const DataDirs& data_dirs() {
     DataDirs found;
     if (const char* env = std::getenv("DYNCOMIC_DATA_DIR"); env != nullptr && *env != '\0')
       found.emplace_back(env);
-    if (const fs::path exe = executable_dir(); !exe.empty())
-      found.push_back((exe / kInstalledData).lexically_normal());
-    found.emplace_back(DYNCOMIC_SOURCE_DIR);
+    const fs::path exe = executable_dir();
+    if (!exe.empty()) found.push_back((exe / kInstalledData).lexically_normal());
+    // The source tree only for the binary in its own build tree: a copied
+    // or installed one must not depend on a clone that may be gone.
+    std::error_code error;
+    if (!exe.empty() && fs::equivalent(exe, DYNCOMIC_BUILD_DIR, error))
+      found.emplace_back(DYNCOMIC_SOURCE_DIR);
     return found;
   }();
   return dirs;

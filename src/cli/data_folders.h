@@ -11,8 +11,8 @@ namespace dyncomic::cli {
 
 // The data folders searched, in order: $DYNCOMIC_DATA_DIR when set (a
 // studio's own collection), ../share/dyncomic beside the executable (an
-// installed or unpacked copy, wherever it was moved), the source tree the
-// executable was built from (a build tree). Worked out once.
+// installed or unpacked copy, wherever it was moved), and, for the binary
+// in its build tree only, the source tree it was built from. Worked out once.
 const DataDirs& data_dirs();
 
 // $SOURCE_DATE_EPOCH as a document date (seconds since 1970, UTC) when set

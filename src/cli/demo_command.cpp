@@ -31,9 +31,13 @@ struct DemoOptions {
 void run(const DemoOptions& options) {
   const std::filesystem::path motion = find_data_file(data_dirs(), kDemoMotion);
   if (motion.empty()) {
-    throw InputError(
-        {kDemoMotion, 0, 0},
-        "the shipped example motion is missing (set DYNCOMIC_DATA_DIR to the source tree)");
+    std::string searched;
+    for (const auto& dir : data_dirs()) searched += (searched.empty() ? "" : ", ") + dir.string();
+    throw InputError({kDemoMotion, 0, 0},
+                     "the shipped example motion is in none of the data folders (searched: " +
+                         (searched.empty() ? std::string("none") : searched) +
+                         "); install dyncomic, or set DYNCOMIC_DATA_DIR to a folder holding "
+                         "layouts/, templates/, fonts/ and examples/");
   }
   const RenderOptions render = render_options(options.render, motion.string());
   const Layout layout = load_layout(options.layout, data_dirs());

@@ -8,4 +8,4 @@ dyncomic_stage(compose
     row_wrapping.cpp
     timebar.cpp
   DEPENDS dyncomic::tree dyncomic::page
-  PRIVATE_LIBS nlohmann_json::nlohmann_json)
+  HEADER_LIBS nlohmann_json::nlohmann_json)

@@ -5,5 +5,5 @@ dyncomic_stage(motion
           motion_format.cpp input_file.cpp assimp_reader.cpp npy_reader.cpp
           skeleton_presets.cpp joint_positions.cpp json_input.cpp poses_json_reader.cpp
   DEPENDS dyncomic::common Eigen3::Eigen
-  PRIVATE_LIBS FastFloat::fast_float assimp::assimp xtensor PkgConfig::LIBZIP
-               nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS assimp::assimp PkgConfig::LIBZIP
+  HEADER_LIBS FastFloat::fast_float xtensor nlohmann_json::nlohmann_json)

@@ -13,8 +13,7 @@ dyncomic_stage(render
     background_sheet.cpp
     render_surface.cpp
     document_renderer.cpp
-  DEPENDS dyncomic::document
+  # Cairo, HarfBuzz and FreeType types appear in the stage's headers
+  # (render/panel_painter.h, render/shaped_text.h).
+  DEPENDS dyncomic::document PkgConfig::CAIRO PkgConfig::HARFBUZZ PkgConfig::FREETYPE
   PRIVATE_LIBS PkgConfig::POPPLER_GLIB PkgConfig::FONTCONFIG)
-# Cairo, HarfBuzz and FreeType types appear in the stage's headers
-# (render/panel_painter.h, render/shaped_text.h), which its tests use.
-target_link_libraries(dyncomic_render PUBLIC PkgConfig::CAIRO PkgConfig::HARFBUZZ PkgConfig::FREETYPE)

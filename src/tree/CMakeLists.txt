@@ -5,4 +5,4 @@ dyncomic_stage(tree
     tree_builder.cpp
     tree_json.cpp
   DEPENDS dyncomic::snapshot
-  PRIVATE_LIBS nlohmann_json::nlohmann_json)
+  HEADER_LIBS nlohmann_json::nlohmann_json)
