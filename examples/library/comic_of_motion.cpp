@@ -2,10 +2,6 @@
 // storyboard pages, through the library's one way in (motion/load.h) and
 // its stages, in the order the data flows (docs/architecture.md).
 #include <cstdio>
-#include <fstream>
-#include <span>
-#include <string>
-
 #include <dyncomic/common/error.h>
 #include <dyncomic/compose/page_planner.h>
 #include <dyncomic/document/comic_pages.h>
@@ -14,6 +10,9 @@
 #include <dyncomic/render/document_renderer.h>
 #include <dyncomic/snapshot/body_analysis.h>
 #include <dyncomic/tree/tree_builder.h>
+#include <fstream>
+#include <span>
+#include <string>
 
 int main(int argc, char** argv) {
   if (argc != 3) {
@@ -33,8 +32,7 @@ int main(int argc, char** argv) {
     RenderOptions options;  // PDF, dated 1970: the same bytes every run
     const std::string pdf = render_document(document, load_template("classic", data), options);
     std::ofstream(argv[2], std::ios::binary) << pdf;
-    std::printf("%s: %d leaves, %zu page(s)\n", argv[2], tree.leaf_count(),
-                document.pages.size());
+    std::printf("%s: %d leaves, %zu page(s)\n", argv[2], tree.leaf_count(), document.pages.size());
     return 0;
   } catch (const InputError& e) {  // bad input: file:line:col: message
     std::fprintf(stderr, "%s\n", e.what());
