@@ -29,8 +29,27 @@ constexpr int kTaperSteps = 8;
 constexpr double kArrowHalfWidth = 0.42;
 // The halo drawn under trajectories, points on each side.
 constexpr double kTrajectoryHalo = 0.7;
-// Shadow ellipses: height relative to width.
+// Shadow ellipses: height relative to width; half as wide as the pose is
+// across, plus a tenth of it on each side, and never narrower than
+// kMinShadowRadius (points), so a figure seen end-on still stands on one.
 constexpr double kShadowFlatness = 0.16;
+constexpr double kShadowRadiusPerPoseWidth = 0.55;
+constexpr double kMinShadowRadius = 2.0;
+// A trajectory shorter than this many line widths is a point (the joint
+// stays put): drawn as a dot of kStillDotRadius line widths.
+constexpr double kStillPathWidths = 2.0;
+constexpr double kStillDotRadius = 1.6;
+// The arrowhead takes at most this fraction of its path, so a short stroke
+// keeps some line before the head; the line runs on under the head for
+// kArrowOverlap of its length, so no gap shows at the head's base.
+constexpr double kArrowMaxPathFraction = 0.45;
+constexpr double kArrowOverlap = 0.25;
+// The dot at the start of a trajectory, in line widths: smaller on a
+// tapered line, whose start is thin.
+constexpr double kStartDotRadiusTapered = 0.9;
+constexpr double kStartDotRadius = 1.1;
+// Arrowheads shrink with the panel: never longer than its height over this.
+constexpr double kPanelHeightsPerCue = 3;
 
 void set_color(cairo_t* cr, const Color& c) { cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a); }
 
@@ -155,7 +174,8 @@ void paint_ground(cairo_t* cr, const Scene2D& scene, const SceneTransform& to_pa
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     const PoseBox& box = boxes[i];
     if (box.min.x() > box.max.x()) continue;
-    const double rx = std::max((box.max.x() - box.min.x()) * 0.55, 2.0);
+    const double rx =
+        std::max((box.max.x() - box.min.x()) * kShadowRadiusPerPoseWidth, kMinShadowRadius);
     const double ry = rx * kShadowFlatness;
     const double strength = ghost_strength(i, boxes.size(), look.figure.ghost_lightest);
     set_color(cr, mix(look.panel.fill, look.ground.color, strength));
@@ -229,18 +249,19 @@ void paint_trajectory(cairo_t* cr, const Scene2D::Trajectory& trajectory,
   const Color& fill = look.panel.fill;
   const bool arrow = look.cue == DirectionCue::kArrow || look.cue == DirectionCue::kArrowAndTaper;
   const bool taper = look.cue == DirectionCue::kTaper || look.cue == DirectionCue::kArrowAndTaper;
-  const double arrow_length = std::min(look.cue_size * cue_scale, length * 0.45);
+  const double arrow_length = std::min(look.cue_size * cue_scale, length * kArrowMaxPathFraction);
 
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   // A point-like path (standing still): a dot says "stays here".
-  if (length < 2 * width) {
+  if (length < kStillPathWidths * width) {
     set_color(cr, fill);
-    cairo_arc(cr, line.back().x(), line.back().y(), width * 1.6 + kTrajectoryHalo, 0,
+    cairo_arc(cr, line.back().x(), line.back().y(), width * kStillDotRadius + kTrajectoryHalo, 0,
               2 * std::numbers::pi);
     cairo_fill(cr);
     set_color(cr, style.color);
-    cairo_arc(cr, line.back().x(), line.back().y(), width * 1.6, 0, 2 * std::numbers::pi);
+    cairo_arc(cr, line.back().x(), line.back().y(), width * kStillDotRadius, 0,
+              2 * std::numbers::pi);
     cairo_fill(cr);
     return;
   }
@@ -250,7 +271,7 @@ void paint_trajectory(cairo_t* cr, const Scene2D::Trajectory& trajectory,
     const auto [back, after] = point_back_from_end(line, arrow_length);
     base = back;
     line.resize(after);
-    line.push_back(base + (tip - base) * 0.25);  // under the arrow's base, no gap
+    line.push_back(base + (tip - base) * kArrowOverlap);  // under the arrow's base, no gap
   }
   // Halo under the whole line.
   set_color(cr, fill);
@@ -280,8 +301,8 @@ void paint_trajectory(cairo_t* cr, const Scene2D::Trajectory& trajectory,
   }
   cairo_set_dash(cr, nullptr, 0, 0);
   // Start: a small dot, so the line's two ends are told apart even in grey.
-  cairo_arc(cr, page.front().x(), page.front().y(), width * (taper ? 0.9 : 1.1), 0,
-            2 * std::numbers::pi);
+  cairo_arc(cr, page.front().x(), page.front().y(),
+            width * (taper ? kStartDotRadiusTapered : kStartDotRadius), 0, 2 * std::numbers::pi);
   cairo_fill(cr);
   if (arrow && base != tip) {
     const Eigen::Vector2d along = (tip - base).normalized();
@@ -346,8 +367,7 @@ void paint_panel(cairo_t* cr, const Scene2D& scene, const Rect& panel, const Com
                ghost_strength(i, scene.key_poses.size(), look.figure.ghost_lightest), limb_width,
                halo);
   }
-  // Arrowheads shrink with the panel, never beyond a third of its height.
-  const double cue_scale = std::min(1.0, inner.h / (3 * look.cue_size));
+  const double cue_scale = std::min(1.0, inner.h / (kPanelHeightsPerCue * look.cue_size));
   for (std::size_t k = 0; k < scene.trajectories.size(); ++k) {
     paint_trajectory(cr, scene.trajectories[k], to_page, look.trajectories[k], look, cue_scale);
   }
