@@ -38,7 +38,8 @@ if(DYNCOMIC_SANITIZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Dependencies: Debian 12 packages (see README and docs/dependencies.md).
+# Dependencies: Debian 12 packages (.ci/debian-packages; docs/dependencies.md
+# says which stage uses which).
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(FastFloat REQUIRED)

@@ -1,9 +1,9 @@
-// Planning pages from a built snapshot tree (issue 4: a 10-minute 120 fps
+// Planning pages from a built snapshot tree (the target: a 10-minute 120 fps
 // motion's pages in under 1 s). The tree is built before timing starts.
 //
 // The real long motion is read from $DYNCOMIC_LONG_MOTION, default
 // /tmp/long.bvh, made with
-//   python3 ../shared/tools/concat_bvh.py /tmp/long.bvh ../shared/data/cmu-131/*.bvh --repeat 25
+//   python3 bench/concat_bvh.py /tmp/long.bvh ../shared/data/cmu-131/*.bvh --repeat 25
 // (83,575 frames at 120 fps, 11.6 minutes); its benchmarks are skipped, saying
 // so, where the file is absent.
 //

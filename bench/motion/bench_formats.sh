@@ -13,7 +13,7 @@ tmp=/tmp/dyncomic-bench-formats
 mkdir -p "$tmp"
 bvh=$tmp/long20.bvh
 # cmu-131 x 45: 150,435 frames at 120 fps = 20.9 minutes.
-[ -f "$bvh" ] || python3 ../shared/tools/concat_bvh.py "$bvh" ../shared/data/cmu-131/*.bvh --repeat 45
+[ -f "$bvh" ] || python3 bench/concat_bvh.py "$bvh" ../shared/data/cmu-131/*.bvh --repeat 45
 [ -f "$tmp/long20.gltf" ] || assimp export "$bvh" "$tmp/long20.gltf" -fgltf2 >/dev/null
 [ -f "$tmp/long20.glb" ] || assimp export "$bvh" "$tmp/long20.glb" -fglb2 >/dev/null
 [ -f "$tmp/long20.npy" ] || "$build/bench/motion/make_npy" "$bvh" "$tmp/long20.npy" "$tmp/long20.skeleton.json"

@@ -1,5 +1,5 @@
 #!/bin/sh
-# `dyncomic info` against `assimp info` on a long real motion (issue 2's target:
+# `dyncomic info` against `assimp info` on a long real motion (the reading target of bench/README.md:
 # at least 5x faster, peak memory under 10x the file size).
 #
 # usage: bench/motion/bench_info.sh [BUILD_DIR]   (default: build)
@@ -8,7 +8,7 @@ set -eu
 cd "$(dirname "$0")/../.."
 build=${1:-build}
 motion=/tmp/dyncomic-bench-cmu131x10.bvh
-[ -f "$motion" ] || python3 ../shared/tools/concat_bvh.py "$motion" ../shared/data/cmu-131/*.bvh --repeat 10
+[ -f "$motion" ] || python3 bench/concat_bvh.py "$motion" ../shared/data/cmu-131/*.bvh --repeat 10
 size=$(stat -c %s "$motion")
 echo "motion: $motion ($size bytes, $(grep -m1 Frames: "$motion"))"
 hyperfine --warmup 2 --runs 15 --export-json /tmp/dyncomic-bench-info.json \

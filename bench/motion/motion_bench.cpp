@@ -1,6 +1,6 @@
 // Parse and forward kinematics of a long real motion.
 //
-//   python3 ../shared/tools/concat_bvh.py /tmp/cmu131x10.bvh ../shared/data/cmu-131/*.bvh --repeat
+//   python3 bench/concat_bvh.py /tmp/cmu131x10.bvh ../shared/data/cmu-131/*.bvh --repeat
 //   10 build/bench/motion/motion_bench /tmp/cmu131x10.bvh
 #include <fstream>
 #include <iostream>

@@ -1,4 +1,4 @@
-# render benchmarks (issue 5): the a4-storyboard PDF of a 10-minute 120 fps
+# render benchmarks (bench/README.md): the a4-storyboard PDF of a 10-minute 120 fps
 # motion, tree included, within 30 s. bench_comic.sh builds the motion and
 # times it; dyncomic_render_bench FILE.bvh times the stages through the library.
 add_executable(dyncomic_render_bench render_bench.cpp)

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Issue 5's target: the a4-storyboard PDF of a 10-minute 120 fps motion, tree
+# The publishing target (bench/README.md): the a4-storyboard PDF of a 10-minute 120 fps motion, tree
 # included, within 30 s on this machine. Times the real command end to end
 # (reading, tree, plan, pages), then the library stages.
 #
@@ -10,7 +10,7 @@ cd "$(dirname "$0")/../.."
 build=${1:-build}
 motion=/tmp/dyncomic-bench-10min.bvh
 # cmu-131's three clips (3,343 frames at 120 fps) 22 times: 73,546 frames, 10.2 minutes.
-[ -f "$motion" ] || python3 ../shared/tools/concat_bvh.py "$motion" ../shared/data/cmu-131/*.bvh --repeat 22
+[ -f "$motion" ] || python3 bench/concat_bvh.py "$motion" ../shared/data/cmu-131/*.bvh --repeat 22
 echo "motion: $motion ($(stat -c %s "$motion") bytes, $(grep -m1 Frames: "$motion"), 120 fps)"
 out=/tmp/dyncomic-bench-10min.pdf
 if "$build/dyncomic" comic --help 2>/dev/null | grep -q -- "--layout"; then

@@ -1,4 +1,4 @@
-// The publishing path of a long real motion, stage by stage (issue 5: the
+// The publishing path of a long real motion, stage by stage (the target: the
 // a4-storyboard PDF of a 10-minute 120 fps motion, tree included, in 30 s).
 //
 // usage: dyncomic_render_bench MOTION.bvh [benchmark flags]

@@ -3,7 +3,7 @@
 #   trees on real data;
 # - dyncomic_tree_calibration FILE.bvh...: the calibration and accuracy report;
 # - time_tree.sh: /usr/bin/time -v on `dyncomic tree` for a 10-minute 120 fps
-#   motion and its eighth (issue 3's speed, memory and growth targets).
+#   motion and its eighth (the speed, memory and growth targets of bench/README.md).
 add_executable(dyncomic_tree_calibration tree_calibration.cpp)
 target_link_libraries(dyncomic_tree_calibration PRIVATE dyncomic::tree)
 

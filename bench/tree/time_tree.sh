@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Times `dyncomic tree` on a 10-minute 120 fps motion and on its first eighth
-# with /usr/bin/time -v, and checks issue 3's targets:
+# with /usr/bin/time -v, and checks the tree's targets (bench/README.md):
 #   - the 10-minute tree in under 20 s with a peak memory under 1 GB;
 #   - near-linear growth: 8× the frames in at most 12× the time.
 #
 # usage: bench/tree/time_tree.sh [BUILD_DIR]   (default: build)
 # The motions are made under /tmp (never in the repository) from the cmu-131
-# clips with ../shared/tools/concat_bvh.py; 22 repeats of the three clips give
+# clips with bench/concat_bvh.py; 22 repeats of the three clips give
 # 73,546 frames (10.2 minutes at 120 fps).
 set -euo pipefail
 
@@ -21,7 +21,7 @@ mkdir -p "$work"
 long="$work/cmu131_10min.bvh"
 eighth="$work/cmu131_10min_eighth.bvh"
 if [[ ! -f "$long" ]]; then
-  python3 "$shared/tools/concat_bvh.py" "$long" "$shared"/data/cmu-131/*.bvh --repeat 22 >&2
+  python3 "$root/bench/concat_bvh.py" "$long" "$shared"/data/cmu-131/*.bvh --repeat 22 >&2
 fi
 if [[ ! -f "$eighth" ]]; then
   # The first eighth of the frames of the same motion.

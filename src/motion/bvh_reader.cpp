@@ -1,6 +1,6 @@
 // BVH reader.
 //
-// The format as found in the wild (DESIGN §3.1): any channel order, 0–6
+// The format as found in the wild (docs/motion.md): any channel order, 0–6
 // channels on any joint, several ROOTs, `End Site` in any letter case, braces
 // on the joint's own line or not, joint names with spaces, tabs, CRLF or lone
 // CR line ends, blank lines, a UTF-8 BOM, `Frames:` followed by tabs, numbers

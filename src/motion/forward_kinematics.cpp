@@ -1,4 +1,4 @@
-// Forward kinematics with Eigen (DESIGN §3.1).
+// Forward kinematics with Eigen (docs/motion.md, "Forward kinematics").
 #include "dyncomic/motion/forward_kinematics.h"
 
 #include <algorithm>

@@ -33,7 +33,7 @@ struct Poses {
   // 1 where the link from the joint to its parent keeps its length over the
   // motion and is not degenerate: a bone. 0 for roots and for helper links
   // such as Bandai's joint_Root→Hips, which drawing, trajectory choice and
-  // pose distance leave out (DESIGN §3.1).
+  // pose distance leave out (docs/motion.md, "Bones, helper links, points").
   std::vector<std::uint8_t> is_bone;
   // 1 where that link's length changes over the motion (a helper link); the
   // other non-bones are roots and zero-length links (coincident joints).

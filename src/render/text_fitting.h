@@ -1,4 +1,4 @@
-// Fitting a caption into its box: shrink, then wrap, never spill (§3.6 of DESIGN).
+// Fitting a caption into its box: shrink, then wrap, never spill (docs/publishing.md).
 //
 // A pure function over measured text, as minikin's line breaker is: the
 // caller says how wide a string is at 1 pt, the fitter says at which size

@@ -12,7 +12,7 @@
 // longer: a step is seen from the side, a walk along a circle from above, as
 // in the paper's figures — while making it independent of the file's unit.
 // (Normalising each term by its maximum over the sampled directions, the
-// other reading DESIGN §3.3 offers, would weigh one pose as much as a
+// other way to make them comparable, would weigh one pose as much as a
 // ten-minute path and always choose the side view; docs/method.md.)
 //
 // Directions: a 10° latitude/longitude grid over the upper hemisphere. The

@@ -20,8 +20,8 @@ inline constexpr double kLengthWeight = 0.01;  // w3
 inline constexpr double kPoseSigma = 0.03;   // σ1
 inline constexpr double kLengthSigma = 1.0;  // σ2, per second
 
-// C'plane (Eq. 3 and 6; Eq. 3 is printed garbled, we read it as DESIGN §3.4
-// does): the angle between the two view directions over 90°, capped at 1.
+// C'plane (Eq. 3 and 6; Eq. 3 is printed garbled, docs/method.md says how we
+// read it): the angle between the two view directions over 90°, capped at 1.
 double plane_term(const Eigen::Vector3d& view_a, const Eigen::Vector3d& view_b);
 
 // C'length (Eq. 5 and 8): 1 − exp(−σ2 |‖a‖ − ‖b‖|), durations in seconds so

@@ -22,7 +22,7 @@ namespace {
 using nlohmann::json;
 using testing::run_dyncomic;
 
-const std::string kExample = std::string(DYNCOMIC_SOURCE_DIR) + "/examples/walk_and_wave.bvh";
+const std::string kExample = testing::example_motion().string();
 
 std::string real_motion(const std::string& relative) {
   return (testing::shared_data_dir() / relative).string();

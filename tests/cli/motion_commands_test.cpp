@@ -15,7 +15,7 @@ namespace {
 using nlohmann::json;
 using testing::run_dyncomic;
 
-const std::string kExample = std::string(DYNCOMIC_SOURCE_DIR) + "/examples/walk_and_wave.bvh";
+const std::string kExample = testing::example_motion().string();
 
 TEST(InfoCommand, DescribesTheShippedExample) {
   const auto result = run_dyncomic({"info", "--json", kExample});

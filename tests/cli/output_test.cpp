@@ -12,13 +12,14 @@
 #include <gtest/gtest.h>
 
 #include "support/run_command.h"
+#include "support/shared_data.h"
 
 namespace dyncomic {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kExample = std::string(DYNCOMIC_SOURCE_DIR) + "/examples/walk_and_wave.bvh";
+const std::string kExample = testing::example_motion().string();
 
 fs::path temp_dir(const std::string& name) {
   const auto dir = fs::temp_directory_path() /

@@ -158,8 +158,7 @@ TEST_F(RenderCli, BadUsage) {
 // The library names the parameter, the command line its option and what
 // was typed: every one of these is bad usage (exit 2), never bad input.
 TEST_F(RenderCli, RequestErrorsNameTheOption) {
-  const std::string example =
-      (testing::test_source_dir().parent_path() / "examples/walk_and_wave.bvh").string();
+  const std::string example = testing::example_motion().string();
   const struct {
     std::vector<std::string> args;
     std::string message;
@@ -251,7 +250,7 @@ void expect_pdf_follows_plan(const std::string& pdf, const nlohmann::json& plan,
 }
 
 TEST_F(RenderCli, ComicDrawsThePagesItPlans) {
-  const std::string example = std::string(DYNCOMIC_SOURCE_DIR) + "/examples/walk_and_wave.bvh";
+  const std::string example = testing::example_motion().string();
   const auto result = run_dyncomic({"comic", example, "-o", path("walk.pdf"), "--plan",
                                     path("walk.json"), "--panels", "12", "--template", "paper"});
   ASSERT_EQ(result.exit_code, 0) << result.err;
@@ -285,7 +284,7 @@ TEST_F(RenderCli, ComicOnRealDataInEveryLayout) {
 }
 
 TEST_F(RenderCli, ComicWritesSvgAndPng) {
-  const std::string example = std::string(DYNCOMIC_SOURCE_DIR) + "/examples/walk_and_wave.bvh";
+  const std::string example = testing::example_motion().string();
   ASSERT_EQ(
       run_dyncomic({"comic", example, "-o", path("w.svg"), "--layout", "figure-strip"}).exit_code,
       0);
@@ -312,7 +311,7 @@ TEST_F(RenderCli, ComicWritesSvgAndPng) {
 }
 
 TEST_F(RenderCli, ComicIsByteIdenticalAndTakesAJapaneseTitle) {
-  const std::string example = std::string(DYNCOMIC_SOURCE_DIR) + "/examples/walk_and_wave.bvh";
+  const std::string example = testing::example_motion().string();
   const std::string title = "\xE6\xAD\xA9\xE3\x81\x8F\xE4\xBA\xBA";  // 歩く人
   for (const char* name : {"a.pdf", "b.pdf", "a.svg", "b.svg"})
     ASSERT_EQ(run_dyncomic({"comic", example, "-o", path(name), "--title", title}).exit_code, 0);
@@ -324,7 +323,7 @@ TEST_F(RenderCli, ComicIsByteIdenticalAndTakesAJapaneseTitle) {
 }
 
 TEST_F(RenderCli, ComicFailuresLeaveNoOutput) {
-  const std::string example = std::string(DYNCOMIC_SOURCE_DIR) + "/examples/walk_and_wave.bvh";
+  const std::string example = testing::example_motion().string();
   const std::string layout = write("bad.xml", "<layout>\n  <panels height=\"-4mm\"/>\n</layout>\n");
   const auto bad_layout = run_dyncomic({"comic", example, "-o", path("x.pdf"), "--layout", layout});
   EXPECT_EQ(bad_layout.exit_code, 1);

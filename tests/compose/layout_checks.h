@@ -1,4 +1,4 @@
-// The properties every planned comic must have (issue 4, "What must hold"),
+// The properties every planned comic must have (docs/composition.md),
 // as gtest expectations, for synthetic and real trees alike.
 #pragma once
 

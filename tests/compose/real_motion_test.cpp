@@ -1,5 +1,5 @@
 // Composition on the snapshot trees of every motion under ../shared/data
-// (issue 4, "What must hold"): every mode tiles all frames in order inside the
+// (docs/composition.md): every mode tiles all frames in order inside the
 // margins without overlaps, --panels N gives N panels for every N, larger
 // pages never get fewer panels, time bars are locally optimal.
 #include <algorithm>

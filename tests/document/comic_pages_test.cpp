@@ -6,34 +6,16 @@
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/tree/tree_builder.h"
 
-#include "support/motion_files.h"
+#include "support/example_tree.h"
 #include "support/shared_data.h"
 
 namespace dyncomic {
 namespace {
 
-// The shipped example, its body and tree.
-struct Example {
-  Poses poses;
-  BodyAnalysis body;
-  SnapshotTree tree;
-};
-const Example& example() {
-  static const Example value = [] {
-    Example e;
-    e.poses = testing::load_poses(testing::test_source_dir().parent_path() /
-                                  "examples/walk_and_wave.bvh");
-    e.body = analyze_body(e.poses);
-    e.tree = build_snapshot_tree(e.poses, e.body);
-    return e;
-  }();
-  return value;
-}
-
 // One outline entry per motion, one child per page when a motion takes
 // several; every page of every motion in one document.
 TEST(ComicDocument, OutlinePerMotion) {
-  const Example& e = example();
+  const testing::ExampleTree& e = testing::example_tree();
   const Layout layout = load_layout("letter-landscape", testing::project_data_dirs());
   PlanRequest all;
   all.mode = PlanRequest::Mode::kPanels;
@@ -60,7 +42,7 @@ TEST(ComicDocument, OutlinePerMotion) {
 // bleed, every panel's picture and caption box, headers and footers with
 // their placeholders replaced, and where each text came from.
 TEST(ComicDocument, PagesCarryTheirBandsAndCaptions) {
-  const Example& e = example();
+  const testing::ExampleTree& e = testing::example_tree();
   const Layout layout = load_layout("comic-book", testing::project_data_dirs());
   PlanRequest request;
   request.mode = PlanRequest::Mode::kPanels;

@@ -6,28 +6,11 @@
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/tree/tree_builder.h"
 
-#include "support/motion_files.h"
+#include "support/example_tree.h"
 #include "support/shared_data.h"
 
 namespace dyncomic {
 namespace {
-
-struct Example {
-  Poses poses;
-  BodyAnalysis body;
-  SnapshotTree tree;
-};
-const Example& example() {
-  static const Example value = [] {
-    Example e;
-    e.poses = testing::load_poses(testing::test_source_dir().parent_path() /
-                                  "examples/walk_and_wave.bvh");
-    e.body = analyze_body(e.poses);
-    e.tree = build_snapshot_tree(e.poses, e.body);
-    return e;
-  }();
-  return value;
-}
 
 PageLayout plan_timebar(const SnapshotTree& tree, const PageGeometry& page, double bar) {
   PlanRequest request;
@@ -60,7 +43,7 @@ TEST(TimebarFigure, PageIsTheBarAndItsBands) {
 // are as high as the figure's plans and draws the same panels as `dyncomic
 // timebar`, and both documents have the same time axis.
 TEST(TimebarDocument, TheComicModeAndTheFigureAreOneTimeBar) {
-  const Example& e = example();
+  const testing::ExampleTree& e = testing::example_tree();
   const double width = 180 * kPointsPerMillimetre, height = 25 * kPointsPerMillimetre;
   const Layout figure = timebar_figure_layout(width, height, true);
   const double bar = timebar_figure_bar(width);
@@ -98,7 +81,7 @@ TEST(TimebarDocument, TheComicModeAndTheFigureAreOneTimeBar) {
 // at both ends and between panels, ticks inside the bar, the last labelled
 // with its unit.
 TEST(TimebarDocument, TheAxisTilesTheBar) {
-  const Example& e = example();
+  const testing::ExampleTree& e = testing::example_tree();
   const Layout figure = timebar_figure_layout(200 * kPointsPerMillimetre, 70, false);
   const double bar = timebar_figure_bar(200 * kPointsPerMillimetre);
   const PageLayout plan = plan_timebar(e.tree, figure.geometry, bar);

@@ -138,7 +138,7 @@ TEST(ReadLayoutFile, MissingFile) {
   }
 }
 
-// The shipped layouts (DESIGN §3.6, issue 5): sizes as their names say.
+// The shipped layouts (docs/layout-format.md): sizes as their names say.
 TEST(ShippedLayouts, SizesAndBands) {
   struct Case {
     const char* name;

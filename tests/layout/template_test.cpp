@@ -136,7 +136,7 @@ TEST(ShippedTemplates, AllParseWithTheirFonts) {
     EXPECT_EQ(t.name, name);
     for (const FontStyle* font : {&t.caption_font, &t.header_font, &t.footer_font})
       EXPECT_TRUE(fs::is_regular_file(font->file)) << font->file;
-    // Two trajectories that differ (DESIGN §3.6).
+    // Two trajectories that differ (docs/template-format.md).
     EXPECT_NE(t.trajectories[0].color, t.trajectories[1].color);
   }
   EXPECT_NE(

@@ -18,6 +18,7 @@
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/tree/tree_builder.h"
 
+#include "support/example_tree.h"
 #include "support/motion_files.h"
 #include "support/pdf_inspect.h"
 #include "support/shared_data.h"
@@ -120,10 +121,7 @@ TEST(RenderDocument, LongCaptionsStayInTheirBoxes) {
 // The shipped example as two comics in one PDF: the outline reads back, one
 // entry per motion and one child per page of a motion with several.
 TEST(RenderDocument, OutlineReadsBack) {
-  const Poses poses =
-      testing::load_poses(testing::test_source_dir().parent_path() / "examples/walk_and_wave.bvh");
-  const BodyAnalysis body = analyze_body(poses);
-  const SnapshotTree tree = build_snapshot_tree(poses, body);
+  const auto& [poses, body, tree] = testing::example_tree();
   const Layout layout = load_layout("letter-landscape", testing::project_data_dirs());
   PlanRequest all;
   all.mode = PlanRequest::Mode::kPanels;
@@ -145,10 +143,7 @@ TEST(RenderDocument, OutlineReadsBack) {
 // A time-bar document is one page of its figure's size, its title and tick
 // labels extractable text.
 TEST(RenderDocument, TimebarFigure) {
-  const Poses poses =
-      testing::load_poses(testing::test_source_dir().parent_path() / "examples/walk_and_wave.bvh");
-  const BodyAnalysis body = analyze_body(poses);
-  const SnapshotTree tree = build_snapshot_tree(poses, body);
+  const auto& [poses, body, tree] = testing::example_tree();
   const double width = 150 * kPointsPerMillimetre;
   const Layout figure = timebar_figure_layout(width, 60, true);
   PlanRequest request;

@@ -1,4 +1,4 @@
-// Issue 5, "What must hold", on real motion capture: every motion of
+// Publishing (docs/publishing.md) on real motion capture: every motion of
 // ../shared/data/cmu-* and a sample of bandai-1, with every shipped layout ×
 // template, read back as a user's tools would.
 #include <cmath>

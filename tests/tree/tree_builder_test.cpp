@@ -19,7 +19,7 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180;
 
-// Every structural promise of SnapshotTree and issue 3 ("What must hold").
+// Every structural promise of SnapshotTree (tree/snapshot_tree.h).
 void check_invariants(const SnapshotTree& tree, const Poses& poses) {
   const int leaves = tree.leaf_count();
   ASSERT_GE(leaves, 1);
