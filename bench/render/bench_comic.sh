@@ -26,4 +26,4 @@ if "$build/dyncomic" comic --help 2>/dev/null | grep -q -- "--layout"; then
 else
   echo "dyncomic comic cannot write pages yet: timing the library stages only"
 fi
-"$build/bench/render/dyncomic_render_bench" "$motion"
+"$build/bench/render/render_bench" "$motion"

@@ -1,7 +1,7 @@
 // The publishing path of a long real motion, stage by stage (the target: the
 // a4-storyboard PDF of a 10-minute 120 fps motion, tree included, in 30 s).
 //
-// usage: dyncomic_render_bench MOTION.bvh [benchmark flags]
+// usage: render_bench MOTION.bvh [benchmark flags]
 // (bench_comic.sh makes the 10-minute motion from cmu-131 and runs this.)
 // Reading the motion happens once, before timing; each benchmark then times
 // what it names, from the poses on.

@@ -15,7 +15,7 @@ root="$(cd "$here/../.." && pwd)"
 build="${1:-$root/build}"
 dyncomic="$build/dyncomic"
 shared="$root/../shared"
-work="${TMPDIR:-/tmp}/dyncomic_tree_bench"
+work="${TMPDIR:-/tmp}/tree_bench"
 mkdir -p "$work"
 
 long="$work/cmu131_10min.bvh"

@@ -1,6 +1,6 @@
 // Calibration and accuracy report for the tree stage (docs/method.md).
 //
-//   dyncomic_tree_calibration FILE.bvh...   (e.g. ../shared/data/bandai-1/data/*.bvh)
+//   tree_calibration FILE.bvh...   (e.g. ../shared/data/bandai-1/data/*.bvh)
 //
 // Over the internal nodes of the trees of all files it prints how C_pose,
 // C'pose, C'plane, C'length and C are distributed (quantiles), how they

@@ -17,10 +17,7 @@ namespace {
 TEST(ComicDocument, OutlinePerMotion) {
   const testing::ExampleTree& e = testing::example_tree();
   const Layout layout = load_layout("letter-landscape", testing::project_data_dirs());
-  PlanRequest all;
-  all.mode = PlanRequest::Mode::kPanels;
-  all.panels = e.tree.leaf_count();
-  const PageLayout many = plan_pages(e.tree, layout.geometry, all);
+  const PageLayout many = plan_pages(e.tree, layout.geometry, testing::every_leaf(e.tree));
   const PageLayout few = plan_pages(e.tree, layout.geometry, PlanRequest{});
   ASSERT_GE(many.pages.size(), 2u);
   const std::vector<ComicSection> sections{{&e.poses, &e.body.body, &e.tree, &many, "all leaves"},
@@ -44,10 +41,7 @@ TEST(ComicDocument, OutlinePerMotion) {
 TEST(ComicDocument, PagesCarryTheirBandsAndCaptions) {
   const testing::ExampleTree& e = testing::example_tree();
   const Layout layout = load_layout("comic-book", testing::project_data_dirs());
-  PlanRequest request;
-  request.mode = PlanRequest::Mode::kPanels;
-  request.panels = e.tree.leaf_count();
-  const PageLayout plan = plan_pages(e.tree, layout.geometry, request);
+  const PageLayout plan = plan_pages(e.tree, layout.geometry, testing::every_leaf(e.tree));
   const ComicSection section{&e.poses, &e.body.body, &e.tree, &plan, ""};
   const ComicDocument document = make_comic_document(std::span(&section, 1), layout, "");
   EXPECT_EQ(document.title, "walk_and_wave");  // the motion's name when none is given

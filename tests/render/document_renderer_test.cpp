@@ -123,10 +123,7 @@ TEST(RenderDocument, LongCaptionsStayInTheirBoxes) {
 TEST(RenderDocument, OutlineReadsBack) {
   const auto& [poses, body, tree] = testing::example_tree();
   const Layout layout = load_layout("letter-landscape", testing::project_data_dirs());
-  PlanRequest all;
-  all.mode = PlanRequest::Mode::kPanels;
-  all.panels = tree.leaf_count();
-  const PageLayout many = plan_pages(tree, layout.geometry, all);
+  const PageLayout many = plan_pages(tree, layout.geometry, testing::every_leaf(tree));
   const PageLayout few = plan_pages(tree, layout.geometry, PlanRequest{});
   const std::vector<ComicSection> sections{{&poses, &body.body, &tree, &many, "all leaves"},
                                            {&poses, &body.body, &tree, &few, ""}};

@@ -3,6 +3,7 @@
 // the stages that start from a tree (document/, render/).
 #pragma once
 
+#include "dyncomic/compose/page_planner.h"
 #include "dyncomic/snapshot/body_analysis.h"
 #include "dyncomic/tree/tree_builder.h"
 
@@ -26,6 +27,14 @@ inline const ExampleTree& example_tree() {
     return e;
   }();
   return example;
+}
+
+// The request for the longest comic of `tree`: every leaf a panel.
+inline PlanRequest every_leaf(const SnapshotTree& tree) {
+  PlanRequest request;
+  request.mode = PlanRequest::Mode::kPanels;
+  request.panels = tree.leaf_count();
+  return request;
 }
 
 }  // namespace dyncomic::testing
