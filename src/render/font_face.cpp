@@ -48,9 +48,11 @@ FT_Library freetype() {
   return library;
 }
 
+// Never destroyed, as the faces in it (FontFace): Cairo may use them up to
+// the process's very end.
 std::map<std::pair<std::string, int>, std::unique_ptr<FontFace>>& loaded_faces() {
-  static std::map<std::pair<std::string, int>, std::unique_ptr<FontFace>> faces;
-  return faces;
+  static auto* faces = new std::map<std::pair<std::string, int>, std::unique_ptr<FontFace>>;
+  return *faces;
 }
 
 // Typographic ascent and descent: OS/2 when present (what layout engines
