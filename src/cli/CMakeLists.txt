@@ -15,9 +15,12 @@ add_executable(dyncomic
   timebar_command.cpp
   demo_command.cpp)
 target_link_libraries(dyncomic PRIVATE dyncomic::pipeline CLI11::CLI11 nlohmann_json::nlohmann_json)
+# Every command file includes CLI11, whose inline code each compiles again:
+# option parsing needs no -O3, and at -O1 the command's own files build in
+# 60% of the time (61 s of CPU instead of 100 s; the pipeline it calls
+# stays optimised).
+target_compile_options(dyncomic PRIVATE $<$<CONFIG:Release>:-O1>)
 set_target_properties(dyncomic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-# Only the command knows the source tree it was built from (its last place
-# to look for data, cli/data_folders.h); the library does not.
 # Where the command looks for its data (cli/data_folders.h): ../share/dyncomic
 # beside an installed copy (the data folder relative to the binary folder),
 # and, only when it runs from its build tree, the source tree it was built
