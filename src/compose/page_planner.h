@@ -33,13 +33,16 @@ struct PlanRequest {
 };
 
 // The combining complexity below which kDefault collapses a node (§6.1's
-// default comic). Our calibration on the 184 motions of ../shared/data (trees
-// of the tree stage as of commit 6363229): the median merge has C = 0.56
-// (10 % below 0.35, 10 % above 0.91); at 0.5 the default comic of the median
-// motion shows half its leaves (3 panels; 1 to 10 for four motions in five),
-// a compact comic that still splits where pose or view change. Recalibrate
-// when the scale of Eq. 9 changes.
-inline constexpr double kDefaultComplexityThreshold = 0.5;
+// default comic): 1.5 is the complexity of merging two halves of a τ-second
+// duration (5 s, combining_complexity.h) whose views and poses are alike, so
+// the default comic shows no such duration undivided. Calibrated on the 184
+// motions of ../shared/data (docs/composition.md): the median motion's
+// default comic has 3 panels (10 % of motions 1, 90 % at most 6; 26 motions
+// one panel), as at the threshold 0.5 of the trees before C'length counted
+// the merged duration. A motion's default comic grows with its duration: a
+// 10-minute capture gets hundreds of panels (--fit and --panels give shorter
+// ones). Recalibrate when the scale of Eq. 9 changes.
+inline constexpr double kDefaultComplexityThreshold = 1.5;
 
 // The number of rows on a page: geometry.rows_per_page when set, else as many
 // panel + caption bands (with the row gutter between them) as fit the content

@@ -178,8 +178,8 @@ double plane_term(const Eigen::Vector3d& view_a, const Eigen::Vector3d& view_b) 
 }
 
 double length_term(FrameRange a, FrameRange b, double frame_time) {
-  const double difference = std::abs(a.size() - b.size()) * frame_time;
-  return 1.0 - std::exp(-kLengthSigma * difference);
+  const double merged_seconds = (a.size() + b.size()) * frame_time;
+  return std::log2(1.0 + merged_seconds / kLengthScale);
 }
 
 double pose_term(double pose_complexity) { return 1.0 - std::exp(-kPoseSigma * pose_complexity); }
@@ -188,23 +188,31 @@ double pose_complexity(const PoseClouds& clouds, FrameRange a, FrameRange b,
                        PoseComplexityMethod method) {
   assert(a.last < clouds.size() && b.last < clouds.size());
   if (method == PoseComplexityMethod::kExact) {
+    // Both sums from one pass over every pair.
     const std::vector<int> rows = every_frame(a), columns = every_frame(b);
     const Nearest nearest = nearest_both_ways(clouds, rows, columns);
     return mean_distance(nearest.row_min) + mean_distance(nearest.column_min);
   }
-  // Each way: sampled frames of one duration, each with its nearest frame of
-  // the other (Eq. 4's two sums).
-  auto one_way = [&](FrameRange from, FrameRange to) {
-    const std::vector<int> queries = evenly_spaced_frames(from, kPoseQueryFrames);
-    const std::vector<int> samples = evenly_spaced_frames(to, kPoseReferenceFrames);
-    const RowMatrix d = squared_distances(clouds, queries, samples);
-    std::vector<double> nearest(queries.size());
-    for (std::size_t i = 0; i < queries.size(); ++i)
-      nearest[i] = nearest_squared(clouds, queries[i], samples, to,
-                                   d.row(static_cast<Eigen::Index>(i)).data());
-    return mean_distance(nearest);
-  };
-  return one_way(a, b) + one_way(b, a);
+  return directed_pose_complexity(clouds, a, b, method) +
+         directed_pose_complexity(clouds, b, a, method);
+}
+
+double directed_pose_complexity(const PoseClouds& clouds, FrameRange from, FrameRange to,
+                                PoseComplexityMethod method) {
+  assert(from.last < clouds.size() && to.last < clouds.size());
+  if (method == PoseComplexityMethod::kExact) {
+    const std::vector<int> rows = every_frame(from), columns = every_frame(to);
+    return mean_distance(nearest_both_ways(clouds, rows, columns).row_min);
+  }
+  // Sampled frames of `from`, each with its nearest frame of `to`.
+  const std::vector<int> queries = evenly_spaced_frames(from, kPoseQueryFrames);
+  const std::vector<int> samples = evenly_spaced_frames(to, kPoseReferenceFrames);
+  const RowMatrix d = squared_distances(clouds, queries, samples);
+  std::vector<double> nearest(queries.size());
+  for (std::size_t i = 0; i < queries.size(); ++i)
+    nearest[i] = nearest_squared(clouds, queries[i], samples, to,
+                                 d.row(static_cast<Eigen::Index>(i)).data());
+  return mean_distance(nearest);
 }
 
 CombiningComplexity combining_complexity(const Eigen::Vector3d& view_a, FrameRange a,

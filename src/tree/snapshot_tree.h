@@ -16,8 +16,9 @@ struct SnapshotNode {
   // Combining complexity C of Eq. 9 for internal nodes (the cost of merging
   // its two children); nullopt for leaves.
   std::optional<double> complexity;
-  // Its normalised terms, kept for calibration and the tree JSON.
-  double plane_term = 0, pose_term = 0, length_term = 0;  // C'plane, C'pose, C'length
+  // Its terms, kept for calibration: C'plane and C'pose in [0, 1], C'length ≥ 0
+  // (combining_complexity.h).
+  double plane_term = 0, pose_term = 0, length_term = 0;
   double raw_pose_complexity = 0;  // C_pose of Eq. 4 (pose distance units), before Eq. 7
   double aspect = 1;               // natural panel width / height of its picture
 

@@ -28,11 +28,20 @@ TEST(CombiningComplexity, PlaneTermIsTheAngleOverNinetyDegreesCappedAtOne) {
   EXPECT_NEAR(plane_term(n, Eigen::Vector3d(0, 1, 1).normalized()), 0.5, 1e-12);
 }
 
-TEST(CombiningComplexity, LengthTermIsInSecondsWhateverTheFrameRate) {
-  // One second of difference: 1 − e^(−σ2) with σ2 = 1 per second.
-  EXPECT_NEAR(length_term({0, 59}, {60, 179}, 1.0 / 60), 1 - std::exp(-1.0), 1e-12);
-  EXPECT_NEAR(length_term({0, 119}, {120, 359}, 1.0 / 120), 1 - std::exp(-1.0), 1e-12);
-  EXPECT_EQ(length_term({0, 29}, {30, 59}, 1.0 / 30), 0.0);
+TEST(CombiningComplexity, LengthTermCountsDoublingsOfTheMergedDurationInSeconds) {
+  // log2(1 + (‖a‖ + ‖b‖) / τ), τ = 5 s: 1 at τ, one more for every doubling
+  // beyond, whatever the frame rate.
+  EXPECT_NEAR(length_term({0, 119}, {120, 299}, 1.0 / 60), 1.0, 1e-12);   // 2 s + 3 s
+  EXPECT_NEAR(length_term({0, 239}, {240, 599}, 1.0 / 120), 1.0, 1e-12);  // the same at 120 fps
+  EXPECT_NEAR(length_term({0, 299}, {300, 1199}, 1.0 / 80), 2.0, 1e-12);  // 15 s
+  EXPECT_NEAR(length_term({0, 0}, {1, 1}, 1.0 / 30), std::log2(1 + 2.0 / 30 / 5), 1e-12);
+  // Only the sum counts (the shorter pair combines first, §5.2), and it has no
+  // ceiling: ten minutes and an hour are told apart as well as 5 s and 10 s.
+  EXPECT_EQ(length_term({0, 9}, {10, 99}, 0.01), length_term({0, 49}, {50, 99}, 0.01));
+  const double ten_minutes = length_term({0, 35999}, {36000, 71999}, 1.0 / 120);
+  const double one_hour = length_term({0, 215999}, {216000, 431999}, 1.0 / 120);
+  EXPECT_NEAR(one_hour - ten_minutes, std::log2((1 + 3600.0 / 5) / (1 + 600.0 / 5)), 1e-12);
+  EXPECT_GT(one_hour - ten_minutes, 2.5);
 }
 
 TEST(CombiningComplexity, PoseTermFollowsEquationSeven) {
@@ -50,26 +59,28 @@ TEST(CombiningComplexity, WeightsOfEquationNine) {
   const CombiningComplexity c =
       combining_complexity(at_angle(0), {0, 29}, at_angle(30), {30, 89}, clouds, poses.frame_time);
   EXPECT_NEAR(c.plane, 1.0 / 3, 1e-12);
-  EXPECT_NEAR(c.length, 1 - std::exp(-0.5), 1e-12);
+  EXPECT_NEAR(c.length, std::log2(1 + 1.5 / 5), 1e-12);  // 90 frames at 60 fps
   EXPECT_NEAR(c.pose, pose_term(c.raw_pose), 1e-15);
   EXPECT_GT(c.raw_pose, 0.0);
-  EXPECT_NEAR(c.total, 0.5 * c.plane + 1.0 * c.pose + 0.01 * c.length, 1e-15);
+  EXPECT_NEAR(c.total, 0.5 * c.plane + 1.0 * c.pose + 1.5 * c.length, 1e-15);
 }
 
 // A slow but obviously correct Eq. 4.
+double brute_force_one_way(const Poses& poses, const BodyModel& body, FrameRange from,
+                           FrameRange to) {
+  double sum = 0;
+  for (int f = from.first; f <= from.last; ++f) {
+    double nearest = 1e300;
+    for (int g = to.first; g <= to.last; ++g)
+      nearest = std::min(nearest, pose_distance(poses, body, f, g));
+    sum += nearest;
+  }
+  return sum / from.size();
+}
+
 double brute_force_pose_complexity(const Poses& poses, const BodyModel& body, FrameRange a,
                                    FrameRange b) {
-  auto one_way = [&](FrameRange from, FrameRange to) {
-    double sum = 0;
-    for (int f = from.first; f <= from.last; ++f) {
-      double nearest = 1e300;
-      for (int g = to.first; g <= to.last; ++g)
-        nearest = std::min(nearest, pose_distance(poses, body, f, g));
-      sum += nearest;
-    }
-    return sum / from.size();
-  };
-  return one_way(a, b) + one_way(b, a);
+  return brute_force_one_way(poses, body, a, b) + brute_force_one_way(poses, body, b, a);
 }
 
 TEST(PoseComplexity, ExactIsEquationFourAndSampledIsExactOnShortDurations) {
@@ -87,6 +98,10 @@ TEST(PoseComplexity, ExactIsEquationFourAndSampledIsExactOnShortDurations) {
                 1e-9 * expected);
     EXPECT_NEAR(pose_complexity(clouds, a, b, PoseComplexityMethod::kSampled), expected,
                 1e-9 * expected);
+    // Eq. 4's two sums one at a time.
+    const double one_way = brute_force_one_way(poses, body, a, b);
+    for (auto method : {PoseComplexityMethod::kExact, PoseComplexityMethod::kSampled})
+      EXPECT_NEAR(directed_pose_complexity(clouds, a, b, method), one_way, 1e-9 * one_way);
   }
   // A duration against itself: every frame finds itself.
   EXPECT_NEAR(pose_complexity(clouds, {0, 99}, {0, 99}, PoseComplexityMethod::kExact), 0.0, 1e-4);

@@ -64,12 +64,15 @@ void check_invariants(const SnapshotTree& tree, const Poses& poses) {
       EXPECT_EQ(tree.nodes[right].parent, i);
       ++parents_seen[left];
       ++parents_seen[right];
-      // Its combining complexity (Eq. 9) from its terms, each in [0, 1].
+      // Its combining complexity (Eq. 9) from its terms: C'plane and C'pose in
+      // [0, 1], C'length the merged duration's (unbounded).
       ASSERT_TRUE(node.complexity.has_value());
-      for (double term : {node.plane_term, node.pose_term, node.length_term}) {
+      for (double term : {node.plane_term, node.pose_term}) {
         EXPECT_GE(term, 0.0);
         EXPECT_LE(term, 1.0);
       }
+      EXPECT_EQ(node.length_term, length_term(a, b, tree.frame_time));
+      EXPECT_GT(node.length_term, 0.0);
       EXPECT_NEAR(*node.complexity,
                   kPlaneWeight * node.plane_term + kPoseWeight * node.pose_term +
                       kLengthWeight * node.length_term,
