@@ -2,11 +2,22 @@
 # - dyncomic_tree_bench (Google Benchmark): pose complexity, snapshots and whole
 #   trees on real data;
 # - dyncomic_tree_calibration FILE.bvh...: the calibration and accuracy report;
+# - dyncomic_tree_balance FILE.bvh...: depth, build time, the balance of the
+#   comics of k panels and the default comic's panel count;
+# - dyncomic_tree_criteria FILE.bvh...: candidate merge criteria side by side;
 # - time_tree.sh: /usr/bin/time -v on `dyncomic tree` for a 10-minute 120 fps
-#   motion and its eighth (issue 3's speed, memory and growth targets).
+#   motion and its eighth (speed, memory and growth targets);
+# - long_motions.sh: the 10-minute and 1-hour motions' balance, default comics
+#   and build times against their bounds.
 add_executable(dyncomic_tree_calibration tree_calibration.cpp)
 target_link_libraries(dyncomic_tree_calibration PRIVATE dyncomic::tree)
 
 add_executable(dyncomic_tree_bench tree_bench.cpp)
 target_link_libraries(dyncomic_tree_bench PRIVATE dyncomic::tree benchmark::benchmark)
 target_compile_definitions(dyncomic_tree_bench PRIVATE DYNCOMIC_SHARED_DATA="${DYNCOMIC_SHARED_DATA}")
+
+add_executable(dyncomic_tree_balance tree_balance.cpp)
+target_link_libraries(dyncomic_tree_balance PRIVATE dyncomic::pipeline)
+
+add_executable(dyncomic_tree_criteria merge_criteria.cpp)
+target_link_libraries(dyncomic_tree_criteria PRIVATE dyncomic::pipeline)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Times `dyncomic tree` on a 10-minute 120 fps motion and on its first eighth
-# with /usr/bin/time -v, and checks issue 3's targets:
+# with /usr/bin/time -v, and checks the tree's speed targets (bench/README.md):
 #   - the 10-minute tree in under 20 s with a peak memory under 1 GB;
 #   - near-linear growth: 8× the frames in at most 12× the time.
 #

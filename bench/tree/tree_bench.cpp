@@ -1,6 +1,6 @@
 // Google Benchmark of the tree stage on real data (../shared/data):
 // C_pose exact and sampled, one snapshot, whole trees. The 10-minute motion
-// of issue 3's targets is timed by time_tree.sh on the real command.
+// of the speed targets is timed by time_tree.sh on the real command.
 #include <filesystem>
 #include <map>
 #include <string>

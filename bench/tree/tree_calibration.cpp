@@ -52,14 +52,27 @@ double mean(const std::vector<double>& values) {
   return values.empty() ? NAN : sum / static_cast<double>(values.size());
 }
 
+// The same hierarchy: the same durations (the leaves are the same segments, so
+// the same set of merged durations is the same tree, whatever order the merges
+// came in).
 bool same_shape(const SnapshotTree& a, const SnapshotTree& b) {
   if (a.nodes.size() != b.nodes.size()) return false;
-  for (std::size_t i = 0; i < a.nodes.size(); ++i) {
-    if (a.nodes[i].snapshot.range != b.nodes[i].snapshot.range) return false;
-    if (a.nodes[i].children != b.nodes[i].children) return false;
-  }
-  return true;
+  std::vector<std::pair<int, int>> ra, rb;
+  for (const SnapshotNode& node : a.nodes)
+    ra.emplace_back(node.snapshot.range.first, node.snapshot.range.last);
+  for (const SnapshotNode& node : b.nodes)
+    rb.emplace_back(node.snapshot.range.first, node.snapshot.range.last);
+  std::sort(ra.begin(), ra.end());
+  std::sort(rb.begin(), rb.end());
+  return ra == rb;
 }
+
+// Relative errors are reported for merges whose exact C_pose is at least this
+// many units: a long motion that repeats its clips exactly has merges whose
+// exact C_pose is nearly 0 (every frame has a copy on the other side), where
+// any near miss is a huge relative error of a term that is 0 in C. The
+// absolute error of C'pose, the part of C it makes, covers all merges.
+constexpr double kRelativeErrorFloor = 1.0;
 
 }  // namespace
 
@@ -71,7 +84,8 @@ int main(int argc, char** argv) {
   std::vector<double> raw_pose, pose, plane, length, total;
   std::array<std::vector<double>, 4> pose_by_stage, plane_by_stage, total_by_stage;
   std::vector<double> pool_next, pool_second;
-  std::vector<double> relative_error, relative_error_large;
+  std::vector<double> relative_error, relative_error_large, pose_term_error;
+  double summed_exact = 0, summed_error = 0;
   int files = 0, same = 0, nodes_approximated = 0;
   long shared_ranges = 0, internal_ranges = 0;
   double seconds_sampled = 0, seconds_exact = 0;
@@ -124,7 +138,10 @@ int main(int argc, char** argv) {
       const FrameRange right = exact.nodes[node.children[1]].snapshot.range;
       const double e = node.raw_pose_complexity;
       const double s = pose_complexity(clouds, left, right, PoseComplexityMethod::kSampled);
-      if (e <= 0) continue;
+      pose_term_error.push_back(std::abs(pose_term(s) - pose_term(e)));
+      summed_exact += e;
+      summed_error += std::abs(s - e);
+      if (e < kRelativeErrorFloor) continue;
       relative_error.push_back(std::abs(s - e) / e);
       if (left.size() > kPoseQueryFrames || right.size() > kPoseQueryFrames) {
         relative_error_large.push_back(std::abs(s - e) / e);
@@ -172,13 +189,20 @@ int main(int argc, char** argv) {
   print_quantiles("next pool pose", pool_next);
   print_quantiles("second-next pool pose", pool_second);
   std::printf("Sampled C_pose against exact, on the exact trees' merges:\n");
-  std::printf("  all merges: mean relative error %.4f%%, max %.4f%%\n", 100 * mean(relative_error),
+  std::printf(
+      "  all %zu merges: C'pose off by %.5f on average, at most %.5f; summed C_pose off by "
+      "%.4f%%\n",
+      pose_term_error.size(), mean(pose_term_error), quantile(pose_term_error, 1),
+      100 * summed_error / summed_exact);
+  std::printf("  merges of exact C_pose >= %g (%zu): mean relative error %.4f%%, max %.4f%%\n",
+              kRelativeErrorFloor, relative_error.size(), 100 * mean(relative_error),
               100 * quantile(relative_error, 1));
-  std::printf("  merges with a side over %d frames (%d): mean %.4f%%, p90 %.4f%%, max %.4f%%\n",
+  std::printf("    of which with a side over %d frames (%d): mean %.4f%%, p90 %.4f%%, max %.4f%%\n",
               kPoseQueryFrames, nodes_approximated, 100 * mean(relative_error_large),
               100 * quantile(relative_error_large, 0.9), 100 * quantile(relative_error_large, 1));
   std::printf(
-      "  same tree shape: %d of %d files (%.1f%%); %ld of %ld internal nodes (%.1f%%) cover a "
+      "  same tree (the same durations): %d of %d files (%.1f%%); %ld of %ld internal nodes "
+      "(%.1f%%) cover a "
       "duration the exact tree also has\n",
       same, files, 100.0 * same / files, shared_ranges, internal_ranges,
       100.0 * static_cast<double>(shared_ranges) / static_cast<double>(internal_ranges));
