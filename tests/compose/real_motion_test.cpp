@@ -1,7 +1,9 @@
 // Composition on the snapshot trees of every motion under ../shared/data
-// (issue 4, "What must hold"): every mode tiles all frames in order inside the
+// (docs/composition.md): every mode tiles all frames in order inside the
 // margins without overlaps, --panels N gives N panels for every N, larger
-// pages never get fewer panels, time bars are locally optimal.
+// pages never get fewer panels, time bars are locally optimal, the comics of
+// k panels are balanced and a long capture (cmu-131 end to end) has a shallow
+// tree.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -19,6 +21,7 @@
 #include "dyncomic/motion/forward_kinematics.h"
 #include "dyncomic/motion/normalize.h"
 #include "dyncomic/tree/tree_builder.h"
+#include "dyncomic/tree/tree_json.h"
 
 #include "layout_checks.h"
 #include "support/shared_data.h"
@@ -86,8 +89,8 @@ TEST(RealMotions, EveryModeTilesAllFramesInsideTheMargins) {
       std::vector<PlanRequest> requests = {
           {},
           {.mode = Mode::kFit},
-          {.mode = Mode::kThreshold, .threshold = 0.1},
-          {.mode = Mode::kThreshold, .threshold = 0.4},
+          {.mode = Mode::kThreshold, .threshold = 1.0},
+          {.mode = Mode::kThreshold, .threshold = 2.5},
           {.mode = Mode::kTimebar, .timebar_width = g.content_width()},
           {.mode = Mode::kTimebar, .timebar_width = g.content_width() / 3}};
       for (int n = 1; n <= tree.leaf_count(); ++n)
@@ -264,6 +267,95 @@ TEST(RealMotions, APageOfOneRowGivesTheRootOrANearRootCut) {
   for (const auto& [count, motions] : panels_seen)
     std::cout << count << " (" << motions << " motions) ";
   std::cout << "; deepest node " << deepest << "\n";
+}
+
+// The share of the frames in the largest panel of `cut`, and that panel.
+std::pair<double, int> largest_panel(const SnapshotTree& tree, const Cut& cut) {
+  int largest = cut.nodes.front();
+  for (const int node : cut.nodes)
+    if (tree.nodes[node].snapshot.range.size() > tree.nodes[largest].snapshot.range.size())
+      largest = node;
+  return {static_cast<double>(tree.nodes[largest].snapshot.range.size()) / tree.frame_count,
+          largest};
+}
+
+TEST(RealMotions, ComicsOfKPanelsAreBalancedUnlessALeafIsLong) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
+  // The balance the length term keeps (docs/method.md): in the comic of k
+  // panels (§6.1) the largest panel holds at most 3/k of the frames — unless
+  // it is a leaf, which no comic divides: a still stretch is one leaf (§5.1),
+  // and bandai's dance-short_normal_001 stands still for its first 9.5 s, 15 %
+  // of the motion, its largest panel from 32 panels on.
+  int comics = 0, long_leaves = 0;
+  for (const RealTree& real : real_trees()) {
+    SCOPED_TRACE(real.name);
+    const SnapshotTree& tree = real.tree;
+    EXPECT_LE(tree_depth(tree), 4 * std::log2(std::max(tree.leaf_count(), 2)));
+    for (int k = 2; 2 * k <= tree.leaf_count(); k *= 2) {
+      SCOPED_TRACE(k);
+      const auto [share, node] = largest_panel(tree, cut_with_panels(tree, k));
+      ++comics;
+      if (share > 3.0 / k) {
+        EXPECT_TRUE(tree.nodes[node].is_leaf()) << share * k << " times an even share";
+        ++long_leaves;
+      }
+    }
+  }
+  EXPECT_GT(comics, 250);
+  EXPECT_LE(long_leaves, 1);
+}
+
+// cmu-131's three clips end to end `repeats` times, each moved on the floor to
+// start where the one before ended (so the path has no jumps): a long capture
+// of real motion.
+Poses repeated_cmu_131(int repeats) {
+  std::vector<Poses> clips;
+  for (const char* name : {"131_01.bvh", "131_02.bvh", "131_03.bvh"}) {
+    clips.push_back(normalize_poses(compute_world_positions(
+        read_bvh_file((testing::shared_data_dir() / "cmu-131" / name).string()))));
+  }
+  Poses poses = clips.front();
+  poses.positions.clear();
+  poses.frame_count = 0;
+  const int joints = poses.joint_count();
+  Eigen::Vector3d end = Eigen::Vector3d::Zero();  // where the root stands at the last frame
+  for (int r = 0; r < repeats; ++r) {
+    for (const Poses& clip : clips) {
+      Eigen::Vector3d shift = end - clip.at(0, 0);
+      shift.y() = 0;
+      if (poses.frame_count == 0) shift.setZero();
+      for (int f = 0; f < clip.frame_count; ++f)
+        for (int j = 0; j < joints; ++j) poses.positions.push_back(clip.at(f, j) + shift);
+      poses.frame_count += clip.frame_count;
+      end = poses.at(poses.frame_count - 1, 0);
+    }
+  }
+  return poses;
+}
+
+TEST(RealMotions, ALongCaptureGivesAShallowTreeAndBalancedComics) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
+  // 3.7 minutes at 120 fps (26,744 frames, 360 leaves). With Eq. 5 and 8 as
+  // printed its tree was a chain 34 deep whose comic of 64 panels had one panel
+  // of 73 % of the frames; the 10-minute and 1-hour versions are measured by
+  // bench/tree/long_motions.sh.
+  const Poses poses = repeated_cmu_131(8);
+  ASSERT_EQ(poses.frame_count, 8 * (994 + 1247 + 1102));
+  const SnapshotTree tree = build_snapshot_tree(poses);
+  EXPECT_LE(tree_depth(tree), 4 * std::log2(tree.leaf_count()));
+  for (int k = 2; k <= 64; k *= 2) {
+    SCOPED_TRACE(k);
+    EXPECT_LE(largest_panel(tree, cut_with_panels(tree, k)).first, 3.0 / k);
+  }
+  // The default comic is local: about the clips' own default comics end to end.
+  int clips_default = 0;
+  for (const RealTree& real : real_trees())
+    if (real.name.starts_with("cmu-131/"))
+      clips_default += cut_by_threshold(real.tree, kDefaultComplexityThreshold).panel_count();
+  ASSERT_GT(clips_default, 3);
+  const int panels = cut_by_threshold(tree, kDefaultComplexityThreshold).panel_count();
+  EXPECT_GE(panels, 0.75 * 8 * clips_default);
+  EXPECT_LE(panels, 1.25 * 8 * clips_default);
 }
 
 }  // namespace

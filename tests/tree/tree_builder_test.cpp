@@ -18,7 +18,7 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180;
 
-// Every structural promise of SnapshotTree and issue 3 ("What must hold").
+// Every structural promise of SnapshotTree (snapshot_tree.h, tree_builder.h).
 void check_invariants(const SnapshotTree& tree, const Poses& poses) {
   const int leaves = tree.leaf_count();
   ASSERT_GE(leaves, 1);
