@@ -70,7 +70,7 @@ void add_tree_command(CLI::App& app) {
       "Builds the snapshot tree of Choi et al. 2013 (§5): the motion is cut into monotonic\n"
       "segments (the leaves, §5.1), each drawn as a snapshot (§4: two trajectories, key poses\n"
       "from the pool of segment ends, an optimised orthographic view); then the adjacent pair\n"
-      "of least combining complexity (Eq. 9: view change, pose difference, length difference)\n"
+      "of least combining complexity (Eq. 9: view change, pose difference, merged duration)\n"
       "is merged, again and again, until one root covers every frame.\n"
       "\n"
       "Prints the number of leaves and nodes, the depth, the range of combining complexities\n"
