@@ -3,7 +3,8 @@ include(GoogleTest)
 
 # Support code shared by the test suites:
 # - dyncomic_test_data: the real-data helper (support/shared_data.h);
-# - dyncomic_test_motion: motions read through motion/load.h (support/motion_files.h);
+# - dyncomic_test_motion: motions read through motion/load.h (support/motion_files.h),
+#   two-subject files joined at test time (support/two_subjects.h);
 # - dyncomic_test_cli: runs the built `dyncomic` like a user (support/run_command.h).
 add_library(dyncomic_test_data STATIC support/shared_data.cpp)
 target_include_directories(dyncomic_test_data PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -13,7 +14,7 @@ target_compile_definitions(dyncomic_test_data PUBLIC
   DYNCOMIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dyncomic_test_data PUBLIC GTest::gtest)
 
-add_library(dyncomic_test_motion STATIC support/motion_files.cpp)
+add_library(dyncomic_test_motion STATIC support/motion_files.cpp support/two_subjects.cpp)
 target_link_libraries(dyncomic_test_motion PUBLIC dyncomic_test_data dyncomic::motion)
 
 add_library(dyncomic_test_cli STATIC support/run_command.cpp)

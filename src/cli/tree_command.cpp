@@ -22,7 +22,8 @@ namespace {
 
 struct TreeOptions {
   MotionInput input;
-  std::string json;  // --json FILE; "-" for standard output; "" for none
+  std::string json;     // --json FILE; "-" for standard output; "" for none
+  bool scenes = false;  // --scenes: every node's picture in the JSON
 };
 
 std::string summary(const SnapshotTree& tree, const Poses& poses, double seconds) {
@@ -78,23 +79,34 @@ void add_tree_command(CLI::App& app) {
       "(a node index) and nodes, each with first and last (inclusive 0-based frames),\n"
       "children ([] or [left, right]), complexity (null for leaves), view (unit vector towards\n"
       "the eye, y-up), trajectory_joints (two joint names; end sites as 'Parent/End Site'),\n"
-      "key_frames and aspect (picture width / height). The same input always gives the same\n"
-      "JSON, byte for byte.");
+      "key_frames and aspect (picture width / height); with --scenes also each node's scene:\n"
+      "the picture itself in picture units (docs/scene-format.md). The same input always gives\n"
+      "the same JSON, byte for byte.");
   add_motion_input(*command, options->input);
   command
       ->add_option("--json", options->json,
                    "Write the tree as JSON to FILE ('-' for standard output; the summary then "
                    "goes to standard error)")
       ->type_name("FILE");
+  command
+      ->add_flag("--scenes", options->scenes,
+                 "With --json: add each node's picture (key poses, trajectories, floor; picture "
+                 "units, docs/scene-format.md)")
+      ->needs("--json");
   command->callback([options] {
     const std::string inputs[] = {options->input.path};
     check_output_path("--json", options->json, inputs);
     const auto start = std::chrono::steady_clock::now();
     const Poses poses = load_poses(options->input);
-    const SnapshotTree tree = build_snapshot_tree(poses, analyze_body(poses));
+    const BodyAnalysis body = analyze_body(poses);
+    const SnapshotTree tree = build_snapshot_tree(poses, body);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (!options->json.empty()) write_output(options->json, snapshot_tree_json(tree, poses));
+    if (!options->json.empty()) {
+      const std::vector<Scene2D> scenes =
+          options->scenes ? make_tree_scenes(tree, poses, body.body) : std::vector<Scene2D>{};
+      write_output(options->json, snapshot_tree_json(tree, poses, scenes));
+    }
     (options->json == "-" ? std::cerr : std::cout) << summary(tree, poses, seconds);
   });
 }

@@ -74,39 +74,45 @@ PoseBox pose_box(const Scene2D::KeyPose& pose, const SceneTransform& to_page) {
     add(to_page.apply(bone.to));
   }
   if (pose.head) {
-    const Eigen::Vector2d c = to_page.apply(*pose.head);
-    const double r = pose.head_radius * to_page.scale;
+    const Eigen::Vector2d c = to_page.apply(pose.head->centre);
+    const double r = pose.head->radius * to_page.scale;
     add(c - Eigen::Vector2d(r, r));
     add(c + Eigen::Vector2d(r, r));
   }
   return box;
 }
 
-// Strength of key pose i of n: the latest at full strength, the earliest at
-// the template's lightest (§3.6: older poses lighter).
-double ghost_strength(std::size_t i, std::size_t n, double lightest) {
-  if (n <= 1) return 1.0;
-  return lightest + (1.0 - lightest) * static_cast<double>(i) / static_cast<double>(n - 1);
+// Strength of a key pose `ghost` poses before the latest of `count`: the
+// latest at full strength, the earliest at the template's lightest (§3.6:
+// older poses lighter).
+double ghost_strength(int ghost, int count, double lightest) {
+  if (count <= 1) return 1.0;
+  return 1.0 - (1.0 - lightest) * static_cast<double>(ghost) / static_cast<double>(count - 1);
 }
+
+// The colour of a limb on `side`: the figure's, its left limbs a lighter
+// tone so that left and right are told apart in any view and in grey.
+Color side_color(const Color& figure, const Color& fill, BodySide side, double left_tone) {
+  return side == BodySide::kLeft ? mix(figure, fill, left_tone) : figure;
+}
+
+// How much lighter left limbs are drawn than right ones and the trunk.
+constexpr double kLeftTone = 0.45;
+// The nose tick's width relative to the limbs'.
+constexpr double kNoseWidthFactor = 0.8;
 
 void paint_pose(cairo_t* cr, const Scene2D::KeyPose& pose, const SceneTransform& to_page,
                 const ComicTemplate& look, double strength, double limb_width, double halo) {
   const Color& fill = look.panel.fill;
   const Color color = mix(fill, look.figure.color, strength);
-  std::vector<const Scene2D::Bone*> bones;
-  double near = -1e300, far = 1e300;
-  for (const Scene2D::Bone& bone : pose.bones) {
-    bones.push_back(&bone);
-    near = std::max(near, bone.depth);
-    far = std::min(far, bone.depth);
-  }
-  // Far limbs first, so nearer ones cross over them.
-  std::stable_sort(bones.begin(), bones.end(), [](const Scene2D::Bone* a, const Scene2D::Bone* b) {
-    return a->depth < b->depth;
-  });
   const double head_radius =
-      pose.head ? pose.head_radius * to_page.scale * look.figure.head_scale : 0;
-  const Eigen::Vector2d head = pose.head ? to_page.apply(*pose.head) : Eigen::Vector2d::Zero();
+      pose.head ? pose.head->radius * to_page.scale * look.figure.head_scale : 0;
+  const Eigen::Vector2d head =
+      pose.head ? to_page.apply(pose.head->centre) : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d nose = pose.head ? to_page.apply(pose.head->nose) : head;
+  const Eigen::Vector2d nose_tip =
+      (nose - head).norm() > 0 ? Eigen::Vector2d(head + (nose - head) * look.figure.head_scale)
+                               : head;
 
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
@@ -115,33 +121,45 @@ void paint_pose(cairo_t* cr, const Scene2D::KeyPose& pose, const SceneTransform&
   if (halo > 0) {
     set_color(cr, fill);
     cairo_set_line_width(cr, limb_width + 2 * halo);
-    for (const Scene2D::Bone* bone : bones)
-      move_line(cr, to_page.apply(bone->from), to_page.apply(bone->to));
+    for (const Scene2D::Bone& bone : pose.bones)
+      move_line(cr, to_page.apply(bone.from), to_page.apply(bone.to));
+    if (head_radius > 0 && nose_tip != head) move_line(cr, head, nose_tip);
     cairo_stroke(cr);
     if (head_radius > 0) {
       cairo_arc(cr, head.x(), head.y(), head_radius + halo, 0, 2 * std::numbers::pi);
       cairo_fill(cr);
     }
   }
+  // Bones come far to near: nearer limbs cross over farther ones, each with
+  // a thin halo of the fill where it crosses.
   cairo_set_line_width(cr, limb_width);
-  const double depth_span = near - far;
-  for (const Scene2D::Bone* bone : bones) {
-    const double farness = depth_span > 0 ? (near - bone->depth) / depth_span : 0;
-    set_color(cr, mix(color, fill, look.figure.far_side_fade * farness));
-    move_line(cr, to_page.apply(bone->from), to_page.apply(bone->to));
+  for (const Scene2D::Bone& bone : pose.bones) {
+    set_color(cr, side_color(color, fill, bone.side, kLeftTone));
+    move_line(cr, to_page.apply(bone.from), to_page.apply(bone.to));
     cairo_stroke(cr);
   }
   if (head_radius > 0) {
     set_color(cr, color);
+    if (nose_tip != head) {
+      cairo_set_line_width(cr, limb_width * kNoseWidthFactor);
+      move_line(cr, head, nose_tip);
+      cairo_stroke(cr);
+    }
     cairo_arc(cr, head.x(), head.y(), head_radius, 0, 2 * std::numbers::pi);
     cairo_fill(cr);
   }
 }
 
+struct GhostBox {
+  PoseBox box;
+  double strength = 1;
+};
+
 void paint_ground(cairo_t* cr, const Scene2D& scene, const SceneTransform& to_page,
-                  const Rect& inner, const ComicTemplate& look, const std::vector<PoseBox>& boxes) {
-  if (!scene.ground_y || look.ground.style == GroundStyle::kNone) return;
-  const double y = to_page.apply({0, *scene.ground_y}).y();
+                  const Rect& inner, const ComicTemplate& look,
+                  const std::vector<GhostBox>& boxes) {
+  if (!scene.floor_y || look.ground.style == GroundStyle::kNone) return;
+  const double y = to_page.apply({0, *scene.floor_y}).y();
   if (look.ground.style == GroundStyle::kLine) {
     set_color(cr, look.ground.color);
     cairo_set_line_width(cr, look.ground.width);
@@ -152,12 +170,12 @@ void paint_ground(cairo_t* cr, const Scene2D& scene, const SceneTransform& to_pa
     return;
   }
   // Shadows: a flat ellipse under each key pose, lighter for earlier poses.
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
-    const PoseBox& box = boxes[i];
+  for (const GhostBox& ghost : boxes) {
+    const PoseBox& box = ghost.box;
     if (box.min.x() > box.max.x()) continue;
     const double rx = std::max((box.max.x() - box.min.x()) * 0.55, 2.0);
     const double ry = rx * kShadowFlatness;
-    const double strength = ghost_strength(i, boxes.size(), look.figure.ghost_lightest);
+    const double strength = ghost.strength;
     set_color(cr, mix(look.panel.fill, look.ground.color, strength));
     cairo_save(cr);
     cairo_translate(cr, (box.min.x() + box.max.x()) / 2, y);
@@ -234,7 +252,7 @@ void paint_trajectory(cairo_t* cr, const Scene2D::Trajectory& trajectory,
   cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   // A point-like path (standing still): a dot says "stays here".
-  if (length < 2 * width) {
+  if (!trajectory.arrow || length < 2 * width) {
     set_color(cr, fill);
     cairo_arc(cr, line.back().x(), line.back().y(), width * 1.6 + kTrajectoryHalo, 0,
               2 * std::numbers::pi);
@@ -306,10 +324,10 @@ void paint_trajectory(cairo_t* cr, const Scene2D::Trajectory& trajectory,
 
 SceneTransform fit_scene(const Scene2D& scene, const Rect& area) {
   SceneTransform t;
-  const Eigen::Vector2d size = (scene.max - scene.min).cwiseMax(Eigen::Vector2d::Constant(1e-9));
+  const Eigen::Vector2d size = scene.size.cwiseMax(Eigen::Vector2d::Constant(1e-9));
   t.scale = std::min(area.w / size.x(), area.h / size.y());
   if (!std::isfinite(t.scale) || t.scale <= 0) t.scale = 1;
-  t.scene_center = (scene.min + scene.max) / 2;
+  t.scene_center = scene.size / 2;
   t.page_center = {area.x + area.w / 2, area.y + area.h / 2};
   return t;
 }
@@ -327,29 +345,44 @@ void paint_panel(cairo_t* cr, const Scene2D& scene, const Rect& panel, const Com
 
   const Rect inner = inset(panel, look.panel.padding + look.panel.frame_width / 2);
   const SceneTransform to_page = fit_scene(scene, inner);
-  std::vector<PoseBox> boxes;
+  // Every subject's key poses, oldest ghosts first, so the latest poses of
+  // all subjects lie on top.
+  struct Drawn {
+    const Scene2D::KeyPose* pose;
+    double strength;
+  };
+  std::vector<Drawn> drawn;
+  std::vector<GhostBox> boxes;
   double figure_size = 0;
-  for (const Scene2D::KeyPose& pose : scene.key_poses) {
-    boxes.push_back(pose_box(pose, to_page));
-    const PoseBox& b = boxes.back();
-    if (b.min.x() <= b.max.x())
-      figure_size = std::max({figure_size, b.max.x() - b.min.x(), b.max.y() - b.min.y()});
+  for (const Scene2D::Subject& subject : scene.subjects) {
+    const int count = static_cast<int>(subject.key_poses.size());
+    for (const Scene2D::KeyPose& pose : subject.key_poses) {
+      const double strength = ghost_strength(pose.ghost, count, look.figure.ghost_lightest);
+      drawn.push_back({&pose, strength});
+      boxes.push_back({pose_box(pose, to_page), strength});
+      const PoseBox& b = boxes.back().box;
+      if (b.min.x() <= b.max.x())
+        figure_size = std::max({figure_size, b.max.x() - b.min.x(), b.max.y() - b.min.y()});
+    }
   }
+  std::stable_sort(drawn.begin(), drawn.end(),
+                   [](const Drawn& a, const Drawn& b) { return a.pose->ghost > b.pose->ghost; });
   const double limb_width = std::clamp(figure_size * kMaxLimbWidthPerFigure, kMinLimbWidth,
                                        std::max(look.figure.width, kMinLimbWidth));
   const double thinning = limb_width / std::max(look.figure.width, kMinLimbWidth);
   const double halo = look.figure.halo * thinning;
 
   paint_ground(cr, scene, to_page, inner, look, boxes);
-  for (std::size_t i = 0; i < scene.key_poses.size(); ++i) {
-    paint_pose(cr, scene.key_poses[i], to_page, look,
-               ghost_strength(i, scene.key_poses.size(), look.figure.ghost_lightest), limb_width,
-               halo);
-  }
+  for (const Drawn& d : drawn) paint_pose(cr, *d.pose, to_page, look, d.strength, limb_width, halo);
   // Arrowheads shrink with the panel, never beyond a third of its height.
   const double cue_scale = std::min(1.0, inner.h / (3 * look.cue_size));
-  for (std::size_t k = 0; k < scene.trajectories.size(); ++k) {
-    paint_trajectory(cr, scene.trajectories[k], to_page, look.trajectories[k], look, cue_scale);
+  std::size_t k = 0;
+  for (const Scene2D::Subject& subject : scene.subjects) {
+    for (const Scene2D::Trajectory& trajectory : subject.trajectories) {
+      paint_trajectory(cr, trajectory, to_page, look.trajectories[std::min<std::size_t>(k, 1)],
+                       look, cue_scale);
+      ++k;
+    }
   }
   cairo_restore(cr);
 

@@ -10,8 +10,8 @@
 
 namespace dyncomic {
 
-// Scene coordinates (x right, y up) → page points (y down): uniform scale,
-// the scene's bounds centred in the rectangle.
+// Picture units (x right, y down) → page points: uniform scale, the
+// picture centred in the rectangle.
 struct SceneTransform {
   double scale = 1;  // points per scene unit
   Eigen::Vector2d scene_center = Eigen::Vector2d::Zero();
@@ -19,17 +19,18 @@ struct SceneTransform {
 
   Eigen::Vector2d apply(const Eigen::Vector2d& p) const {
     return {page_center.x() + (p.x() - scene_center.x()) * scale,
-            page_center.y() - (p.y() - scene_center.y()) * scale};
+            page_center.y() + (p.y() - scene_center.y()) * scale};
   }
 };
 
-// The largest uniform scale that puts the scene's bounds inside `area`.
+// The largest uniform scale that puts the picture inside `area`.
 SceneTransform fit_scene(const Scene2D& scene, const Rect& area);
 
 // Paints `scene` into `panel` (page points) in the look of `look`: the
 // panel's fill, a ground line or shadows, the key poses as stick figures
-// (round-capped limbs, head discs; earlier poses lighter, far-side limbs
-// lighter, a halo of the fill keeping overlaps apart), the two
+// of every subject (round-capped limbs drawn far to near, left limbs a
+// lighter tone, head discs with a nose tick; earlier poses lighter, a halo
+// of the fill keeping overlaps apart), the two
 // trajectories in the template's colours with their direction cue (taper
 // from thin to full, arrowhead at the end, a dot at the start), and the
 // frame. Everything is vector and clipped to the panel.

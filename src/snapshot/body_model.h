@@ -13,8 +13,24 @@
 #include <vector>
 
 #include "dyncomic/motion/poses.h"
+#include "dyncomic/snapshot/body_side.h"
 
 namespace dyncomic {
+
+// What one subject (one ROOT of the file) has of its own: the head its
+// picture draws and the joints its facing is judged from.
+struct SubjectBody {
+  // The subject's head, a joint named so ("head", any case); -1 otherwise.
+  int head = -1;
+  // The joint the head disc sits on: the head's parent (neck), -1 if none.
+  int head_base = -1;
+  // Where each side's limbs attach to the trunk: body points on the left
+  // (right) whose parent is on the centre line, outside the head (shoulders,
+  // clavicles, hip joints). The line from the left ones to the right ones is
+  // the body's left-right axis, so its facing (facing_direction). Empty
+  // where the rig names no sides.
+  std::vector<int> left_roots, right_roots;
+};
 
 struct BodyModel {
   // Joint indices (ascending) of the body points: every joint at one end of a
@@ -32,12 +48,15 @@ struct BodyModel {
   // Per body point: the subject (ROOT) it belongs to; subjects numbered from 0.
   std::vector<int> point_subject;
   int subject_count = 1;
+  // Per subject (subject_count entries): head and limb roots.
+  std::vector<SubjectBody> subjects;
+  // Per joint (every joint of the poses): the subject it belongs to, in the
+  // numbering above (-1 for a joint on no bone), and its side: the side its
+  // name gives (side_from_name), else its parent's, kCentre at the roots.
+  std::vector<int> joint_subject;
+  std::vector<BodySide> joint_side;
 
-  // The head, where a joint is named so ("head", any case); -1 otherwise.
-  int head = -1;
-  // The joint the head disc sits on: the head's parent (neck), -1 if none.
-  int head_base = -1;
-  double head_radius = 0;  // file units
+  double head_radius = 0;  // every subject's head disc, file units
 
   // Height (y) of the floor: a low percentile of the lowest body point per
   // frame, over evenly spaced frames of the whole motion (kFloorPercentile).
@@ -60,9 +79,16 @@ inline constexpr double kFloorPercentile = 0.02;
 // RequestError for poses that are not normalised (require_normalized).
 BodyModel make_body_model(const Poses& poses);
 
-// Where the head disc's centre is in frame `f`, in world space: the head
-// joint moved along the neck direction by one radius, so the disc sits on the
-// neck rather than around it. Only meaningful when body.head >= 0.
-Eigen::Vector3d head_centre(const Poses& poses, const BodyModel& body, int f);
+// Where the head disc of subject `subject` is in frame `f`, in world space:
+// its head joint moved along the neck direction by one radius, so the disc
+// sits on the neck rather than around it. Only meaningful when
+// body.subjects[subject].head >= 0.
+Eigen::Vector3d head_centre(const Poses& poses, const BodyModel& body, int subject, int f);
+
+// The horizontal direction subject `subject` faces in frame `f` (unit, y = 0):
+// world up × (right limb roots' centroid − left ones'), the forward of a
+// body whose left and right the rig names. Zero where it names no sides or
+// the trunk lies flat (its left-right axis vertical).
+Eigen::Vector3d facing_direction(const Poses& poses, const BodyModel& body, int subject, int f);
 
 }  // namespace dyncomic

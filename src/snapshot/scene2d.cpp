@@ -5,7 +5,6 @@
 namespace dyncomic {
 
 double Scene2D::aspect() const {
-  const Eigen::Vector2d size = max - min;
   if (size.y() <= 0) return 1.0;
   return std::max(size.x(), 0.0) / size.y();
 }

@@ -31,6 +31,23 @@ namespace {
 constexpr int kViewPathVertices = 16;
 // Each vertex averages at most this many evenly spaced frames of its share.
 constexpr int kViewPathFramesPerVertex = 16;
+// The body centre's path, for the dominant travel, on at most this many
+// evenly spaced frames: a vertex per sixteenth of a second of a 4-second
+// duration, plenty to find the point farthest from the start.
+constexpr int kTravelFrames = 64;
+
+// The weighted centroid of the body points of `subject` (-1: of all subjects)
+// in frame f.
+Eigen::Vector3d body_centre(const Poses& poses, const BodyModel& body, int f, int subject = -1) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double total = 0;
+  for (int k = 0; k < body.point_count(); ++k) {
+    if (subject >= 0 && body.point_subject[k] != subject) continue;
+    sum += body.weights[k] * poses.at(f, body.points[k]);
+    total += body.weights[k];
+  }
+  return total > 0 ? Eigen::Vector3d(sum / total) : sum;
+}
 
 ViewContent view_content(const Poses& poses, const BodyModel& body, FrameRange range,
                          const std::array<int, 2>& joints, std::span<const int> key_frames) {
@@ -48,11 +65,15 @@ ViewContent view_content(const Poses& poses, const BodyModel& body, FrameRange r
       for (int f : frames) sum += poses.at(f, joints[t]);
       line.push_back(sum / static_cast<double>(frames.size()));
     }
-    content.travel += (line.back() - line.front()) / distinct;
     content.trajectories.push_back(std::move(line));
   }
+  std::vector<Eigen::Vector3d> centre_path;
+  for (int f : evenly_spaced_frames(range, kTravelFrames))
+    centre_path.push_back(body_centre(poses, body, f));
+  content.travel = dominant_travel(centre_path);
   for (int f : key_frames) {
     for (int subject = 0; subject < body.subject_count; ++subject) {
+      content.facing += facing_direction(poses, body, subject, f);
       std::vector<Eigen::Vector3d> figure;
       for (int k = 0; k < body.point_count(); ++k)
         if (body.point_subject[k] == subject) figure.push_back(poses.at(f, body.points[k]));
@@ -202,20 +223,45 @@ Snapshot make_snapshot(const Poses& poses, FrameRange range, const SnapshotConte
 namespace {
 
 // Where a snapshot's picture lies on the screen: its screen frame (centred on
-// the selected components) and the bounds of everything make_scene draws.
-// Both make_scene and scene_aspect use it, so a node's aspect is exactly
-// that of its picture.
+// the selected components), the bounds of everything make_scene draws, and
+// the map from the screen (poses' units, y up) to picture units. Both
+// make_scene and scene_aspect use it, so a node's aspect is exactly that of
+// its picture.
 struct Framing {
   ScreenBasis basis;
-  Bounds bounds;
-  std::optional<double> ground_y;
+  Bounds bounds;                   // screen coordinates, margin included
+  std::optional<double> ground_y;  // screen y of the floor
+  double scale = 1;                // picture units per poses' unit
+
+  Eigen::Vector2d size() const {
+    const Eigen::Vector2d extent = (bounds.max - bounds.min) * scale;
+    return {std::ceil(extent.x()), std::ceil(extent.y())};
+  }
+  // A screen point in picture units: whole numbers, y down from the top-left.
+  Eigen::Vector2d to_picture(const Eigen::Vector2d& screen) const {
+    return {std::round((screen.x() - bounds.min.x()) * scale),
+            std::round((bounds.max.y() - screen.y()) * scale)};
+  }
+  Eigen::Vector2d picture_of(const Eigen::Vector3d& world) const {
+    return to_picture(basis.project(world));
+  }
+  double length(double poses_units) const { return std::round(poses_units * scale); }
 };
+
+// Where a subject's nose tick ends, on the screen: from the head's centre
+// along its facing, kNoseLengthFraction of the radius, foreshortened by the view.
+Eigen::Vector2d nose_tip(const Poses& poses, const BodyModel& body, const ScreenBasis& basis,
+                         int subject, int f, const Eigen::Vector3d& head) {
+  const Eigen::Vector3d forward = facing_direction(poses, body, subject, f);
+  return basis.project(head + forward * (kNoseLengthFraction * body.head_radius));
+}
 
 Framing frame_scene(const Poses& poses, const BodyModel& body, const Snapshot& snapshot) {
   const FrameRange range = snapshot.range;
   Framing framing;
   ScreenBasis& basis = framing.basis;
   basis = screen_basis(snapshot);
+  framing.scale = kPictureUnitsPerBodyHeight / poses.body_height;
 
   // Centre: middle of the 3D bounding box of the selected components.
   Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
@@ -242,7 +288,12 @@ Framing frame_scene(const Poses& poses, const BodyModel& body, const Snapshot& s
       bounds.add(basis.project(poses.at(f, parent)));
       bounds.add(basis.project(poses.at(f, child)));
     }
-    if (body.head >= 0) bounds.add(basis.project(head_centre(poses, body, f)), body.head_radius);
+    for (int s = 0; s < body.subject_count; ++s) {
+      if (body.subjects[s].head < 0) continue;
+      const Eigen::Vector3d head = head_centre(poses, body, s, f);
+      bounds.add(basis.project(head), body.head_radius);
+      bounds.add(nose_tip(poses, body, basis, s, f, head));
+    }
   }
   const double elevation =
       std::asin(std::clamp(basis.toward_eye.y(), -1.0, 1.0)) * 180.0 / std::numbers::pi;
@@ -256,6 +307,12 @@ Framing frame_scene(const Poses& poses, const BodyModel& body, const Snapshot& s
   return framing;
 }
 
+double polyline_length(const std::vector<Eigen::Vector2d>& points) {
+  double length = 0;
+  for (std::size_t k = 1; k < points.size(); ++k) length += (points[k] - points[k - 1]).norm();
+  return length;
+}
+
 }  // namespace
 
 Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& snapshot) {
@@ -265,46 +322,76 @@ Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& sn
   const ScreenBasis& basis = framing.basis;
 
   Scene2D scene;
-  const double tolerance = kSceneToleranceFraction * poses.body_height;
-  for (int t = 0; t < 2; ++t) {
+  scene.size = framing.size();
+  scene.subjects.resize(static_cast<std::size_t>(body.subject_count));
+  const auto subject_of = [&](int joint) { return std::max(0, body.joint_subject[joint]); };
+
+  for (int s = 0; s < body.subject_count; ++s) {
+    Scene2D::Subject& subject = scene.subjects[s];
+    const Eigen::Vector2d from = framing.picture_of(body_centre(poses, body, range.first, s));
+    const Eigen::Vector2d to = framing.picture_of(body_centre(poses, body, range.last, s));
+    subject.travel = to - from;
+    const int keys = static_cast<int>(snapshot.key_frames.size());
+    for (int k = 0; k < keys; ++k) {
+      const int f = snapshot.key_frames[k];
+      Scene2D::KeyPose pose;
+      pose.frame = f;
+      pose.ghost = keys - 1 - k;
+      for (const auto& [parent, child] : body.bones) {
+        if (subject_of(child) != s) continue;
+        const Eigen::Vector3d& a = poses.at(f, parent);
+        const Eigen::Vector3d& b = poses.at(f, child);
+        pose.bones.push_back({framing.picture_of(a), framing.picture_of(b),
+                              framing.length(basis.depth(0.5 * (a + b))), body.joint_side[child]});
+      }
+      // Far to near, so nearer limbs cross over farther ones; equal depths
+      // keep the rig's order.
+      std::stable_sort(
+          pose.bones.begin(), pose.bones.end(),
+          [](const Scene2D::Bone& x, const Scene2D::Bone& y) { return x.depth < y.depth; });
+      if (body.subjects[s].head >= 0) {
+        const Eigen::Vector3d head = head_centre(poses, body, s, f);
+        Scene2D::Head disc;
+        disc.centre = framing.picture_of(head);
+        disc.radius = framing.length(body.head_radius);
+        disc.nose = framing.to_picture(nose_tip(poses, body, basis, s, f, head));
+        pose.head = disc;
+      }
+      subject.key_poses.push_back(std::move(pose));
+    }
+  }
+
+  // The simplification tolerance in picture units; the points are rounded
+  // after simplifying, which moves none by more than half a unit.
+  const double tolerance = kSceneToleranceFraction * kPictureUnitsPerBodyHeight;
+  const int distinct = snapshot.trajectory_joints[0] == snapshot.trajectory_joints[1] ? 1 : 2;
+  for (int t = 0; t < distinct; ++t) {
     const int joint = snapshot.trajectory_joints[t];
     std::vector<Eigen::Vector2d> points;
     points.reserve(static_cast<std::size_t>(range.size()));
-    for (int f = range.first; f <= range.last; ++f)
-      points.push_back(basis.project(poses.at(f, joint)));
-    Scene2D::Trajectory& trajectory = scene.trajectories[t];
+    for (int f = range.first; f <= range.last; ++f) {
+      const Eigen::Vector2d q = basis.project(poses.at(f, joint));
+      points.emplace_back((q.x() - framing.bounds.min.x()) * framing.scale,
+                          (framing.bounds.max.y() - q.y()) * framing.scale);
+    }
+    Scene2D::Trajectory trajectory;
     trajectory.joint = joint;
     for (std::size_t i : simplify(points, tolerance)) {
-      trajectory.points.push_back(points[i]);
-      trajectory.frames.push_back(static_cast<double>(range.first + static_cast<int>(i)));
+      trajectory.points.push_back(points[i].array().round().matrix());
+      trajectory.frames.push_back(range.first + static_cast<int>(i));
     }
+    trajectory.arrow =
+        polyline_length(trajectory.points) >= kMinArrowPathFraction * kPictureUnitsPerBodyHeight;
+    scene.subjects[subject_of(joint)].trajectories.push_back(std::move(trajectory));
   }
-  for (int f : snapshot.key_frames) {
-    Scene2D::KeyPose pose;
-    pose.frame = f;
-    for (const auto& [parent, child] : body.bones) {
-      const Eigen::Vector3d& a = poses.at(f, parent);
-      const Eigen::Vector3d& b = poses.at(f, child);
-      pose.bones.push_back({basis.project(a), basis.project(b), basis.depth(0.5 * (a + b))});
-    }
-    if (body.head >= 0) {
-      pose.head = basis.project(head_centre(poses, body, f));
-      pose.head_radius = body.head_radius;
-    }
-    scene.key_poses.push_back(std::move(pose));
-  }
-  scene.ground_y = framing.ground_y;
-  scene.min = framing.bounds.min;
-  scene.max = framing.bounds.max;
+  if (framing.ground_y) scene.floor_y = framing.to_picture({0.0, *framing.ground_y}).y();
   return scene;
 }
 
 double scene_aspect(const Poses& poses, const BodyModel& body, const Snapshot& snapshot) {
   require_range(poses, snapshot.range);
-  const Framing framing = frame_scene(poses, body, snapshot);
   Scene2D bounds_only;
-  bounds_only.min = framing.bounds.min;
-  bounds_only.max = framing.bounds.max;
+  bounds_only.size = frame_scene(poses, body, snapshot).size();
   return bounds_only.aspect();
 }
 

@@ -42,23 +42,29 @@ EntireView find_entire_view(const Poses& poses, const SnapshotContext& context);
 // normalised (require_normalized) and a `range` ("range") outside them.
 Snapshot make_snapshot(const Poses& poses, FrameRange range, const SnapshotContext& context);
 
-// The projected picture of a snapshot: what the renderer draws.
+// The projected picture of a snapshot: what the renderer draws, in picture
+// units (scene2d.h: a thousandth of the body height, y down from the
+// picture's top-left corner, whole numbers).
 //
-// Screen axes: y along snapshot.screen_up, x = screen_up × view_direction
-// (to the right for an eye looking along -view_direction); origin at the
-// centre of the selected components (§4.3: the centre of the bounding box of
-// the two trajectories and the key poses); lengths in the poses' units.
-// - trajectories: the two joints over every frame of the range, simplified
-//   (Ramer–Douglas–Peucker) to within kSceneToleranceFraction of the body
-//   height, each vertex keeping its frame;
-// - key poses: every drawn bone (BodyModel::bones) with the depth of its
-//   midpoint, and the head disc where a head is named;
-// - ground line: the floor's height (BodyModel::floor_height) below the
-//   scene centre, for views at most kGroundLineMaxElevationDegrees above
-//   the horizon;
-// - bounds: everything above (unsimplified) plus kSceneMarginFraction of the
-//   body height on every side.
-// `body` is make_body_model(poses) (BodyAnalysis::body).
+// Screen axes: up along snapshot.screen_up, right = screen_up ×
+// view_direction (to the right for an eye looking along -view_direction),
+// centred on the selected components (§4.3: the centre of the bounding box
+// of the two trajectories and the key poses). Per subject:
+// - key poses: every drawn bone (BodyModel::bones) of the subject, far to
+//   near, with the depth of its midpoint and its side (BodyModel::joint_side);
+//   the head disc and its nose tick (facing_direction, kNoseLengthFraction of
+//   the radius long) where the subject has a head; ghost levels from the
+//   latest pose (0) back;
+// - trajectories: those of the snapshot's two joints that are the subject's,
+//   over every frame of the range, simplified (Ramer–Douglas–Peucker) to
+//   within kSceneToleranceFraction of the body height, each point keeping its
+//   frame; an arrow where the path is at least kMinArrowPathFraction long;
+// - travel: where its body centre goes from the first frame to the last.
+// The floor line at the floor's height (BodyModel::floor_height) for views
+// at most kGroundLineMaxElevationDegrees above the horizon. The picture's
+// size: everything above (unsimplified) plus kSceneMarginFraction of the
+// body height on every side. `body` is make_body_model(poses)
+// (BodyAnalysis::body).
 Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& snapshot);
 
 // make_scene(...).aspect(), without building the picture: one pass over the
@@ -71,6 +77,13 @@ inline constexpr double kSceneToleranceFraction = 0.002;
 // Margin around the picture: 5% of the body height, so strokes and the head
 // disc do not touch the panel frame.
 inline constexpr double kSceneMarginFraction = 0.05;
+// A trajectory shorter than this share of the body height shows no
+// direction: it is drawn as a dot. About twice a trajectory line's width
+// on a storyboard panel (1.5 pt lines; 40 mm panels show some 1.2 body heights).
+inline constexpr double kMinArrowPathFraction = 0.03;
+// The nose tick reaches this many head radii from the head's centre: half a
+// radius beyond the disc, as MocapViz draws its figures' noses.
+inline constexpr double kNoseLengthFraction = 1.5;
 // Above this elevation the floor is seen as a plane, not as a line: no
 // ground line (views from above show the path on the floor instead).
 inline constexpr double kGroundLineMaxElevationDegrees = 30.0;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <Eigen/Geometry>
@@ -12,6 +13,17 @@ namespace {
 // Scores this close (relative) are a tie, broken by the rules in the header;
 // far below any difference the grid can make, far above rounding noise.
 constexpr double kScoreTieTolerance = 1e-9;
+// Directions whose score is within this share of the best are as good;
+// choose_view picks among them by reading, facing and the cone axis. The views
+// of neighbouring snapshots of one action (a figure waving on the spot) score
+// within 0.1–1.5% of each other from the front and from behind; without the
+// slack they flip between the two from panel to panel, and the tree sees a
+// change of view between every pair (docs/method.md, "View").
+constexpr double kViewScoreSlack = 0.02;
+// A view sees the figures' fronts (backs) when its angle to their mean
+// facing is below (above) 90° by more than this cosine, about 6°; views
+// closer to square to the facing see them from beside.
+constexpr double kFrontMinCosine = 0.1;
 // Views within 90° of the cone axis: cos 90° = 0, less rounding.
 constexpr double kConeSlack = 1e-9;
 // Below this horizontal length a view counts as straight from above.
@@ -94,38 +106,75 @@ ViewChoice choose_view(const ViewContent& content, double body_height,
                        const Eigen::Vector3d& top_view_up) {
   const Segments segments = segments_of(content);
   std::vector<Eigen::Vector2d> scratch;
-  ViewChoice best;
-  bool have = false;
-  double best_reading = 0, best_axis = 0;
+  const auto score_of = [&](const Eigen::Vector3d& n) {
+    return projected_length(segments, n) / body_height +
+           projected_area(content, n, scratch) / (body_height * body_height);
+  };
+  // Where the duration travels, a direction and its counterpart on the other
+  // side of the body are one line of sight: it scores the better of their two
+  // scores, and its side is the one from which the travel reads left to right.
+  const Eigen::Vector3d travel(content.travel.x(), 0.0, content.travel.z());
+  const bool choose_side = travel.norm() >= kSideChoiceMinTravelFraction * body_height;
+
+  struct Candidate {
+    Eigen::Vector3d direction, up;
+    double score, line, axis;
+    int side;
+    bool reads;
+  };
+  std::vector<Candidate> candidates;
+  double best_line = -std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& n : view_grid()) {
     const double axis = cone_axis ? n.dot(*cone_axis) : 0.0;
     if (cone_axis && axis < -kConeSlack) continue;
-    const double score = projected_length(segments, n) / body_height +
-                         projected_area(content, n, scratch) / (body_height * body_height);
+    const double score = score_of(n);
+    const double line = choose_side ? std::max(score, score_of({-n.x(), n.y(), -n.z()})) : score;
     const Eigen::Vector3d up = screen_up_for(n, top_view_up);
-    const double reading = content.travel.dot(up.cross(n));  // travel along screen x
-    bool better = !have;
-    if (have) {
-      const double tolerance = kScoreTieTolerance * std::max(1.0, std::abs(best.score));
-      if (score > best.score + tolerance) {
-        better = true;
-      } else if (score >= best.score - tolerance) {
-        // A tie: read left to right, then nearer the cone axis, then grid order.
-        const bool reads = reading > 0, best_reads = best_reading > 0;
-        if (reads != best_reads)
-          better = reads;
-        else if (axis > best_axis + kScoreTieTolerance)
-          better = true;
-      }
-    }
-    if (better) {
-      best = {n, up, score};
-      best_reading = reading;
-      best_axis = axis;
-      have = true;
-    }
+    const bool reads = content.travel.dot(up.cross(n)) > 0;  // travel along screen x
+    // Which side of the figures it sees: +1 their fronts, -1 their backs, 0
+    // from beside them (or facing unknown).
+    const double facing = content.facing.norm();
+    const double front = facing > 0 ? n.dot(content.facing) / facing : 0.0;
+    const int side = front > kFrontMinCosine ? 1 : front < -kFrontMinCosine ? -1 : 0;
+    candidates.push_back({n, up, score, line, axis, side, reads});
+    best_line = std::max(best_line, line);
   }
-  return best;
+  // Among the directions whose line of sight scores within kViewScoreSlack
+  // of the best: the one from which the travel reads left to right (where
+  // the duration travels), then one that sees the figures' fronts rather
+  // than their backs, then the one nearest the cone axis, then grid order;
+  // not the score, which among such near ties flips with the smallest
+  // change of content. The whole motion's view is chosen so too (without
+  // the axis), so within its own cone the root's snapshot, whose
+  // candidates are a part of the whole motion's, finds it again.
+  const double floor = best_line - kViewScoreSlack * std::abs(best_line);
+  const Candidate* best = nullptr;
+  for (const Candidate& c : candidates) {
+    if (c.line < floor) continue;
+    if (!best) {
+      best = &c;
+      continue;
+    }
+    int verdict = 0;
+    if (choose_side && c.reads != best->reads) verdict = c.reads ? 1 : -1;
+    if (verdict == 0 && c.side != best->side) verdict = c.side > best->side ? 1 : -1;
+    if (verdict == 0 && std::abs(c.axis - best->axis) > kScoreTieTolerance)
+      verdict = c.axis > best->axis ? 1 : -1;
+    if (verdict > 0) best = &c;
+  }
+  if (!best) return {};
+  return {best->direction, best->up, best->score};
+}
+
+Eigen::Vector3d dominant_travel(std::span<const Eigen::Vector3d> path) {
+  if (path.empty()) return Eigen::Vector3d::Zero();
+  const auto on_floor = [](const Eigen::Vector3d& v) { return Eigen::Vector3d(v.x(), 0.0, v.z()); };
+  Eigen::Vector3d farthest = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : path) {
+    const Eigen::Vector3d d = on_floor(p - path.front());
+    if (d.squaredNorm() > farthest.squaredNorm()) farthest = d;
+  }
+  return farthest;
 }
 
 Eigen::Vector3d screen_up_for(const Eigen::Vector3d& direction,

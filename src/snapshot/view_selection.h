@@ -22,8 +22,19 @@
 // is searched over all of them; every other snapshot only over those within
 // 90° of it (§4.3), so the travel direction never flips between panels.
 // Ties (n and -n on the horizon score alike) go to the direction in which the
-// duration's net travel reads left to right, then to the one nearer the cone
+// duration's travel reads left to right, then to the one nearer the cone
 // axis, then to the grid order.
+//
+// The side (docs/method.md, "Left to right"): a direction n and its
+// counterpart n' on the other side of the body (n turned 180° about the
+// vertical) look along one line of sight from opposite sides: a path on the
+// floor projects to the same length from both (its picture turned half
+// round), poses to the same area on the horizon and to nearly the same
+// above it. Where the duration travels (kSideChoiceMinTravelFraction), the
+// search scores each direction with the better of its and its counterpart's
+// scores and, of the two, takes the one from which the travel reads left to
+// right, if the cone allows it. The whole motion's view is searched the
+// same way, so the root's snapshot finds it again within its own cone.
 #pragma once
 
 #include <optional>
@@ -41,8 +52,25 @@ inline constexpr double kViewGridStepDegrees = 10.0;
 struct ViewContent {
   std::vector<std::vector<Eigen::Vector3d>> trajectories;  // polylines
   std::vector<std::vector<Eigen::Vector3d>> figures;  // point sets, one per key pose and subject
-  Eigen::Vector3d travel = Eigen::Vector3d::Zero();   // net displacement over the duration
+  // The duration's dominant travel (dominant_travel): what should read left
+  // to right.
+  Eigen::Vector3d travel = Eigen::Vector3d::Zero();
+  // The sum of the figures' facing directions (facing_direction, one per
+  // key pose and subject): the side their fronts are on.
+  Eigen::Vector3d facing = Eigen::Vector3d::Zero();
 };
+
+// The side of a view is chosen for the travel only where the duration's
+// dominant travel is at least this share of the body height: a step's half
+// (a panel of one step travels 0.3–0.4 body heights), well above the drift
+// of a figure on the spot (under 0.1).
+inline constexpr double kSideChoiceMinTravelFraction = 0.25;
+
+// Where a path goes, as one horizontal vector: from its first point to the
+// one farthest from it (on the floor). A straight walk's is its net
+// displacement; a walk there and back's is the way there; a circle's its
+// diameter from the start. Zero for an empty path.
+Eigen::Vector3d dominant_travel(std::span<const Eigen::Vector3d> path);
 
 // The sampled directions: latitudes 0°, 10°, …, 80° × longitudes 0°, 10°, …,
 // 350° (longitude 0 is +z, 90° is +x), then the pole +y. Unit vectors.
@@ -51,9 +79,10 @@ std::vector<Eigen::Vector3d> view_grid();
 // The score of Eq. 2 as read above, in body-height units.
 double view_score(const ViewContent& content, const Eigen::Vector3d& direction, double body_height);
 
-// The best grid direction for `content`; with `cone_axis`, only directions
-// within 90° of it are considered (n*_entire of §4.3). `screen_up` of the
-// result is screen_up_for(direction, top_view_up).
+// The best grid direction for `content`, the side chosen as the header
+// says; with `cone_axis`, only directions within 90° of it are considered
+// (n*_entire of §4.3). `score` is the direction's own score. `screen_up` of the result is
+// screen_up_for(direction, top_view_up).
 struct ViewChoice {
   Eigen::Vector3d direction = Eigen::Vector3d::UnitZ();
   Eigen::Vector3d screen_up = Eigen::Vector3d::UnitY();

@@ -4,6 +4,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dyncomic/common/error.h"
+#include "dyncomic/snapshot/scene_json.h"
+#include "dyncomic/snapshot/snapshot_builder.h"
+
 namespace dyncomic {
 
 std::string display_joint_name(const Poses& poses, int joint) {
@@ -14,8 +18,30 @@ std::string display_joint_name(const Poses& poses, int joint) {
   return poses.joint_names[joint];
 }
 
-std::string snapshot_tree_json(const SnapshotTree& tree, const Poses& poses) {
+std::vector<std::string> display_joint_names(const Poses& poses) {
+  std::vector<std::string> names;
+  for (int j = 0; j < poses.joint_count(); ++j) names.push_back(display_joint_name(poses, j));
+  return names;
+}
+
+std::vector<Scene2D> make_tree_scenes(const SnapshotTree& tree, const Poses& poses,
+                                      const BodyModel& body) {
+  std::vector<Scene2D> scenes;
+  scenes.reserve(tree.nodes.size());
+  for (const SnapshotNode& node : tree.nodes)
+    scenes.push_back(make_scene(poses, body, node.snapshot));
+  return scenes;
+}
+
+std::string snapshot_tree_json(const SnapshotTree& tree, const Poses& poses,
+                               std::span<const Scene2D> scenes) {
   using Json = nlohmann::ordered_json;
+  if (!scenes.empty() && scenes.size() != tree.nodes.size())
+    throw RequestError("scenes", std::to_string(scenes.size()),
+                       "one scene per node is needed, the tree has " +
+                           std::to_string(tree.nodes.size()) + " nodes");
+  const std::vector<std::string> names =
+      scenes.empty() ? std::vector<std::string>{} : display_joint_names(poses);
   std::string out = "{\n";
   out += "  \"frame_count\": " + Json(tree.frame_count).dump() + ",\n";
   out += "  \"frame_time\": " + Json(tree.frame_time).dump() + ",\n";
@@ -34,6 +60,7 @@ std::string snapshot_tree_json(const SnapshotTree& tree, const Poses& poses) {
                               display_joint_name(poses, s.trajectory_joints[1])};
     j["key_frames"] = s.key_frames;
     j["aspect"] = node.aspect;
+    if (!scenes.empty()) j["scene"] = scene_json(scenes[i], names);
     out += (i == 0 ? "\n    " : ",\n    ") + j.dump();
   }
   out += "\n  ]\n}\n";

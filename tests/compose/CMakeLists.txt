@@ -21,3 +21,9 @@ dyncomic_test_suite(dyncomic_compose_cli_tests
   SOURCES comic_command_test.cpp
   LIBS dyncomic::compose dyncomic::layout dyncomic_test_cli)
 target_include_directories(dyncomic_compose_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+# What the comics of every motion under ../shared/data show (trajectories
+# that move, travel left to right, every subject drawn).
+dyncomic_test_suite(dyncomic_compose_picture_tests
+  SOURCES pictures_test.cpp
+  LIBS dyncomic::pipeline dyncomic_test_motion)

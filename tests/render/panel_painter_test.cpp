@@ -97,8 +97,8 @@ TEST(PaintPanel, GhostsEarlierPoses) {
   const Scene2D scene = testing::walking_scene(120, 3);
   const PanelImage image(scene, look);
   std::vector<double> heads;
-  for (const Scene2D::KeyPose& pose : scene.key_poses)
-    heads.push_back(luminance(image.at_scene(*pose.head)));
+  for (const Scene2D::KeyPose& pose : scene.subjects[0].key_poses)
+    heads.push_back(luminance(image.at_scene(pose.head->centre)));
   ASSERT_EQ(heads.size(), 3u);
   EXPECT_LT(heads[2], 0.05);  // black
   EXPECT_GT(heads[1], heads[2] + 0.2);
@@ -127,14 +127,13 @@ TEST(PaintPanel, TopView) {
 
 TEST(FitScene, CentresUniformly) {
   Scene2D scene;
-  scene.min = {0, 0};
-  scene.max = {4, 1};
+  scene.size = {4, 1};
   const SceneTransform t = fit_scene(scene, {10, 20, 100, 100});
   EXPECT_DOUBLE_EQ(t.scale, 25);
-  const Eigen::Vector2d a = t.apply({0, 1}), b = t.apply({4, 0});
+  const Eigen::Vector2d a = t.apply({0, 0}), b = t.apply({4, 1});
   EXPECT_DOUBLE_EQ(a.x(), 10);
   EXPECT_DOUBLE_EQ(b.x(), 110);
-  EXPECT_DOUBLE_EQ(a.y(), 57.5);  // scene y up → page y down
+  EXPECT_DOUBLE_EQ(a.y(), 57.5);  // picture and page both y down
   EXPECT_DOUBLE_EQ(b.y(), 82.5);
 }
 

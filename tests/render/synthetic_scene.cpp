@@ -1,5 +1,6 @@
 #include "synthetic_scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -8,6 +9,35 @@ namespace dyncomic::testing {
 namespace {
 
 using Eigen::Vector2d;
+
+// The sketches below are drawn in y-up units of a 1.7-unit-tall figure;
+// this turns one into picture units (scene2d.h: a thousandth of the body
+// height, y down from the top-left of [min, max]).
+void to_picture(Scene2D& scene, const Vector2d& min, const Vector2d& max) {
+  const double k = kPictureUnitsPerBodyHeight / 1.7;
+  const auto map = [&](Vector2d& p) { p = Vector2d((p.x() - min.x()) * k, (max.y() - p.y()) * k); };
+  for (auto& subject : scene.subjects) {
+    for (auto& pose : subject.key_poses) {
+      for (auto& bone : pose.bones) {
+        map(bone.from);
+        map(bone.to);
+        bone.depth *= k;
+      }
+      std::stable_sort(pose.bones.begin(), pose.bones.end(),
+                       [](const auto& a, const auto& b) { return a.depth < b.depth; });
+      if (pose.head) {
+        map(pose.head->centre);
+        map(pose.head->nose);
+        pose.head->radius *= k;
+      }
+    }
+    for (auto& t : subject.trajectories)
+      for (auto& p : t.points) map(p);
+    subject.travel = Vector2d(subject.travel.x() * k, -subject.travel.y() * k);
+  }
+  if (scene.floor_y) scene.floor_y = (max.y() - *scene.floor_y) * k;
+  scene.size = (max - min) * k;
+}
 
 // A stick figure in the sagittal plane at hip position (x, hip height),
 // walking phase `phase` (radians); depth: right side nearer (+).
@@ -22,20 +52,21 @@ Scene2D::KeyPose figure(double x, double phase, int frame) {
                         double depth) {
     const Vector2d knee = root + l1 * Vector2d(std::sin(angle), -std::cos(angle));
     const Vector2d foot = knee + l2 * Vector2d(std::sin(angle - bend), -std::cos(angle - bend));
-    pose.bones.push_back({root, knee, depth});
-    pose.bones.push_back({knee, foot, depth});
+    // The right side (+ depth) nearer the eye.
+    const BodySide side = depth > 0 ? BodySide::kRight : BodySide::kLeft;
+    pose.bones.push_back({root, knee, depth, side});
+    pose.bones.push_back({knee, foot, depth, side});
     return foot;
   };
-  pose.bones.push_back({hip, neck, 0.0});
-  pose.bones.push_back({neck, head - Vector2d(0, 0.1), 0.0});
+  pose.bones.push_back({hip, neck, 0.0, BodySide::kCentre});
+  pose.bones.push_back({neck, head - Vector2d(0, 0.1), 0.0, BodySide::kCentre});
   const double swing = 0.45 * std::sin(phase);
   limb(hip, swing, 0.1 + 0.4 * std::max(0.0, std::sin(phase + 1.2)), 0.47, 0.47, 0.1);
   limb(hip, -swing, 0.1 + 0.4 * std::max(0.0, std::sin(phase + 1.2 + std::numbers::pi)), 0.47, 0.47,
        -0.1);
   limb(neck, -0.6 * swing, -0.3, 0.3, 0.28, 0.12);
   limb(neck, 0.6 * swing, -0.3, 0.3, 0.28, -0.12);
-  pose.head = head;
-  pose.head_radius = 0.11;
+  pose.head = Scene2D::Head{head, 0.11, head + Vector2d(0.16, 0)};  // facing right
   return pose;
 }
 
@@ -43,10 +74,12 @@ Scene2D::KeyPose figure(double x, double phase, int frame) {
 
 Scene2D walking_scene(int frames, int poses, double distance, double turn) {
   Scene2D scene;
+  scene.subjects.resize(1);
+  Scene2D::Subject& subject = scene.subjects[0];
   const auto path_x = [&](double t) { return distance * t; };
   const auto path_y = [&](double t) { return turn * 0.6 * t * t; };
   for (int k = 0; k < 2; ++k) {
-    Scene2D::Trajectory& trajectory = scene.trajectories[static_cast<std::size_t>(k)];
+    Scene2D::Trajectory& trajectory = subject.trajectories.emplace_back();
     trajectory.joint = k == 0 ? 20 : 4;
     for (int f = 0; f < frames; ++f) {
       const double t = frames > 1 ? static_cast<double>(f) / (frames - 1) : 0;
@@ -67,19 +100,23 @@ Scene2D walking_scene(int frames, int poses, double distance, double turn) {
       b.from.y() += path_y(t);
       b.to.y() += path_y(t);
     }
-    *pose.head += Vector2d(0, path_y(t));
-    scene.key_poses.push_back(pose);
+    pose.head->centre += Vector2d(0, path_y(t));
+    pose.head->nose += Vector2d(0, path_y(t));
+    pose.ghost = poses - 1 - i;
+    subject.key_poses.push_back(pose);
   }
-  scene.ground_y = turn > 0 ? std::nullopt : std::optional<double>(0.0);
-  scene.min = Vector2d(-0.45, -0.1);
-  scene.max = Vector2d(distance + 0.45, 1.85 + turn * 0.6);
+  subject.travel = Vector2d(distance, path_y(1.0));
+  scene.floor_y = turn > 0 ? std::nullopt : std::optional<double>(0.0);
+  to_picture(scene, Vector2d(-0.45, -0.1), Vector2d(distance + 0.45, 1.85 + turn * 0.6));
   return scene;
 }
 
 Scene2D top_view_scene(int frames) {
   Scene2D scene;
+  scene.subjects.resize(1);
+  Scene2D::Subject& subject = scene.subjects[0];
   for (int k = 0; k < 2; ++k) {
-    auto& trajectory = scene.trajectories[static_cast<std::size_t>(k)];
+    auto& trajectory = subject.trajectories.emplace_back();
     for (int f = 0; f < frames; ++f) {
       const double t = static_cast<double>(f) / (frames - 1);
       const double r = 0.5 + 2.0 * t + 0.08 * k;
@@ -94,14 +131,13 @@ Scene2D top_view_scene(int frames) {
     Scene2D::KeyPose pose;
     pose.frame = static_cast<int>(t * (frames - 1));
     const Vector2d c(r * std::cos(a), r * std::sin(a));
-    pose.bones.push_back({c - Vector2d(0.2, 0), c + Vector2d(0.2, 0), 1.0});
-    pose.bones.push_back({c, c + Vector2d(0.1, 0.25), 0.5});
-    pose.head = c;
-    pose.head_radius = 0.1;
-    scene.key_poses.push_back(pose);
+    pose.bones.push_back({c - Vector2d(0.2, 0), c + Vector2d(0.2, 0), 1.0, BodySide::kLeft});
+    pose.bones.push_back({c, c + Vector2d(0.1, 0.25), 0.5, BodySide::kRight});
+    pose.head = Scene2D::Head{c, 0.1, c};
+    pose.ghost = 2 - i;
+    subject.key_poses.push_back(pose);
   }
-  scene.min = Vector2d(-2.8, -2.8);
-  scene.max = Vector2d(2.8, 2.8);
+  to_picture(scene, Vector2d(-2.8, -2.8), Vector2d(2.8, 2.8));
   return scene;
 }
 

@@ -3,8 +3,10 @@
 dyncomic_test_suite(dyncomic_snapshot_tests
   SOURCES
     body_analysis_test.cpp
+    body_side_test.cpp
     key_pose_selection_test.cpp
     pose_distance_test.cpp
+    scene_json_test.cpp
     segmentation_test.cpp
     snapshot_builder_test.cpp
     trajectory_selection_test.cpp

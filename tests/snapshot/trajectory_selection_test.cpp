@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 #include <gtest/gtest.h>
@@ -115,6 +116,46 @@ TEST(TrajectorySelection, ARigidlyTranslatingBodyStillGetsTwoTrajectories) {
   EXPECT_FALSE(c.members[0].empty());
   EXPECT_FALSE(c.members[1].empty());
   EXPECT_EQ(c.members[0].size() + c.members[1].size(), 3u);
+}
+
+// The test figure (test_poses.h) waving: joints 3/4 the left elbow and hand,
+// 5/6 the right ones, 7/8 the left knee and foot.
+Poses waving_figure(bool both_arms, double knee_swing) {
+  Poses poses = blank_poses(testing::figure_names(), testing::figure_parents(), 120);
+  for (int f = 0; f < 120; ++f) {
+    const double t = f / 120.0 * 2 * std::numbers::pi;
+    testing::set_figure(poses, f, {0, 0.95, 0}, 1.2 + 0.8 * std::sin(3 * t),
+                        knee_swing * std::sin(t));
+    if (!both_arms) {  // the right arm hangs still
+      const Eigen::Vector3d shoulder(0, 1.45, 0), down(-std::sin(0.2), -std::cos(0.2), 0);
+      position(poses, f, 5) = shoulder + 0.3 * down;
+      position(poses, f, 6) = shoulder + 0.6 * down;
+    }
+  }
+  return poses;
+}
+
+TEST(TrajectorySelection, BothWavingHandsAreShownNotAStillLeg) {
+  // Everything but the arms stands still: k-means with the members nearest
+  // the clusters' means would put the still body in one cluster and draw a
+  // dot on it. The moving points (the arms) span two body parts, so the two
+  // groups are found among them: one trajectory on each arm.
+  const Poses poses = waving_figure(true, 0.0);
+  const std::array<int, 2> joints =
+      select_trajectory_joints(poses, make_body_model(poses), {0, poses.frame_count - 1});
+  EXPECT_TRUE(joints[0] == 3 || joints[0] == 4) << joints[0];
+  EXPECT_TRUE(joints[1] == 5 || joints[1] == 6) << joints[1];
+}
+
+TEST(TrajectorySelection, OneWavingArmAndTheOtherPartThatMovesMost) {
+  // One arm waves, the left leg swings a little: the arm's motion, and of
+  // the rest of the body the point that moves most (the left knee, which
+  // the test figure's straight shank moves with its foot; the first of equals).
+  const Poses poses = waving_figure(false, 0.1);
+  const std::array<int, 2> joints =
+      select_trajectory_joints(poses, make_body_model(poses), {0, poses.frame_count - 1});
+  EXPECT_TRUE(joints[0] == 3 || joints[0] == 4) << joints[0];
+  EXPECT_EQ(joints[1], 7);
 }
 
 TEST(TrajectorySelection, RealMotionsGetTwoDistinctBodyPoints) {

@@ -127,6 +127,34 @@ TEST_F(TreeCommand, JsonToStandardOutputMovesTheSummaryToStandardError) {
   EXPECT_NE(result.err.find(" leaves, "), std::string::npos);
 }
 
+TEST_F(TreeCommand, ScenesAddEveryNodesPictureInPictureUnits) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
+  const auto result = run_dyncomic(
+      {"tree", motion("bandai-1/data/dataset-1_bow_normal_001.bvh"), "--json", "-", "--scenes"});
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  const auto tree = nlohmann::json::parse(result.out);
+  for (const auto& node : tree["nodes"]) {
+    const auto& scene = node["scene"];
+    ASSERT_TRUE(scene.is_object());
+    // Its aspect is the node's (docs/scene-format.md: size in picture units).
+    EXPECT_NEAR(scene["size"][0].get<double>() / scene["size"][1].get<double>(),
+                node["aspect"].get<double>(), 1e-12);
+    ASSERT_EQ(scene["subjects"].size(), 1u);
+    EXPECT_EQ(scene["subjects"][0]["key_poses"].size(), node["key_frames"].size());
+    // The two trajectories are the node's.
+    std::vector<std::string> joints;
+    for (const auto& t : scene["subjects"][0]["trajectories"]) joints.push_back(t["joint"]);
+    EXPECT_EQ(joints, node["trajectory_joints"].get<std::vector<std::string>>());
+  }
+  // Without --scenes no node has one; --scenes needs --json.
+  const auto plain =
+      run_dyncomic({"tree", motion("bandai-1/data/dataset-1_bow_normal_001.bvh"), "--json", "-"});
+  EXPECT_FALSE(nlohmann::json::parse(plain.out)["nodes"][0].contains("scene"));
+  const auto alone =
+      run_dyncomic({"tree", motion("bandai-1/data/dataset-1_bow_normal_001.bvh"), "--scenes"});
+  EXPECT_EQ(alone.exit_code, 2);
+}
+
 TEST_F(TreeCommand, ReadsStandardInput) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   const auto result = run_dyncomic({"tree", "-", "--json", "-"},
