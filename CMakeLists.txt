@@ -13,6 +13,7 @@ endif()
 option(DYNCOMIC_BUILD_TESTS "Build the test suite" ON)
 option(DYNCOMIC_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 option(DYNCOMIC_WERROR "Treat warnings as errors" OFF)
+option(DYNCOMIC_SANITIZERS "Instrument with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 # Warnings on everywhere, none left (see docs/conventions.md).
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -23,6 +24,18 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 if(DYNCOMIC_WERROR)
   add_compile_options(-Werror)
+endif()
+# The checks a Release build leaves out: with asserts on (a Debug build),
+# every memory error and undefined behaviour aborts the test that meets it.
+if(DYNCOMIC_SANITIZERS)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  # GCC 12 reports std::function inside std::regex as maybe uninitialised
+  # once instrumented (a false positive); the Release build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 # Dependencies: Debian 12 packages (see README and docs/dependencies.md).
@@ -39,6 +52,12 @@ pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 pkg_check_modules(POPPLER_GLIB REQUIRED IMPORTED_TARGET poppler-glib)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
+# Motion formats other than BVH: Assimp (FBX, glTF, Collada), xtensor's xnpy
+# (.npy) and libzip (.npz, through pkg-config: Debian's CMake package for it
+# names command-line tools that libzip-dev does not install).
+find_package(assimp REQUIRED)
+find_package(xtensor REQUIRED)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 
 # Where the shared real data lives (tests and benchmarks read it; it never enters the repo).
 set(DYNCOMIC_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH

@@ -3,3 +3,4 @@
 #   direction and page fill of real motions' comics show, per dataset.
 add_executable(dyncomic_picture_report picture_report.cpp)
 target_link_libraries(dyncomic_picture_report PRIVATE dyncomic::pipeline)
+target_compile_definitions(dyncomic_picture_report PRIVATE DYNCOMIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

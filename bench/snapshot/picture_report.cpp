@@ -156,7 +156,9 @@ int main(int argc, char** argv) {
   std::map<std::string, DatasetReport> reports;
   std::map<std::string, FillReport> fills;
   std::vector<std::string> worst;
-  const Layout layouts[] = {load_layout("a4-storyboard"), load_layout("letter-landscape")};
+  const DataDirs dirs{DYNCOMIC_SOURCE_DIR};  // the shipped layouts
+  const Layout layouts[] = {load_layout("a4-storyboard", dirs),
+                            load_layout("letter-landscape", dirs)};
   for (int a = 1; a < argc; ++a) {
     const std::filesystem::path path(argv[a]);
     std::string dataset = path.parent_path().filename().string();

@@ -4,21 +4,23 @@
 // the layout in the chosen mode and writes what was asked for: the drawn
 // pages (-o OUT: PDF, SVG or PNG) and/or the plan as JSON (--plan), both of
 // the same plan.
-#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 #include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/data_folders.h"
 #include "dyncomic/cli/motion_input.h"
 #include "dyncomic/cli/option_values.h"
 #include "dyncomic/cli/output.h"
 #include "dyncomic/cli/render_output.h"
 #include "dyncomic/compose/page_planner.h"
+#include "dyncomic/document/captions.h"
+#include "dyncomic/document/comic_pages.h"
+#include "dyncomic/document/timebar_document.h"
 #include "dyncomic/layout/resources.h"
-#include "dyncomic/render/comic_renderer.h"
+#include "dyncomic/render/document_renderer.h"
 #include "dyncomic/tree/tree_builder.h"
 
 namespace dyncomic::cli {
@@ -63,8 +65,8 @@ std::string footer() {
 }
 
 // The page to plan on: the layout's, its size replaced by --page; a time bar
-// without --page gets a strip of the layout's margins and bands just big
-// enough for it.
+// has its time axis band below the panels (timebar_page) and, without
+// --page, a strip of the layout's margins and bands just big enough for it.
 PageGeometry page_geometry(const ComicOptions& options, const PageGeometry& layout_page,
                            std::optional<double> timebar_width) {
   PageGeometry geometry = layout_page;
@@ -72,17 +74,8 @@ PageGeometry page_geometry(const ComicOptions& options, const PageGeometry& layo
     const PageSize size = page_size_option("--page", options.page);
     geometry.width = size.width;
     geometry.height = size.height;
-  } else if (timebar_width) {
-    geometry.width = *timebar_width + geometry.margin_left + geometry.margin_right;
-    geometry.height = geometry.margin_top + geometry.header_height + geometry.panel_height +
-                      geometry.caption_height + geometry.footer_height + geometry.margin_bottom;
   }
-  if (const std::string problem = page_geometry_problem(geometry); !problem.empty()) {
-    const std::string page = !options.page.empty() ? "--page " + options.page
-                             : timebar_width ? "the strip page of --timebar " + options.timebar
-                                             : "the page of layout " + options.layout;
-    throw UsageError(page + ": " + problem);
-  }
+  if (timebar_width) geometry = timebar_page(geometry, *timebar_width, options.page.empty());
   return geometry;
 }
 
@@ -97,16 +90,11 @@ CheckedOptions check_options(const ComicOptions& options, const PageGeometry& la
     throw UsageError("nothing to write: give -o OUT (.pdf, .svg or .png) and/or --plan FILE");
   CheckedOptions checked;
   std::optional<double> timebar_width;
-  if (!options.timebar.empty()) {
-    timebar_width = length_option("--timebar", options.timebar);
-    if (!(*timebar_width > 0)) throw UsageError("--timebar: the bar must be longer than 0");
-  }
+  if (!options.timebar.empty()) timebar_width = length_option("--timebar", options.timebar);
   using Mode = PlanRequest::Mode;
   if (options.panels) {
-    if (*options.panels < 1) throw UsageError("--panels must be 1 or more");
     checked.request = {.mode = Mode::kPanels, .panels = *options.panels};
   } else if (options.threshold) {
-    if (!std::isfinite(*options.threshold)) throw UsageError("--threshold must be a finite number");
     checked.request = {.mode = Mode::kThreshold, .threshold = *options.threshold};
   } else if (options.fit) {
     checked.request = {.mode = Mode::kFit};
@@ -114,23 +102,21 @@ CheckedOptions check_options(const ComicOptions& options, const PageGeometry& la
     checked.request = {.mode = Mode::kTimebar, .timebar_width = *timebar_width};
   }
   checked.geometry = page_geometry(options, layout_page, timebar_width);
-  if (timebar_width && *timebar_width > checked.geometry.content_width() * (1 + 1e-12)) {
-    throw UsageError("--timebar " + options.timebar +
-                     " is longer than the page is wide inside its "
-                     "margins; give a wider --page or leave --page out for a strip page");
-  }
+  // The planner's own checks, before the motion is read.
+  check_plan_request(checked.geometry, checked.request);
   return checked;
 }
 
 void run_comic(const ComicOptions& options) {
+  name_option_values({{"timebar_width", options.timebar}, {"page", options.page}});
   // Everything the command line names is checked before the motion is read.
-  const Layout layout = load_layout(options.layout);
+  const Layout layout = load_layout(options.layout, data_dirs());
   const CheckedOptions checked = check_options(options, layout.geometry);
   std::optional<RenderOptions> render;
   std::optional<ComicTemplate> look;
   if (!options.render.output.empty()) {
     render = render_options(options.render, options.input.path);
-    look = load_template(options.render.look);
+    look = load_template(options.render.look, data_dirs());
   }
 
   const std::string inputs[] = {options.input.path, layout.source, look ? look->source : ""};
@@ -141,26 +127,20 @@ void run_comic(const ComicOptions& options) {
   const Poses poses = load_poses(options.input);
   const BodyAnalysis body = analyze_body(poses);
   const SnapshotTree tree = build_snapshot_tree(poses, body);
-  if (checked.request.mode == PlanRequest::Mode::kPanels &&
-      checked.request.panels > tree.leaf_count()) {
-    throw UsageError("--panels " + std::to_string(checked.request.panels) +
-                     ": the snapshot tree of " + options.input.path + " has " +
-                     std::to_string(tree.leaf_count()) + " leaves, so 1 to " +
-                     std::to_string(tree.leaf_count()) + " panels");
-  }
-  PageLayout plan;
-  try {
-    plan = plan_pages(tree, checked.geometry, checked.request);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  const PageLayout plan = plan_pages(tree, checked.geometry, checked.request);
   // Render before writing anything, so a failure leaves no output behind.
   std::string drawing;
   if (render) {
     Layout page = layout;
     page.geometry = checked.geometry;
-    drawing =
-        render_comic(poses, body.body, tree, plan, page, *look, options.render.title, *render);
+    const ComicSection section{&poses, &body.body, &tree, &plan, ""};
+    const ComicDocument document =
+        checked.request.mode == PlanRequest::Mode::kTimebar
+            ? make_timebar_document(
+                  section, page,
+                  options.render.title.empty() ? motion_name(poses) : options.render.title, false)
+            : make_comic_document(std::span(&section, 1), page, options.render.title);
+    drawing = render_document(document, *look, *render);
   }
   if (!options.plan_path.empty()) write_output(options.plan_path, page_layout_json(plan));
   if (render) {

@@ -2,17 +2,18 @@
 // (examples/walk_and_wave.bvh): read, tree (§5), comic (§6.1, §6.3), pages.
 #include <iostream>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 #include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/data_folders.h"
 #include "dyncomic/cli/motion_input.h"
 #include "dyncomic/cli/output.h"
 #include "dyncomic/cli/render_output.h"
 #include "dyncomic/common/error.h"
 #include "dyncomic/compose/page_planner.h"
+#include "dyncomic/document/comic_pages.h"
 #include "dyncomic/layout/resources.h"
-#include "dyncomic/render/comic_renderer.h"
+#include "dyncomic/render/document_renderer.h"
 #include "dyncomic/tree/tree_builder.h"
 
 namespace dyncomic::cli {
@@ -28,15 +29,15 @@ struct DemoOptions {
 };
 
 void run(const DemoOptions& options) {
-  const std::filesystem::path motion = find_data_file(kDemoMotion);
+  const std::filesystem::path motion = find_data_file(data_dirs(), kDemoMotion);
   if (motion.empty()) {
     throw InputError(
         {kDemoMotion, 0, 0},
         "the shipped example motion is missing (set DYNCOMIC_DATA_DIR to the source tree)");
   }
   const RenderOptions render = render_options(options.render, motion.string());
-  const Layout layout = load_layout(options.layout);
-  const ComicTemplate look = load_template(options.render.look);
+  const Layout layout = load_layout(options.layout, data_dirs());
+  const ComicTemplate look = load_template(options.render.look, data_dirs());
   const std::string inputs[] = {motion.string(), layout.source, look.source};
   check_output_path("-o", options.render.output, inputs);
   MotionInput input;
@@ -46,8 +47,10 @@ void run(const DemoOptions& options) {
   const SnapshotTree tree = build_snapshot_tree(poses, body);
   const PageLayout plan = plan_pages(tree, layout.geometry, PlanRequest{});
   const std::string title = options.render.title.empty() ? kDemoTitle : options.render.title;
-  write_output(options.render.output,
-               render_comic(poses, body.body, tree, plan, layout, look, title, render));
+  const ComicSection section{&poses, &body.body, &tree, &plan, ""};
+  write_output(
+      options.render.output,
+      render_document(make_comic_document(std::span(&section, 1), layout, title), look, render));
   report_written(options.render.output, describe_plan(plan) + " of " + motion.filename().string() +
                                             " (" + std::to_string(poses.frame_count) + " frames, " +
                                             std::to_string(tree.leaf_count()) +
@@ -71,13 +74,7 @@ void add_demo_command(CLI::App& app) {
       ->type_name("NAME|FILE");
   add_render_output(*command, options->render, /*output_required=*/true,
                     std::string("'") + kDemoTitle + "'");
-  command->callback([options] {
-    try {
-      run(*options);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-  });
+  command->callback([options] { run(*options); });
 }
 
 }  // namespace dyncomic::cli

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/data_folders.h"
 #include "dyncomic/layout/resources.h"
 
 namespace dyncomic::cli {
@@ -38,12 +39,13 @@ RenderOptions render_options(const RenderOutput& output, const std::string& moti
                   ": the extension says no format (use .pdf, .svg or .png, or --format)"
             : "--format " + output.format + ": expected pdf, svg or png");
   }
-  if (!(output.dpi >= kMinDpi && output.dpi <= kMaxDpi))
-    throw UsageError("--dpi: expected 10 to 2400");
   RenderOptions options;
   options.format = *format;
   options.dpi = output.dpi;
-  options.timestamp = file_timestamp(motion_path);
+  check_render_options(options);
+  // The date is the caller's to choose, so the same inputs give the same bytes.
+  options.timestamp = source_date_epoch();
+  if (!options.timestamp) options.timestamp = file_timestamp(motion_path);
   return options;
 }
 

@@ -2,16 +2,18 @@
 // §6.2 as a figure — the comic whose panels best match their share of the
 // frames (Eq. 10, 11), side by side over a time axis, each joined to its frames.
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 #include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/data_folders.h"
 #include "dyncomic/cli/motion_input.h"
 #include "dyncomic/cli/option_values.h"
 #include "dyncomic/cli/output.h"
 #include "dyncomic/cli/render_output.h"
+#include "dyncomic/compose/page_planner.h"
+#include "dyncomic/document/timebar_document.h"
 #include "dyncomic/layout/resources.h"
-#include "dyncomic/render/timebar_renderer.h"
+#include "dyncomic/render/document_renderer.h"
 #include "dyncomic/tree/tree_builder.h"
 
 namespace dyncomic::cli {
@@ -25,31 +27,32 @@ struct TimebarOptions {
   RenderOutput render;
 };
 
-// Panels lower than this cannot show a figure (about a 6 pt head).
-constexpr double kMinPanelHeight = 24;
-
 void run(const TimebarOptions& options) {
   const RenderOptions render = render_options(options.render, options.input.path);
   const double width = length_option("--width", options.width);
   const double height = length_option("--height", options.height);
-  if (timebar_bar_width(width) < height / 2)
-    throw UsageError("--width " + options.width + ": too narrow for a time bar of " +
-                     options.height + " panels");
-  if (height < kMinPanelHeight)
-    throw UsageError("--height " + options.height + ": panels need 24pt (8.5mm) at least");
+  name_option_values({{"width", options.width}, {"panel_height", options.height}});
   // Everything the command line names is checked before the motion is read.
-  const ComicTemplate look = load_template(options.render.look);
+  const Layout figure = timebar_figure_layout(width, height, !options.render.title.empty());
+  const ComicTemplate look = load_template(options.render.look, data_dirs());
   const std::string inputs[] = {options.input.path, look.source};
   check_output_path("-o", options.render.output, inputs);
 
   const Poses poses = load_poses(options.input);
   const BodyAnalysis body = analyze_body(poses);
   const SnapshotTree tree = build_snapshot_tree(poses, body);
-  const TimebarFigure figure =
-      make_timebar_figure(poses, body.body, tree, width, height, options.render.title);
-  write_output(options.render.output, render_timebar(figure, look, render));
-  report_written(options.render.output, std::to_string(figure.panels.size()) + " panel" +
-                                            (figure.panels.size() == 1 ? "" : "s") + " over " +
+  // The figure's page is planned as `comic --timebar` plans a layout's (§6.2).
+  PlanRequest request;
+  request.mode = PlanRequest::Mode::kTimebar;
+  request.timebar_width = timebar_figure_bar(width);
+  const PageLayout plan = plan_pages(tree, figure.geometry, request);
+  const ComicSection section{&poses, &body.body, &tree, &plan, ""};
+  const ComicDocument document =
+      make_timebar_document(section, figure, options.render.title, /*title_line=*/true);
+  write_output(options.render.output, render_document(document, look, render));
+  const std::size_t panels = document.pages.front().panels.size();
+  report_written(options.render.output, std::to_string(panels) + " panel" +
+                                            (panels == 1 ? "" : "s") + " over " +
                                             std::to_string(poses.frame_count) + " frames");
 }
 
@@ -74,13 +77,7 @@ void add_timebar_command(CLI::App& app) {
       ->add_option("--height", options->height, "Height of the panels, with a unit (default 25mm)")
       ->type_name("LEN");
   add_render_output(*command, options->render, /*output_required=*/true, "none");
-  command->callback([options] {
-    try {
-      run(*options);
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-  });
+  command->callback([options] { run(*options); });
 }
 
 }  // namespace dyncomic::cli

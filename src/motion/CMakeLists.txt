@@ -1,4 +1,9 @@
+# Assimp, xtensor and libzip stay private to this stage: every reader
+# returns the same Motion/Poses types.
 dyncomic_stage(motion
   SOURCES bvh_reader.cpp forward_kinematics.cpp frame_sampling.cpp normalize.cpp load.cpp
-  DEPENDS dyncomic::common
-  PRIVATE_LIBS FastFloat::fast_float)
+          motion_format.cpp input_file.cpp assimp_reader.cpp npy_reader.cpp
+          skeleton_presets.cpp joint_positions.cpp json_input.cpp poses_json_reader.cpp
+  DEPENDS dyncomic::common Eigen3::Eigen
+  PRIVATE_LIBS FastFloat::fast_float assimp::assimp xtensor PkgConfig::LIBZIP
+               nlohmann_json::nlohmann_json)

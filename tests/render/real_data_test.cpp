@@ -7,12 +7,14 @@
 #include <gtest/gtest.h>
 
 #include "dyncomic/compose/page_planner.h"
+#include "dyncomic/document/captions.h"
+#include "dyncomic/document/comic_pages.h"
 #include "dyncomic/layout/resources.h"
-#include "dyncomic/render/comic_renderer.h"
+#include "dyncomic/render/document_renderer.h"
 #include "dyncomic/tree/tree_builder.h"
 
-#include "pdf_inspect.h"
 #include "support/motion_files.h"
+#include "support/pdf_inspect.h"
 #include "support/shared_data.h"
 
 namespace dyncomic {
@@ -37,8 +39,7 @@ using testing::squeeze;
 
 TEST(RealData, EveryMotionEveryLayoutEveryTemplate) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
-  const bool tools = testing::have_tool("qpdf") && testing::have_tool("pdffonts");
-  if (!tools) std::cerr << "qpdf or pdffonts missing: those two checks are skipped\n";
+  const bool tools = testing::expect_tool("qpdf") && testing::expect_tool("pdffonts");
   const std::vector<fs::path> files = motions();
   ASSERT_GE(files.size(), 14u);
   int documents = 0;
@@ -47,15 +48,17 @@ TEST(RealData, EveryMotionEveryLayoutEveryTemplate) {
     const Poses poses = testing::load_poses(file);
     const BodyAnalysis body = analyze_body(poses);
     const SnapshotTree tree = build_snapshot_tree(poses, body);
-    for (const std::string& layout_name : shipped_names("layouts")) {
-      const Layout layout = load_layout(layout_name);
+    for (const std::string& layout_name : shipped_names(testing::project_data_dirs(), "layouts")) {
+      const Layout layout = load_layout(layout_name, testing::project_data_dirs());
       const PageLayout plan = plan_pages(tree, layout.geometry, PlanRequest{});
-      for (const std::string& template_name : shipped_names("templates")) {
+      for (const std::string& template_name :
+           shipped_names(testing::project_data_dirs(), "templates")) {
         SCOPED_TRACE(layout_name + " x " + template_name);
-        const ComicTemplate look = load_template(template_name);
+        const ComicTemplate look = load_template(template_name, testing::project_data_dirs());
         RenderOptions options;
+        const ComicSection section{&poses, &body.body, &tree, &plan, ""};
         const std::string pdf =
-            render_comic(poses, body.body, tree, plan, layout, look, "", options);
+            render_document(make_comic_document(std::span(&section, 1), layout, ""), look, options);
         ++documents;
         if (tools) {
           const std::string path = testing::write_temp_file(pdf, ".pdf");

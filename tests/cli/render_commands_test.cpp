@@ -1,4 +1,5 @@
 // `dyncomic demo` and `dyncomic timebar` run as a user runs them.
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -9,7 +10,7 @@
 
 #include "dyncomic/layout/resources.h"
 
-#include "pdf_inspect.h"
+#include "support/pdf_inspect.h"
 #include "support/run_command.h"
 #include "support/shared_data.h"
 
@@ -59,6 +60,34 @@ TEST_F(RenderCli, DemoIsByteIdentical) {
     ASSERT_EQ(run_dyncomic({"demo", "-o", path(name), "--layout", "figure-strip"}).exit_code, 0);
   EXPECT_EQ(read(path("a.pdf")), read(path("b.pdf")));
   EXPECT_EQ(read(path("a.svg")), read(path("b.svg")));
+}
+
+// The document date: $SOURCE_DATE_EPOCH when set, else the motion file's
+// modification time (the command line resolves both; the library reads no
+// environment).
+TEST_F(RenderCli, SourceDateEpochDatesTheDocument) {
+  ::setenv("SOURCE_DATE_EPOCH", "1600000000", 1);
+  ASSERT_EQ(run_dyncomic({"demo", "-o", path("dated.pdf")}).exit_code, 0);
+  ::unsetenv("SOURCE_DATE_EPOCH");
+  EXPECT_EQ(testing::read_pdf(read(path("dated.pdf"))).creation_date, 1600000000);
+  ASSERT_EQ(run_dyncomic({"demo", "-o", path("undated.pdf")}).exit_code, 0);
+  const auto modified = fs::last_write_time(testing::example_motion());
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(
+      std::chrono::file_clock::to_sys(modified).time_since_epoch());
+  EXPECT_EQ(testing::read_pdf(read(path("undated.pdf"))).creation_date, seconds.count());
+}
+
+// $DYNCOMIC_DATA_DIR is searched first: a studio's own layouts by name.
+TEST_F(RenderCli, DataDirFromTheEnvironment) {
+  fs::create_directories(path("data") + "/layouts");
+  std::ofstream(path("data") + "/layouts/studio.xml")
+      << R"(<layout name="studio"><page size="A5"/></layout>)";
+  ::setenv("DYNCOMIC_DATA_DIR", path("data").c_str(), 1);
+  const auto studio = run_dyncomic({"demo", "-o", path("studio.pdf"), "--layout", "studio"});
+  ::unsetenv("DYNCOMIC_DATA_DIR");
+  ASSERT_EQ(studio.exit_code, 0) << studio.err;
+  EXPECT_NEAR(testing::read_pdf(read(path("studio.pdf"))).pages.at(0).width, 419.53, 0.01);
+  EXPECT_EQ(run_dyncomic({"demo", "-o", path("none.pdf"), "--layout", "studio"}).exit_code, 1);
 }
 
 TEST_F(RenderCli, DemoToStandardOutputAndPng) {
@@ -124,6 +153,40 @@ TEST_F(RenderCli, BadUsage) {
   EXPECT_EQ(run_dyncomic({"demo", "-o", path("x.png"), "--dpi", "0"}).exit_code, 2);
   EXPECT_EQ(run_dyncomic({"demo"}).exit_code, 2);
   EXPECT_FALSE(fs::exists(path("x.pdf")));
+}
+
+// The library names the parameter, the command line its option and what
+// was typed: every one of these is bad usage (exit 2), never bad input.
+TEST_F(RenderCli, RequestErrorsNameTheOption) {
+  const std::string example =
+      (testing::test_source_dir().parent_path() / "examples/walk_and_wave.bvh").string();
+  const struct {
+    std::vector<std::string> args;
+    std::string message;
+  } cases[] = {
+      {{"timebar", example, "-o", path("t.svg"), "--height", "5mm"},
+       "dyncomic: --height 5mm: panels need 24 pt (8.5 mm) at least\n"},
+      {{"timebar", example, "-o", path("t.svg"), "--width", "10mm"},
+       "dyncomic: --width 10mm: too narrow for a time bar of panels 70.8661 pt high\n"},
+      {{"demo", "-o", path("t.png"), "--dpi", "5"},
+       "dyncomic: --dpi 5: expected 10 to 2400 pixels per inch\n"},
+      // Too large a PNG is a --dpi problem, known only once the pages are.
+      {{"comic", example, "-o", path("t.png"), "--dpi", "2400", "--panels", "20"},
+       "dyncomic: --dpi 2400: a PNG of 19843 × 28063 pixels (1 page) is too large; lower the "
+       "resolution, show fewer frames, or write PDF\n"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.args[0] + " " + c.args[c.args.size() - 1]);
+    const auto result = run_dyncomic(c.args);
+    EXPECT_EQ(result.exit_code, 2);
+    EXPECT_EQ(result.err, c.message);
+    EXPECT_FALSE(fs::exists(path("t.svg")) || fs::exists(path("t.png")));
+  }
+  // A title no font can draw: the --title option, not a file.
+  const auto title = run_dyncomic({"demo", "-o", path("t.pdf"), "--title", "\xF3\xB0\x80\x80"});
+  EXPECT_EQ(title.exit_code, 2);
+  EXPECT_TRUE(title.err.starts_with("dyncomic: --title: no installed font has a glyph for U+F0000"))
+      << title.err;
 }
 
 TEST_F(RenderCli, TimebarOnRealData) {
@@ -196,7 +259,7 @@ TEST_F(RenderCli, ComicDrawsThePagesItPlans) {
   const auto plan = nlohmann::json::parse(read(path("walk.json")));
   EXPECT_NEAR(plan["page"]["width"].get<double>(), 595.276, 0.01);  // a4-storyboard
   expect_pdf_follows_plan(read(path("walk.pdf")), plan);
-  if (testing::have_tool("qpdf")) {
+  if (testing::expect_tool("qpdf")) {
     EXPECT_EQ(testing::run_tool("qpdf --check '" + path("walk.pdf") + "'").exit_code, 0);
     for (const testing::PdfFont& font : testing::pdf_fonts(path("walk.pdf"))) {
       EXPECT_TRUE(font.embedded) << font.name;
@@ -215,7 +278,8 @@ TEST_F(RenderCli, ComicOnRealDataInEveryLayout) {
                       path("c.json"), "--template", "blueprint"});
     ASSERT_EQ(result.exit_code, 0) << result.err;
     const auto plan = nlohmann::json::parse(read(path("c.json")));
-    const double bleed = load_layout(layout).bleed;  // comic-book: 1/8 in
+    const double bleed =
+        load_layout(layout, testing::project_data_dirs()).bleed;  // comic-book: 1/8 in
     expect_pdf_follows_plan(read(path("c.pdf")), plan, bleed);
   }
 }
@@ -227,7 +291,7 @@ TEST_F(RenderCli, ComicWritesSvgAndPng) {
       0);
   const std::string svg = read(path("w.svg"));
   EXPECT_TRUE(svg.starts_with("<?xml")) << svg.substr(0, 40);
-  if (testing::have_tool("rsvg-convert")) {
+  if (testing::expect_tool("rsvg-convert")) {
     EXPECT_EQ(
         testing::run_tool("rsvg-convert -o '" + path("w.svg.png") + "' '" + path("w.svg") + "'")
             .exit_code,

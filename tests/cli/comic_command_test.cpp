@@ -8,10 +8,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "dyncomic/document/timebar_document.h"
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/page/length.h"
 
-#include "brute_force.h"
+#include "compose/brute_force.h"
 #include "support/run_command.h"
 #include "support/shared_data.h"
 
@@ -116,9 +117,8 @@ TEST(ComicCommand, PanelsGivesExactlyNPanelsForEveryN) {
       run_dyncomic({"comic", kExample, "--plan", "-", "--panels", std::to_string(leaves + 1)});
   EXPECT_EQ(too_many.exit_code, 2);
   EXPECT_EQ(too_many.err, "dyncomic: --panels " + std::to_string(leaves + 1) +
-                              ": the snapshot tree of " + kExample + " has " +
-                              std::to_string(leaves) + " leaves, so 1 to " +
-                              std::to_string(leaves) + " panels\n");
+                              ": the motion's snapshot tree has " + std::to_string(leaves) +
+                              " leaves, so 1 to " + std::to_string(leaves) + " panels\n");
   EXPECT_EQ(too_many.out, "");
 }
 
@@ -182,13 +182,14 @@ TEST(ComicCommand, TimebarIsOneRowAsLongAsTheBar) {
   const double bar = 180 * kPointsPerMillimetre;
   EXPECT_EQ(strip["pages"][0]["rows"][0]["width"], bar);
   // Without --page the page is a strip just big enough for the bar, with
-  // the layout's margins, header, one row of panels with captions, footer.
-  const Layout layout = load_layout(kDefaultLayout);
+  // the layout's margins, header, one row of panels over the time axis
+  // band (in place of the captions), footer.
+  const Layout layout = load_layout(kDefaultLayout, testing::project_data_dirs());
   const PageGeometry& page = layout.geometry;
   EXPECT_NEAR(strip["page"]["width"].get<double>(), bar + page.margin_left + page.margin_right,
               1e-9);
   EXPECT_NEAR(strip["page"]["height"].get<double>(),
-              page.margin_top + page.header_height + page.panel_height + page.caption_height +
+              page.margin_top + page.header_height + page.panel_height + time_axis_band_height() +
                   page.footer_height + page.margin_bottom,
               1e-9);
   // A shorter bar shows fewer panels (§6.2, Figure 4), still every frame.
@@ -202,8 +203,8 @@ TEST(ComicCommand, TimebarIsOneRowAsLongAsTheBar) {
       run_dyncomic({"comic", kExample, "--plan", "-", "--timebar", "200mm", "--page", "A4"});
   EXPECT_EQ(too_long.exit_code, 2);
   EXPECT_EQ(too_long.err,
-            "dyncomic: --timebar 200mm is longer than the page is wide inside its margins; give a "
-            "wider --page or leave --page out for a strip page\n");
+            "dyncomic: --timebar 200mm: the time bar is longer than the page is wide inside its "
+            "margins (527.244 pt)\n");
 }
 
 TEST(ComicCommand, PageSizesTakeUnitsAndNames) {
@@ -222,7 +223,7 @@ TEST(ComicCommand, PageSizesTakeUnitsAndNames) {
     EXPECT_NEAR(plan["page"]["width"].get<double>(), c.width, 1e-9);
     EXPECT_NEAR(plan["page"]["height"].get<double>(), c.height, 1e-9);
     // --page changes the size only: margins and gutters stay the layout's.
-    const PageGeometry page = load_layout(kDefaultLayout).geometry;
+    const PageGeometry page = load_layout(kDefaultLayout, testing::project_data_dirs()).geometry;
     EXPECT_EQ(plan["page"]["margins"], (std::vector<double>{page.margin_top, page.margin_right,
                                                             page.margin_bottom, page.margin_left}));
     EXPECT_EQ(plan["page"]["gutter"], page.gutter);
@@ -234,8 +235,11 @@ TEST(ComicCommand, FramesAndUpAxisSelectTheMotion) {
   // Frames count from the selection's first frame.
   const json plan = plan_of(kExample, {"--frames", "100:399", "--fit"});
   expect_valid_plan(plan, 300);
-  if (testing::shared_data_dir().empty()) return;
-  // A z-up motion read as z-up plans like its y-up source.
+}
+
+// A z-up motion read as z-up plans like its y-up source.
+TEST(ComicCommand, AZUpMotionReadAsZUpPlansLikeItsSource) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
   const json zup = plan_of(real_motion("zup/131_02_zup.bvh"), {"--up", "z", "--fit"});
   const json yup = plan_of(real_motion("cmu-131/131_02.bvh"), {"--fit"});
   EXPECT_EQ(zup["pages"][0]["rows"].size(), yup["pages"][0]["rows"].size());
@@ -270,11 +274,13 @@ TEST(ComicCommand, BadUsageExitsTwoAndWritesNothing) {
     std::vector<std::string> args;
     std::string message;
   } cases[] = {
-      {{"--panels", "0"}, "dyncomic: --panels must be 1 or more\n"},
+      {{"--panels", "0"}, "dyncomic: --panels 0: a comic has 1 panel or more\n"},
+      {{"--threshold", "inf"},
+       "dyncomic: --threshold inf: the complexity threshold must be a finite number\n"},
       {{"--timebar", "12qq"},
        "dyncomic: --timebar: '12qq' is no length (expected a number with a unit: mm, cm, in, pt, "
        "px, such as 210mm or 8.5in)\n"},
-      {{"--timebar", "0mm"}, "dyncomic: --timebar: the bar must be longer than 0\n"},
+      {{"--timebar", "0mm"}, "dyncomic: --timebar 0mm: the time bar must be longer than 0\n"},
       {{"--page", "210x297"},
        "dyncomic: --page: '210x297': the width '210' is no length (expected a number with a unit: "
        "mm, cm, in, pt, px, such as 210mmx297mm)\n"},
