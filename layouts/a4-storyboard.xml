@@ -3,7 +3,7 @@
 <layout name="a4-storyboard" description="A4 portrait storyboard: rows of panels, captions, title header, page footer">
   <page size="A4" orientation="portrait"/>
   <margins top="12mm" right="12mm" bottom="11mm" left="12mm"/>
-  <panels height="40mm" gutter="3.5mm" row-gutter="4mm" rows="auto"/>
+  <panels height="40mm" max-height="120mm" gutter="3.5mm" row-gutter="4mm" rows="auto"/>
   <caption height="7.5mm" text="frames {first}–{last}&#10;{time}"/>
   <header height="9mm">
     <left>{title}</left>

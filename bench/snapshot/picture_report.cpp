@@ -28,6 +28,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -142,13 +143,6 @@ struct FillReport {
   std::vector<double> default_fill, last_fill, fit_fill;
   int default_pages = 0, fit_pages = 0;
 };
-
-double page_fill(const PageLayoutPage& page, const PageGeometry& g) {
-  double area = 0;
-  for (const RowLayout& row : page.rows)
-    for (const PanelPlacement& p : row.panels) area += p.panel.w * p.panel.h;
-  return area / (g.content_width() * g.content_height());
-}
 
 }  // namespace
 
@@ -308,6 +302,11 @@ int main(int argc, char** argv) {
         for (const auto& page : fitted.pages) {
           fill.fit_fill.push_back(page_fill(page, layout.geometry));
           ++fill.fit_pages;
+          if (fill.fit_fill.back() < kMinFill && std::getenv("DYNCOMIC_REPORT_VERBOSE"))
+            std::printf("fit %s %s: %d panels, %zu rows, height %.0f pt, fill %.2f, leaves %d\n",
+                        layout.name.c_str(), path.filename().string().c_str(), panels,
+                        page.rows.size(), fitted.geometry.panel_height, fill.fit_fill.back(),
+                        tree.leaf_count());
         }
       }
     }

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -229,6 +230,77 @@ void check_plan_request(const PageGeometry& geometry, const PlanRequest& request
   }
 }
 
+namespace {
+
+// The plan at the fixed panel height of `g` (the planner of the header's
+// modes but kTimebar), `cut` given or (nullopt, kFit) chosen for the page.
+PageLayout plan_at_height(const SnapshotTree& tree, const PageGeometry& g,
+                          const PlanRequest& request, const std::optional<Cut>& given,
+                          bool exact_rows = false) {
+  using Mode = PlanRequest::Mode;
+  const int per_page = rows_per_page(g);
+  PageLayout layout;
+  layout.geometry = g;
+  layout.mode = plan_mode_name(request.mode);
+  const Cut cut = given ? *given : fit_window(tree, g, per_page);
+  const std::vector<double> natural = natural_widths_of(tree, cut, g);
+  const int panels = cut.panel_count();
+  RowBreaks breaks;
+  std::vector<int> rows_on_page;
+  if (request.mode == Mode::kFit) {
+    // §6.3: exactly the page's rows. Only when even the comic of every leaf is
+    // too short to fill them (a short motion on a large page) would that
+    // leave rows of one panel each; it then takes the best count of at most R
+    // (among rows justifiable within kMinRowScale). The breaks are the §6.3
+    // optimum for that many rows, so row_cost is that optimum.
+    int rows = std::min(per_page, panels);
+    const double length =
+        std::accumulate(natural.begin(), natural.end(), 0.0) + g.gutter * (panels - rows);
+    if (!exact_rows && panels == tree.leaf_count() && length < rows * g.content_width()) {
+      const RowBreaks free =
+          wrap_rows_any_count(natural, g.gutter, g.content_width(), rows, kMinRowScale);
+      if (std::isfinite(free.cost)) rows = static_cast<int>(free.row_starts.size());
+    }
+    breaks = wrap_rows(natural, g.gutter, g.content_width(), rows);
+    rows_on_page = {rows};
+  } else {
+    // Every panel fits a row alone (natural_panel_width), so rows within the
+    // shrink bound always exist.
+    breaks = wrap_rows_any_count(natural, g.gutter, g.content_width(), panels, kMinRowScale);
+    rows_on_page = spread_rows(static_cast<int>(breaks.row_starts.size()), per_page);
+  }
+  layout.row_cost = breaks.cost;
+  layout.pages = paginate(place_rows(tree, cut, natural, breaks, g), rows_on_page, g);
+  return layout;
+}
+
+// The panel heights tried between the geometry's least and largest, a
+// kPanelHeightStep apart, ascending, the largest included; only those of
+// which a row fits the page (a layout's largest panels on a smaller --page).
+std::vector<double> candidate_heights(const PageGeometry& g) {
+  std::vector<double> heights;
+  const auto fits = [&](double h) {
+    PageGeometry at = g;
+    at.panel_height = h;
+    at.panel_height_max = 0;
+    return rows_per_page(at) > 0 && page_geometry_problem(at).empty();
+  };
+  for (double h = g.panel_height; h < g.panel_height_max - 1e-9; h += kPanelHeightStep)
+    if (fits(h)) heights.push_back(h);
+  if (fits(g.panel_height_max)) heights.push_back(g.panel_height_max);
+  if (heights.empty()) heights.push_back(g.panel_height);  // checked by check_plan_request
+  return heights;
+}
+
+}  // namespace
+
+double page_fill(const PageLayoutPage& page, const PageGeometry& g) {
+  double area = 0;
+  for (const RowLayout& row : page.rows)
+    for (const PanelPlacement& p : row.panels) area += p.panel.w * p.panel.h;
+  return area / (g.content_width() * g.content_height());
+}
+
 PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
                       const PlanRequest& request) {
   check_plan_request(geometry, request);
@@ -242,11 +314,7 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
     return layout;
   }
 
-  const int per_page = rows_per_page(g);
-  PageLayout layout;
-  layout.geometry = g;
-  layout.mode = plan_mode_name(request.mode);
-  Cut cut;
+  std::optional<Cut> cut;
   switch (request.mode) {
     case Mode::kPanels:
       if (request.panels > tree.leaf_count()) {
@@ -263,41 +331,49 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
       cut = cut_by_threshold(tree, kDefaultComplexityThreshold);
       break;
     case Mode::kFit:
-      cut = fit_window(tree, g, per_page);
-      break;
     case Mode::kTimebar:
-      break;  // handled above
+      break;  // kFit: chosen per height; kTimebar: handled above
   }
+  if (!g.panel_height_varies()) return plan_at_height(tree, g, request, cut);
 
-  const std::vector<double> natural = natural_widths_of(tree, cut, g);
-  const int panels = cut.panel_count();
-  RowBreaks breaks;
-  std::vector<int> rows_on_page;
+  // Pages that are full: the panel height between the geometry's least and
+  // largest that fills the pages best.
+  PageGeometry at = g;
+  at.panel_height_max = 0;
+  const std::vector<double> heights = candidate_heights(g);
   if (request.mode == Mode::kFit) {
-    // §6.3: exactly the page's rows. Only when even the comic of every leaf is
-    // too short to fill them (a short motion on a large page) would that
-    // leave rows of one panel each; it then takes the best count of at most R
-    // (among rows justifiable within kMinRowScale). The breaks are the §6.3
-    // optimum for that many rows, so row_cost is that optimum.
-    int rows = std::min(per_page, panels);
-    const double length =
-        std::accumulate(natural.begin(), natural.end(), 0.0) + g.gutter * (panels - rows);
-    if (panels == tree.leaf_count() && length < rows * g.content_width()) {
-      const RowBreaks free =
-          wrap_rows_any_count(natural, g.gutter, g.content_width(), rows, kMinRowScale);
-      if (std::isfinite(free.cost)) rows = static_cast<int>(free.row_starts.size());
+    // §6.3 at every height (its comic and the exact row breaks), then the
+    // height whose page its panels fill most; the smaller height on ties
+    // (more panels for the same fill). Where even the comic of every leaf is
+    // shorter than the page's rows, both of §6.3's wrappings are tried:
+    // exactly R rows, and the best count of at most R.
+    PageLayout best;
+    double best_fill = -1;
+    for (const double h : heights) {
+      at.panel_height = h;
+      for (const bool exact : {false, true}) {
+        PageLayout layout = plan_at_height(tree, at, request, std::nullopt, exact);
+        const double fill = page_fill(layout.pages.front(), at);
+        if (fill > best_fill + kFillTolerance) best = std::move(layout), best_fill = fill;
+      }
     }
-    breaks = wrap_rows(natural, g.gutter, g.content_width(), rows);
-    rows_on_page = {rows};
-  } else {
-    // Every panel fits a row alone (natural_panel_width), so rows within the
-    // shrink bound always exist.
-    breaks = wrap_rows_any_count(natural, g.gutter, g.content_width(), panels, kMinRowScale);
-    rows_on_page = spread_rows(static_cast<int>(breaks.row_starts.size()), per_page);
+    best.geometry.panel_height_max = g.panel_height_max;
+    return best;
   }
-  layout.row_cost = breaks.cost;
-  layout.pages = paginate(place_rows(tree, cut, natural, breaks, g), rows_on_page, g);
-  return layout;
+  // A given comic: the tallest panels that keep it on as few pages as the
+  // least height does. Taller panels only add rows, so the search stops at
+  // the first height that needs a page more.
+  at.panel_height = heights.front();
+  PageLayout best = plan_at_height(tree, at, request, cut);
+  const std::size_t pages = best.pages.size();
+  for (std::size_t k = 1; k < heights.size(); ++k) {
+    at.panel_height = heights[k];
+    PageLayout layout = plan_at_height(tree, at, request, cut);
+    if (layout.pages.size() > pages) break;
+    best = std::move(layout);
+  }
+  best.geometry.panel_height_max = g.panel_height_max;
+  return best;
 }
 
 std::string page_layout_json(const PageLayout& layout) {

@@ -15,6 +15,16 @@
 //   Only when even the comic of all leaves is shorter than those rows (a
 //   short motion on a large page) the row count is the best one up to min(R, k).
 // - kTimebar (§6.2): one page, one row as wide as the bar (fit_timebar).
+//
+// Pages that are full: where the geometry lets the panel height vary
+// (PageGeometry::panel_height_varies, a layout's max-height), it is chosen
+// from panel_height to panel_height_max in steps of kPanelHeightStep. A given
+// comic (kPanels, kThreshold, kDefault) takes the tallest panels that keep it
+// on as few pages as the least height does, so a short motion's comic uses
+// big panels instead of a third of a page. kFit runs §6.3 at every height —
+// the comic of the §6.1 sequence that fits that height's R rows, its exact
+// row breaks — and takes the height whose page the panels fill most
+// (page_fill), the lower one on ties. kTimebar keeps the least height.
 #pragma once
 
 #include <string>
@@ -40,6 +50,16 @@ struct PlanRequest {
 // a compact comic that still splits where pose or view change. Recalibrate
 // when the scale of Eq. 9 changes.
 inline constexpr double kDefaultComplexityThreshold = 0.5;
+
+// The step between the panel heights tried: a millimetre, finer than any
+// difference a reader sees between two panel heights.
+inline constexpr double kPanelHeightStep = 72.0 / 25.4;
+// Fills this close are equal (a fraction of a point's area on a page).
+inline constexpr double kFillTolerance = 1e-9;
+
+// The share of the content area (content width × content height) that the
+// panels of `page` cover, captions not counted.
+double page_fill(const PageLayoutPage& page, const PageGeometry& geometry);
 
 // The number of rows on a page: geometry.rows_per_page when set, else as many
 // panel + caption bands (with the row gutter between them) as fit the content

@@ -66,6 +66,11 @@ void read_margins(const ElementReader& margins, PageGeometry& g) {
 void read_panels(const ElementReader& panels, PageGeometry& g) {
   panels.children({});
   if (const auto v = panels.length("height", 1, kMaxPageSide)) g.panel_height = *v;
+  if (const auto v = panels.length("max-height", 1, kMaxPageSide)) {
+    if (*v < g.panel_height)
+      panels.fail("max-height", "the largest panel height must be at least the panel height");
+    g.panel_height_max = *v;
+  }
   if (const auto v = panels.length("gutter", 0, kMaxPageSide)) g.gutter = *v;
   if (const auto v = panels.length("row-gutter", 0, kMaxPageSide)) g.row_gutter = *v;
   if (const auto rows = panels.string("rows")) {
@@ -138,8 +143,9 @@ Layout parse_layout(std::string_view text, const std::string& file_name) {
       read_margins(ElementReader(file, child, {"all", "top", "right", "bottom", "left"}),
                    layout.geometry);
     } else if (name == "panels") {
-      read_panels(ElementReader(file, child, {"height", "gutter", "row-gutter", "rows"}),
-                  layout.geometry);
+      read_panels(
+          ElementReader(file, child, {"height", "max-height", "gutter", "row-gutter", "rows"}),
+          layout.geometry);
     } else if (name == "caption") {
       read_caption(ElementReader(file, child, {"height", "text"}), layout);
     } else if (name == "header") {

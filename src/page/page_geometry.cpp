@@ -27,6 +27,10 @@ std::string page_geometry_problem(const PageGeometry& g) {
       return std::string("the ") + length.name + " must be a length of 0 or more";
   }
   if (!(g.panel_height > 0)) return "the panel height must be more than 0";
+  if (!std::isfinite(g.panel_height_max) || g.panel_height_max < 0 ||
+      (g.panel_height_max > 0 && g.panel_height_max < g.panel_height))
+    return "the largest panel height (" + points_text(g.panel_height_max) +
+           ") must be 0 (fixed) or at least the panel height (" + points_text(g.panel_height) + ")";
   if (!(g.content_width() > 0))
     return "the margins (" + points_text(g.margin_left + g.margin_right) +
            ") leave no room across a page " + points_text(g.width) + " wide";
