@@ -18,6 +18,7 @@
 #include "dyncomic/compose/page_planner.h"
 #include "dyncomic/document/captions.h"
 #include "dyncomic/document/comic_pages.h"
+#include "dyncomic/document/floor_map.h"
 #include "dyncomic/document/timebar_document.h"
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/render/document_renderer.h"
@@ -35,6 +36,7 @@ struct ComicOptions {
   std::string timebar;                               // --timebar WIDTH (a length), "" = none
   std::string page;                                  // --page WxH or a name, "" = the layout's page
   std::string layout = std::string(kDefaultLayout);  // --layout NAME|FILE
+  std::string floor_map = "auto";                    // --floor-map on|off|auto
   RenderOutput render;                               // -o, --template, --title, --format, --dpi
 };
 
@@ -127,13 +129,20 @@ void run_comic(const ComicOptions& options) {
   const Poses poses = load_poses(options.input);
   const BodyAnalysis body = analyze_body(poses);
   const SnapshotTree tree = build_snapshot_tree(poses, body);
-  const PageLayout plan = plan_pages(tree, checked.geometry, checked.request);
+  // A floor map on every page where asked (or, by default, where the body
+  // travels), above the rows in the header band.
+  const bool floor_map = checked.request.mode != PlanRequest::Mode::kTimebar &&
+                         shows_floor_map(floor_map_mode(options.floor_map), layout, poses,
+                                         body.body, tree.nodes[tree.root].snapshot);
+  const PageLayout plan = plan_pages(
+      tree, floor_map ? geometry_with_floor_map(checked.geometry, layout) : checked.geometry,
+      checked.request);
   // Render before writing anything, so a failure leaves no output behind.
   std::string drawing;
   if (render) {
     Layout page = layout;
     page.geometry = checked.geometry;
-    const ComicSection section{&poses, &body.body, &tree, &plan, ""};
+    const ComicSection section{&poses, &body.body, &tree, &plan, "", floor_map};
     const ComicDocument document =
         checked.request.mode == PlanRequest::Mode::kTimebar
             ? make_timebar_document(
@@ -191,6 +200,14 @@ void add_comic_command(CLI::App& app) {
                    "Pages: a shipped layout (a4-storyboard, letter-landscape, figure-strip, "
                    "comic-book) or an XML file (docs/layout-format.md); default a4-storyboard")
       ->type_name("NAME|FILE");
+  command
+      ->add_option("--floor-map", options->floor_map,
+                   "A floor map on every page (the body's path seen from above, each panel's "
+                   "stretch numbered): on, off, or auto (where the body travels; the default). "
+                   "Needs a layout with a <floor-map> place (a4-storyboard, "
+                   "letter-landscape)")
+      ->check(CLI::IsMember({"on", "off", "auto"}))
+      ->type_name("on|off|auto");
   add_render_output(*command, options->render, /*output_required=*/false, "the motion's name");
   panels->excludes(threshold)->excludes(fit)->excludes(timebar);
   threshold->excludes(fit)->excludes(timebar);

@@ -12,6 +12,7 @@
 #include "dyncomic/common/error.h"
 #include "dyncomic/compose/page_planner.h"
 #include "dyncomic/document/comic_pages.h"
+#include "dyncomic/document/floor_map.h"
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/render/document_renderer.h"
 #include "dyncomic/tree/tree_builder.h"
@@ -45,9 +46,14 @@ void run(const DemoOptions& options) {
   const Poses poses = load_poses(input);
   const BodyAnalysis body = analyze_body(poses);
   const SnapshotTree tree = build_snapshot_tree(poses, body);
-  const PageLayout plan = plan_pages(tree, layout.geometry, PlanRequest{});
+  // The demo walks a curve: a floor map where the layout has a place for one.
+  const bool floor_map = shows_floor_map(FloorMapMode::kAuto, layout, poses, body.body,
+                                         tree.nodes[tree.root].snapshot);
+  const PageLayout plan = plan_pages(
+      tree, floor_map ? geometry_with_floor_map(layout.geometry, layout) : layout.geometry,
+      PlanRequest{});
   const std::string title = options.render.title.empty() ? kDemoTitle : options.render.title;
-  const ComicSection section{&poses, &body.body, &tree, &plan, ""};
+  const ComicSection section{&poses, &body.body, &tree, &plan, "", floor_map};
   write_output(
       options.render.output,
       render_document(make_comic_document(std::span(&section, 1), layout, title), look, render));

@@ -17,4 +17,10 @@ PageSize page_size_option(const std::string& option, const std::string& text) {
   }
 }
 
+FloorMapMode floor_map_mode(const std::string& text) {
+  if (text == "on") return FloorMapMode::kOn;
+  if (text == "off") return FloorMapMode::kOff;
+  return FloorMapMode::kAuto;
+}
+
 }  // namespace dyncomic::cli

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "dyncomic/document/floor_map.h"
 #include "dyncomic/page/length.h"
 
 namespace dyncomic::cli {
@@ -13,5 +14,8 @@ double length_option(const std::string& option, const std::string& text);
 
 // `text` as a page size ("210mmx297mm", "A4-landscape"); throws UsageError.
 PageSize page_size_option(const std::string& option, const std::string& text);
+
+// `--floor-map` as its mode: "on", "off" or "auto" (CLI11 checks the set).
+FloorMapMode floor_map_mode(const std::string& text);
 
 }  // namespace dyncomic::cli

@@ -41,6 +41,7 @@ std::string describe_request_error(const RequestError& error) {
       {"panel_height", "--height"},
       {"dpi", "--dpi"},
       {"title", "--title"},
+      {"floor_map", "--floor-map"},
   };
   std::string option = error.field();
   for (const auto& [field, name] : kOptions)

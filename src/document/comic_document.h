@@ -73,8 +73,22 @@ struct TimeAxis {
   std::vector<Tick> ticks;
 };
 
+// A floor map: the body's path on the floor seen from above (the whole
+// motion's path, faint), the stretches of this page's panels over it, each
+// numbered as its panel. Page points.
+struct FloorMap {
+  Rect box;
+  std::vector<Eigen::Vector2d> path;
+  struct Stretch {
+    std::vector<Eigen::Vector2d> points;
+    std::optional<PlacedText> label;  // the panel's number; none where it would cover another
+  };
+  std::vector<Stretch> stretches;  // in panel order
+};
+
 struct DocumentPage {
   DocumentBand header, footer;
+  std::optional<FloorMap> floor_map;
   std::optional<PlacedText> title;  // a figure's own title line (the time-bar figure)
   std::vector<PanelContent> panels;
   std::optional<TimeAxis> axis;  // drawn with its links under the panels

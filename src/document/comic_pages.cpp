@@ -4,6 +4,7 @@
 
 #include "dyncomic/common/str_cat.h"
 #include "dyncomic/document/captions.h"
+#include "dyncomic/document/floor_map.h"
 #include "dyncomic/snapshot/snapshot_builder.h"
 
 namespace dyncomic {
@@ -68,6 +69,10 @@ ComicDocument make_comic_document(std::span<const ComicSection> sections, const 
     document_title = sections[0].name.empty() ? motion_name(*sections[0].poses) : sections[0].name;
   std::vector<PanelPage> pages;
   std::vector<OutlineEntry> outline;
+  std::vector<std::optional<FloorMap>> maps;  // per page
+  const PageGeometry& g = layout.geometry;
+  const Rect map_box{g.margin_left + g.content_width() - layout.floor_map.width, g.margin_top,
+                     layout.floor_map.width, layout.floor_map.height};
   for (const ComicSection& section : sections) {
     const Poses& poses = *section.poses;
     const SnapshotTree& tree = *section.tree;
@@ -76,7 +81,12 @@ ComicDocument make_comic_document(std::span<const ComicSection> sections, const 
     const int entry = static_cast<int>(outline.size());
     outline.push_back({name, static_cast<int>(pages.size()), -1});
     int panel_number = 0;
+    const bool with_map =
+        section.floor_map && layout.floor_map.position == FloorMapPlace::Position::kHeader;
+    const FloorPath path =
+        with_map ? floor_path(poses, *section.body, tree.nodes[tree.root].snapshot) : FloorPath{};
     for (const PageLayoutPage& page : section.plan->pages) {
+      std::vector<NumberedPanel> numbered;
       PanelPage out;
       out.motion = name;
       out.file = motion_file_name(poses);
@@ -95,6 +105,7 @@ ComicDocument make_comic_document(std::span<const ComicSection> sections, const 
             panel.caption = PlacedText{
                 caption, box, FontRole::kCaption, std::nullopt, VerticalAlign::kTop, motion};
           out.panels.push_back(std::move(panel));
+          numbered.push_back({placement.frames, panel_number});
           span = span ? FrameRange{span->first, placement.frames.last} : placement.frames;
         }
       }
@@ -105,9 +116,17 @@ ComicDocument make_comic_document(std::span<const ComicSection> sections, const 
                            static_cast<int>(pages.size()), entry});
       }
       pages.push_back(std::move(out));
+      maps.push_back(with_map ? std::optional(make_floor_map(path, numbered, map_box, motion))
+                              : std::nullopt);
     }
   }
   ComicDocument document = document_on_layout(std::move(pages), layout, document_title);
+  for (std::size_t p = 0; p < maps.size(); ++p) {
+    if (!maps[p]) continue;
+    DocumentPage& page = document.pages[p];
+    page.header.area.w = std::max(0.0, page.header.area.w - map_box.w - kFloorMapGap);
+    page.floor_map = std::move(maps[p]);
+  }
   document.outline = std::move(outline);
   return document;
 }

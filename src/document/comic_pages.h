@@ -23,6 +23,9 @@ struct ComicSection {
   const SnapshotTree* tree = nullptr;
   const PageLayout* plan = nullptr;
   std::string name;  // its outline entry and {motion}; empty: motion_name(poses)
+  // Every page shows a floor map in the layout's place for one
+  // (shows_floor_map; the plan made on geometry_with_floor_map).
+  bool floor_map = false;
 };
 
 // The pages of `sections` on `layout`'s paper, each motion from a new page:
@@ -31,7 +34,9 @@ struct ComicSection {
 // start, caption_text); headers and footers with their placeholders
 // replaced. `title` is the PDF title and {title}; empty means the motion's
 // name when there is one motion. The outline has an entry per section and,
-// for a section of several pages, one per page.
+// for a section of several pages, one per page. A section with floor_map
+// has one on each of its pages, at the right end of the header band (whose
+// text keeps the band's own height and gives the map its width).
 ComicDocument make_comic_document(std::span<const ComicSection> sections, const Layout& layout,
                                   const std::string& title);
 

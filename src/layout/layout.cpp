@@ -95,6 +95,19 @@ void read_band(const ElementReader& band, PageBand& text, double& height) {
   }
 }
 
+// The floor map's box: 20 mm or more a side, so its numbers stay legible.
+constexpr double kMinFloorMapSide = 20 * kPointsPerInch / 25.4;
+
+void read_floor_map(const ElementReader& map, FloorMapPlace& place) {
+  map.children({});
+  using Position = FloorMapPlace::Position;
+  place.position =
+      map.choice<Position>("position", {{"header", Position::kHeader}, {"none", Position::kNone}})
+          .value_or(Position::kHeader);
+  place.width = map.length("width", kMinFloorMapSide, kMaxPageSide).value_or(48 * 72 / 25.4);
+  place.height = map.length("height", kMinFloorMapSide, kMaxPageSide).value_or(30 * 72 / 25.4);
+}
+
 // The page must hold one row at least, or the planner could never place a panel.
 void check_room(const ElementReader& root, const Layout& layout) {
   const PageGeometry& g = layout.geometry;
@@ -112,6 +125,18 @@ void check_room(const ElementReader& root, const Layout& layout) {
   // Whatever else the planner would refuse (rows="N" that do not fit, ...).
   if (const std::string problem = page_geometry_problem(g); !problem.empty())
     root.fail("", problem);
+  // A floor map in the header must leave room for one row of the least panels.
+  if (layout.floor_map.position == FloorMapPlace::Position::kHeader) {
+    PageGeometry with_map = g;
+    with_map.header_height = std::max(g.header_height, layout.floor_map.height);
+    if (!page_geometry_problem(with_map).empty() ||
+        layout.floor_map.width > g.content_width() / 2) {
+      root.fail("", str_cat("the floor map (", points_text(layout.floor_map.width), " x ",
+                            points_text(layout.floor_map.height),
+                            ") in the header leaves no room for a row of panels, or is wider "
+                            "than half the page"));
+    }
+  }
 }
 
 }  // namespace
@@ -131,7 +156,7 @@ Layout parse_layout(std::string_view text, const std::string& file_name) {
   layout.description = root.string("description").value_or("");
   std::vector<std::string> seen;
   for (const pugi::xml_node child :
-       root.children({"page", "margins", "panels", "caption", "header", "footer"})) {
+       root.children({"page", "margins", "panels", "caption", "header", "footer", "floor-map"})) {
     const std::string name = child.name();
     if (std::find(seen.begin(), seen.end(), name) != seen.end())
       throw InputError(file.where(child), str_cat("<", name, "> given twice"));
@@ -148,6 +173,8 @@ Layout parse_layout(std::string_view text, const std::string& file_name) {
           layout.geometry);
     } else if (name == "caption") {
       read_caption(ElementReader(file, child, {"height", "text"}), layout);
+    } else if (name == "floor-map") {
+      read_floor_map(ElementReader(file, child, {"position", "width", "height"}), layout.floor_map);
     } else if (name == "header") {
       read_band(ElementReader(file, child, {"height"}), layout.header,
                 layout.geometry.header_height);

@@ -2,6 +2,7 @@
 // The format is documented in docs/layout-format.md.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -15,6 +16,16 @@ struct PageBand {
   std::string left, center, right;
 
   bool empty() const { return left.empty() && center.empty() && right.empty(); }
+};
+
+// Where a page shows its floor map (the body's path on the floor seen from
+// above, each panel's stretch numbered), if anywhere.
+struct FloorMapPlace {
+  enum class Position : std::uint8_t { kNone, kHeader };
+  // kHeader: a box at the right end of the header band, which grows to the
+  // box's height on pages that show one.
+  Position position = Position::kNone;
+  double width = 0, height = 0;  // points
 };
 
 struct Layout {
@@ -32,6 +43,7 @@ struct Layout {
   // {time}, {start}, {end}, {duration}, {panel}, {motion}); "\n" breaks lines.
   std::string caption = "{frames}\n{time}";
   PageBand header, footer;
+  FloorMapPlace floor_map;  // <floor-map>; none when absent
 
   // The size of each output page (trim plus bleed), points.
   double media_width() const { return geometry.width + 2 * bleed; }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <numbers>
 
 #include "dyncomic/document/timebar_document.h"
 #include "dyncomic/render/background_sheet.h"
@@ -28,6 +29,13 @@ constexpr double kBoundaryTickWidthFraction = 0.75;
 constexpr double kMinTickWidth = 0.4;
 constexpr double kLinkOutlineWidth = 0.5;
 constexpr double kLinkOpacity = 0.28;
+// Floor map: its frame, the whole path and this page's stretches, points;
+// every other stretch this much lighter; the arrowhead's length, points.
+constexpr double kFloorMapFrameWidth = 0.6;
+constexpr double kFloorMapPathWidth = 0.8;
+constexpr double kFloorMapStretchWidth = 1.4;
+constexpr double kFloorMapLightTone = 0.5;
+constexpr double kFloorMapArrow = 4.5;
 
 void set_color(cairo_t* cr, const Color& c, double alpha = 1) {
   cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a * alpha);
@@ -131,6 +139,65 @@ void paint_axis(cairo_t* cr, const TimeAxis& axis, const ComicTemplate& look) {
   }
 }
 
+// The floor map: its box as a panel, the whole path faint, this page's
+// stretches over it in the figure's colour (every other one lighter, so
+// their ends show), a dot where the page's first starts, an arrowhead where
+// its last ends, and the panels' numbers.
+void paint_floor_map(cairo_t* cr, const FloorMap& map, const ComicTemplate& look) {
+  cairo_save(cr);
+  panel_path(cr, map.box, look);
+  set_color(cr, look.panel.fill);
+  cairo_fill_preserve(cr);
+  set_color(cr, look.panel.frame_color);
+  cairo_set_line_width(cr, kFloorMapFrameWidth);
+  cairo_stroke_preserve(cr);
+  cairo_clip(cr);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  const auto stroke = [&](const std::vector<Eigen::Vector2d>& line) {
+    if (line.size() < 2) return;
+    cairo_move_to(cr, line[0].x(), line[0].y());
+    for (std::size_t i = 1; i < line.size(); ++i) cairo_line_to(cr, line[i].x(), line[i].y());
+    cairo_stroke(cr);
+  };
+  set_color(cr, look.ground.color);
+  cairo_set_line_width(cr, kFloorMapPathWidth);
+  stroke(map.path);
+  const Color light = mix(look.figure.color, look.panel.fill, kFloorMapLightTone);
+  cairo_set_line_width(cr, kFloorMapStretchWidth);
+  for (std::size_t k = 0; k < map.stretches.size(); ++k) {
+    set_color(cr, k % 2 == 0 ? look.figure.color : light);
+    stroke(map.stretches[k].points);
+  }
+  set_color(cr, look.figure.color);
+  if (!map.stretches.empty() && !map.stretches.front().points.empty()) {
+    const Eigen::Vector2d start = map.stretches.front().points.front();
+    cairo_arc(cr, start.x(), start.y(), kFloorMapStretchWidth * 1.4, 0, 2 * std::numbers::pi);
+    cairo_fill(cr);
+  }
+  if (!map.stretches.empty() && map.stretches.back().points.size() >= 2) {
+    const auto& line = map.stretches.back().points;
+    const Eigen::Vector2d tip = line.back();
+    Eigen::Vector2d back = line[line.size() - 2];
+    for (std::size_t i = line.size() - 1; i-- > 0 && (tip - line[i]).norm() < kFloorMapArrow;)
+      back = line[i];
+    if ((tip - back).norm() > 0) {
+      const Eigen::Vector2d along = (tip - back).normalized(), across(-along.y(), along.x());
+      const Eigen::Vector2d base = tip - along * kFloorMapArrow;
+      cairo_move_to(cr, tip.x(), tip.y());
+      cairo_line_to(cr, base.x() + across.x() * kFloorMapArrow * 0.45,
+                    base.y() + across.y() * kFloorMapArrow * 0.45);
+      cairo_line_to(cr, base.x() - across.x() * kFloorMapArrow * 0.45,
+                    base.y() - across.y() * kFloorMapArrow * 0.45);
+      cairo_close_path(cr);
+      cairo_fill(cr);
+    }
+  }
+  for (const FloorMap::Stretch& stretch : map.stretches)
+    if (stretch.label) draw_placed(cr, *stretch.label, look);
+  cairo_restore(cr);
+}
+
 void paint_page(cairo_t* cr, const ComicDocument& document, const DocumentPage& page,
                 const ComicTemplate& look, const BackgroundPainter* background) {
   set_color(cr, look.page_color);
@@ -140,6 +207,7 @@ void paint_page(cairo_t* cr, const ComicDocument& document, const DocumentPage& 
   cairo_translate(cr, document.bleed, document.bleed);
   paint_band(cr, page.header, look);
   paint_band(cr, page.footer, look);
+  if (page.floor_map) paint_floor_map(cr, *page.floor_map, look);
   if (page.title) draw_placed(cr, *page.title, look);
   if (page.axis) paint_links(cr, *page.axis, look);
   for (const PanelContent& panel : page.panels) {

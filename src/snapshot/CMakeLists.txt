@@ -4,6 +4,7 @@ dyncomic_stage(snapshot
     body_analysis.cpp
     body_model.cpp
     body_side.cpp
+    floor_path.cpp
     frame_subsample.cpp
     key_pose_selection.cpp
     pose_distance.cpp

@@ -92,7 +92,7 @@ TEST(ParseLayout, ErrorsAreLocated) {
        "t.xml:3:3: malformed XML: Start-end tags mismatch"},
       {"<layout>\n  <pages/>\n</layout>",
        "t.xml:2:3: unknown element <pages> in <layout> (expected <page>, <margins>, <panels>, "
-       "<caption>, <header>, <footer>)"},
+       "<caption>, <header>, <footer>, <floor-map>)"},
       {"<layout>\n  <page size=\"A4\" colour=\"red\"/>\n</layout>",
        "t.xml:2:19: unknown attribute 'colour' on <page> (expected one of: size, width, height, "
        "orientation, bleed)"},
@@ -116,6 +116,12 @@ TEST(ParseLayout, ErrorsAreLocated) {
        "between margins, header and footer"},
       {"<layout><panels height=\"60mm\" rows=\"5\"/></layout>",
        "t.xml:1:1: 5 rows per page need 960.394 pt but the page has 769.89 pt inside its margins"},
+      {"<layout><panels height=\"40mm\" max-height=\"30mm\"/></layout>",
+       "t.xml:1:31: the largest panel height must be at least the panel height"},
+      {"<layout><floor-map position=\"footer\"/></layout>",
+       "t.xml:1:20: 'footer' is no valid position (expected one of: header, none)"},
+      {"<layout><floor-map height=\"5mm\"/></layout>",
+       "t.xml:1:20: length '5mm' is out of range (expected 56.6929 pt to 14400 pt)"},
       {"<template/>", "t.xml:1:1: expected <layout> as the root element, found <template>"},
       {"<layout><page/><page/></layout>", "t.xml:1:16: <page> given twice"},
       {"<layout><page>A4</page></layout>", "t.xml:1:9: unexpected text 'A4' in <page>"},
@@ -127,6 +133,23 @@ TEST(ParseLayout, ErrorsAreLocated) {
     SCOPED_TRACE(c.xml);
     EXPECT_EQ(error_of(c.xml), c.message);
   }
+}
+
+TEST(ParseLayout, PanelHeightRangeAndFloorMap) {
+  const Layout layout = parse_layout(
+      "<layout><panels height=\"40mm\" max-height=\"120mm\"/>"
+      "<floor-map position=\"header\" width=\"48mm\" height=\"30mm\"/></layout>",
+      "t.xml");
+  EXPECT_NEAR(layout.geometry.panel_height, 40 * 72 / 25.4, 1e-9);
+  EXPECT_NEAR(layout.geometry.panel_height_max, 120 * 72 / 25.4, 1e-9);
+  EXPECT_TRUE(layout.geometry.panel_height_varies());
+  EXPECT_EQ(layout.floor_map.position, FloorMapPlace::Position::kHeader);
+  EXPECT_NEAR(layout.floor_map.width, 48 * 72 / 25.4, 1e-9);
+  EXPECT_NEAR(layout.floor_map.height, 30 * 72 / 25.4, 1e-9);
+  // Without them: a fixed height, no floor map.
+  const Layout plain = parse_layout("<layout/>", "t.xml");
+  EXPECT_FALSE(plain.geometry.panel_height_varies());
+  EXPECT_EQ(plain.floor_map.position, FloorMapPlace::Position::kNone);
 }
 
 TEST(ReadLayoutFile, MissingFile) {
