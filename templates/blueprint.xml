@@ -4,8 +4,11 @@
 <template name="blueprint" description="Light on dark for slides: blueprint blue, amber and cyan lines, DejaVu Sans">
   <page color="#0e2440"/>
   <panel fill="#153259" frame="square" frame-color="#7fa6d6" frame-width="0.8pt" padding="5pt"/>
-  <figure color="#f2f6fb" width="2.1pt" head-scale="1.0" ghost-lightest="0.3" halo="0.8pt"
-          far-side-fade="0.3"/>
+  <figure color="#f2f6fb" left-color="#8ea9cf"
+          width="2.1pt" head-scale="1.0" ghost-lightest="0.3" halo="0.8pt"
+          far-side-fade="0">
+    <subject color="#ffc96b" left-color="#b59052"/>
+  </figure>
   <trajectories cue="arrow+taper" cue-size="4.5pt">
     <first color="#ffb000" width="1.4pt"/>
     <second color="#41d3ff" width="1.4pt"/>

@@ -5,8 +5,11 @@
   <page color="#fbf7ee"/>
   <panel fill="#ffffff" frame="rounded" frame-color="#151515" frame-width="1.6pt"
          corner-radius="4pt" padding="5pt"/>
-  <figure color="#141414" width="2.4pt" head-scale="1.0" ghost-lightest="0.22" halo="0.9pt"
-          far-side-fade="0.35"/>
+  <figure color="#141414" left-color="#7f7f7f"
+          width="2.4pt" head-scale="1.0" ghost-lightest="0.22" halo="0.9pt"
+          far-side-fade="0">
+    <subject color="#8a3414" left-color="#cf9a80"/>
+  </figure>
   <trajectories cue="arrow+taper" cue-size="5pt">
     <first color="#e0262f" width="1.5pt"/>
     <second color="#1f5fd6" width="1.5pt"/>

@@ -5,8 +5,11 @@
 <template name="paper" description="Print- and greyscale-safe: thin frames, Linux Libertine, dashed second trajectory">
   <page color="#ffffff"/>
   <panel fill="#ffffff" frame="square" frame-color="#4d4d4d" frame-width="0.5pt" padding="4pt"/>
-  <figure color="#262626" width="1.8pt" head-scale="0.95" ghost-lightest="0.25" halo="0.7pt"
-          far-side-fade="0.35"/>
+  <figure color="#262626" left-color="#8f8f8f"
+          width="1.8pt" head-scale="0.95" ghost-lightest="0.25" halo="0.7pt"
+          far-side-fade="0">
+    <subject color="#5c5c5c" left-color="#b8b8b8"/>
+  </figure>
   <trajectories cue="arrow" cue-size="4pt">
     <first color="#d55e00" width="1.1pt"/>
     <second color="#0072b2" width="1.1pt" dash="2.6pt 1.4pt"/>

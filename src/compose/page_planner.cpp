@@ -236,7 +236,7 @@ namespace {
 // modes but kTimebar), `cut` given or (nullopt, kFit) chosen for the page.
 PageLayout plan_at_height(const SnapshotTree& tree, const PageGeometry& g,
                           const PlanRequest& request, const std::optional<Cut>& given,
-                          bool exact_rows = false) {
+                          bool exact_rows = false, int max_rows = 0) {
   using Mode = PlanRequest::Mode;
   const int per_page = rows_per_page(g);
   PageLayout layout;
@@ -265,8 +265,10 @@ PageLayout plan_at_height(const SnapshotTree& tree, const PageGeometry& g,
     rows_on_page = {rows};
   } else {
     // Every panel fits a row alone (natural_panel_width), so rows within the
-    // shrink bound always exist.
-    breaks = wrap_rows_any_count(natural, g.gutter, g.content_width(), panels, kMinRowScale);
+    // shrink bound always exist (with max_rows, they may not: the cost is
+    // then infinite).
+    const int rows = max_rows > 0 ? std::min(panels, max_rows) : panels;
+    breaks = wrap_rows_any_count(natural, g.gutter, g.content_width(), rows, kMinRowScale);
     rows_on_page = spread_rows(static_cast<int>(breaks.row_starts.size()), per_page);
   }
   layout.row_cost = breaks.cost;
@@ -360,17 +362,26 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
     best.geometry.panel_height_max = g.panel_height_max;
     return best;
   }
-  // A given comic: the tallest panels that keep it on as few pages as the
-  // least height does. Taller panels only add rows, so the search stops at
-  // the first height that needs a page more.
+  // A given comic: the height at which its panels cover the most of its
+  // pages, among those that keep it on as few pages as the least height
+  // does; the lower height on ties.
+  const auto area = [&](const PageLayout& layout) {
+    double sum = 0;
+    for (const PageLayoutPage& page : layout.pages) sum += page_fill(page, at);
+    return sum;
+  };
   at.panel_height = heights.front();
   PageLayout best = plan_at_height(tree, at, request, cut);
   const std::size_t pages = best.pages.size();
+  double best_area = area(best);
   for (std::size_t k = 1; k < heights.size(); ++k) {
     at.panel_height = heights[k];
-    PageLayout layout = plan_at_height(tree, at, request, cut);
-    if (layout.pages.size() > pages) break;
-    best = std::move(layout);
+    // At most the rows those pages hold at this height.
+    const int rows = static_cast<int>(pages) * rows_per_page(at);
+    PageLayout layout = plan_at_height(tree, at, request, cut, false, rows);
+    if (!std::isfinite(layout.row_cost) || layout.pages.size() > pages) continue;
+    const double covered = area(layout);
+    if (covered > best_area + kFillTolerance) best = std::move(layout), best_area = covered;
   }
   best.geometry.panel_height_max = g.panel_height_max;
   return best;

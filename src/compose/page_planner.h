@@ -19,9 +19,10 @@
 // Pages that are full: where the geometry lets the panel height vary
 // (PageGeometry::panel_height_varies, a layout's max-height), it is chosen
 // from panel_height to panel_height_max in steps of kPanelHeightStep. A given
-// comic (kPanels, kThreshold, kDefault) takes the tallest panels that keep it
-// on as few pages as the least height does, so a short motion's comic uses
-// big panels instead of a third of a page. kFit runs §6.3 at every height —
+// comic (kPanels, kThreshold, kDefault) takes the height at which its panels
+// cover the most of its pages (summed page_fill) among those that keep it on
+// as few pages as the least height does, so a short motion's comic uses big
+// panels instead of a third of a page. kFit runs §6.3 at every height —
 // the comic of the §6.1 sequence that fits that height's R rows, its exact
 // row breaks — and takes the height whose page the panels fill most
 // (page_fill), the lower one on ties. kTimebar keeps the least height.

@@ -73,17 +73,18 @@ struct TimeAxis {
   std::vector<Tick> ticks;
 };
 
-// A floor map: the body's path on the floor seen from above (the whole
-// motion's path, faint), the stretches of this page's panels over it, each
-// numbered as its panel. Page points.
+// A floor map: the bodies' paths on the floor seen from above (the whole
+// motion's, faint, one per subject), the stretches of this page's panels
+// over them, numbered as the panels. Page points.
 struct FloorMap {
   Rect box;
-  std::vector<Eigen::Vector2d> path;
+  std::vector<std::vector<Eigen::Vector2d>> paths;
   struct Stretch {
+    int path = 0;  // the subject's path (index into paths) it lies on
     std::vector<Eigen::Vector2d> points;
     std::optional<PlacedText> label;  // the panel's number; none where it would cover another
   };
-  std::vector<Stretch> stretches;  // in panel order
+  std::vector<Stretch> stretches;  // in panel order, subject after subject
 };
 
 struct DocumentPage {

@@ -83,8 +83,9 @@ ComicDocument make_comic_document(std::span<const ComicSection> sections, const 
     int panel_number = 0;
     const bool with_map =
         section.floor_map && layout.floor_map.position == FloorMapPlace::Position::kHeader;
-    const FloorPath path =
-        with_map ? floor_path(poses, *section.body, tree.nodes[tree.root].snapshot) : FloorPath{};
+    const std::vector<FloorPath> paths =
+        with_map ? subject_floor_paths(poses, *section.body, tree.nodes[tree.root].snapshot)
+                 : std::vector<FloorPath>{};
     for (const PageLayoutPage& page : section.plan->pages) {
       std::vector<NumberedPanel> numbered;
       PanelPage out;
@@ -116,7 +117,7 @@ ComicDocument make_comic_document(std::span<const ComicSection> sections, const 
                            static_cast<int>(pages.size()), entry});
       }
       pages.push_back(std::move(out));
-      maps.push_back(with_map ? std::optional(make_floor_map(path, numbered, map_box, motion))
+      maps.push_back(with_map ? std::optional(make_floor_map(paths, numbered, map_box, motion))
                               : std::nullopt);
     }
   }

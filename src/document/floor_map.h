@@ -26,15 +26,21 @@ bool shows_floor_map(FloorMapMode mode, const Layout& layout, const Poses& poses
 // the map's box (the rows start below it).
 PageGeometry geometry_with_floor_map(const PageGeometry& geometry, const Layout& layout);
 
-// One page's map in `box`: `path` (floor_path) fitted into it, the stretch of
-// each of `panels` (frame range and number) over it, labelled where labels
-// do not collide. `origin` names the text's source in errors.
+// One page's map in `box`: the subjects' `paths` (floor_path, one per
+// subject) fitted into it together, the stretch of each of `panels` (frame
+// range and number) over each path, the numbers on the first path (the
+// caller puts the subject that travels most first) where they do not
+// collide. `origin` names the text's source in errors.
 struct NumberedPanel {
   FrameRange frames;
   int number = 0;
 };
-FloorMap make_floor_map(const FloorPath& path, std::span<const NumberedPanel> panels,
+FloorMap make_floor_map(std::span<const FloorPath> paths, std::span<const NumberedPanel> panels,
                         const Rect& box, const TextOrigin& origin);
+
+// Every subject's floor_path, the one that travels farthest first.
+std::vector<FloorPath> subject_floor_paths(const Poses& poses, const BodyModel& body,
+                                           const Snapshot& root);
 
 // Space between the floor map's box and the header's text, points.
 inline constexpr double kFloorMapGap = 6;

@@ -79,14 +79,25 @@ void read_panel(const ElementReader& e, ComicTemplate::Panel& p) {
   if (const auto v = e.length("padding", 0, 72)) p.padding = *v;
 }
 
-void read_figure(const ElementReader& e, ComicTemplate::Figure& f) {
-  e.children({});
+void read_figure(const ElementReader& e, ComicTemplate& t) {
+  ComicTemplate::Figure& f = t.figure;
   if (const auto v = e.color("color")) f.color = *v;
+  f.left_color = e.color("left-color");
+  f.right_color = e.color("right-color");
   if (const auto v = e.length("width", 0.05, kMaxStroke)) f.width = *v;
   if (const auto v = e.number("head-scale", 0, 4)) f.head_scale = *v;
   if (const auto v = e.number("ghost-lightest", 0, 1)) f.ghost_lightest = *v;
   if (const auto v = e.length("halo", 0, kMaxStroke)) f.halo = *v;
   if (const auto v = e.number("far-side-fade", 0, 1)) f.far_side_fade = *v;
+  for (const pugi::xml_node child : e.children({"subject"})) {
+    const ElementReader subject(e.file(), child, {"color", "left-color", "right-color"});
+    subject.children({});
+    ComicTemplate::SubjectLook look;
+    look.color = subject.color("color").value_or(f.color);
+    look.left_color = subject.color("left-color");
+    look.right_color = subject.color("right-color");
+    t.subjects.push_back(look);
+  }
 }
 
 void read_trajectory(const ElementReader& e, TrajectoryStyle& s) {
@@ -203,10 +214,10 @@ ComicTemplate parse_template(std::string_view text, const std::string& file_name
                      {"fill", "frame", "frame-color", "frame-width", "corner-radius", "padding"}),
                  t.panel);
     } else if (name == "figure") {
-      read_figure(ElementReader(
-                      file, child,
-                      {"color", "width", "head-scale", "ghost-lightest", "halo", "far-side-fade"}),
-                  t.figure);
+      read_figure(ElementReader(file, child,
+                                {"color", "left-color", "right-color", "width", "head-scale",
+                                 "ghost-lightest", "halo", "far-side-fade"}),
+                  t);
     } else if (name == "trajectories") {
       read_trajectories(ElementReader(file, child, {"cue", "cue-size"}), t);
     } else if (name == "ground") {
@@ -230,6 +241,19 @@ ComicTemplate parse_template(std::string_view text, const std::string& file_name
 
 ComicTemplate read_template_file(const std::string& path, const DataDirs& dirs) {
   return parse_template(read_text_file(path), path, dirs);
+}
+
+FigureColors figure_colors(const ComicTemplate& look, int subject) {
+  Color centre = look.figure.color;
+  std::optional<Color> left = look.figure.left_color, right = look.figure.right_color;
+  if (subject > 0 && !look.subjects.empty()) {
+    const auto& s = look.subjects[static_cast<std::size_t>(subject - 1) % look.subjects.size()];
+    centre = s.color;
+    left = s.left_color;
+    right = s.right_color;
+  }
+  return {centre, left.value_or(mix(centre, look.panel.fill, kLeftToneDefault)),
+          right.value_or(centre)};
 }
 
 }  // namespace dyncomic

@@ -71,8 +71,23 @@ struct ComicTemplate {
     // overlapping poses stay apart; points on each side.
     double halo = 0.8;
     // Limbs on the far side (by depth) are mixed this much towards the fill.
-    double far_side_fade = 0.3;
+    // Off in the shipped templates: near limbs are drawn over far ones, and
+    // left and right limbs differ in tone, which a depth fade would blur.
+    double far_side_fade = 0;
+    // The colours of left and right limbs (the trunk, neck and head take
+    // `color`): distinct in tone or tint, so a figure's sides are told apart
+    // in every view. Defaults: left limbs `color` mixed kLeftToneDefault
+    // towards the panel fill, right limbs `color`.
+    std::optional<Color> left_color, right_color;
   } figure;
+  // Further subjects' looks (<subject> in <figure>): subject k > 0 of a
+  // motion with several takes subjects[(k − 1) % size()]; the first, and
+  // all of them when this is empty, take the figure's.
+  struct SubjectLook {
+    Color color{0.1, 0.1, 0.1, 1};
+    std::optional<Color> left_color, right_color;
+  };
+  std::vector<SubjectLook> subjects;
 
   std::array<TrajectoryStyle, 2> trajectories{TrajectoryStyle{{0.85, 0.15, 0.2, 1}, 1.3, {}},
                                               TrajectoryStyle{{0.1, 0.35, 0.8, 1}, 1.3, {}}};
@@ -93,6 +108,17 @@ struct ComicTemplate {
     double axis_width = 0.8;  // points
   } timebar;
 };
+
+// How much lighter (towards the panel fill) left limbs are drawn than right
+// ones where a template names no left colour.
+inline constexpr double kLeftToneDefault = 0.45;
+
+// The colours subject `subject` (0-based) is drawn in: its trunk and head,
+// its left limbs, its right limbs.
+struct FigureColors {
+  Color centre, left, right;
+};
+FigureColors figure_colors(const ComicTemplate& look, int subject);
 
 // Parses a template; relative paths (fonts, background PDF) are looked up
 // beside `file_name` first, then in the fonts/ (templates/ for a background)

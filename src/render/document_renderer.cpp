@@ -162,36 +162,45 @@ void paint_floor_map(cairo_t* cr, const FloorMap& map, const ComicTemplate& look
   };
   set_color(cr, look.ground.color);
   cairo_set_line_width(cr, kFloorMapPathWidth);
-  stroke(map.path);
+  for (const auto& path : map.paths) stroke(path);
   const Color light = mix(look.figure.color, look.panel.fill, kFloorMapLightTone);
   cairo_set_line_width(cr, kFloorMapStretchWidth);
   for (std::size_t k = 0; k < map.stretches.size(); ++k) {
     set_color(cr, k % 2 == 0 ? look.figure.color : light);
     stroke(map.stretches[k].points);
   }
+  // Per subject's path: a dot where its first stretch starts, an arrowhead
+  // where its last ends.
   set_color(cr, look.figure.color);
-  if (!map.stretches.empty() && !map.stretches.front().points.empty()) {
-    const Eigen::Vector2d start = map.stretches.front().points.front();
+  for (int path = 0; path < static_cast<int>(map.paths.size()); ++path) {
+    const FloorMap::Stretch* first = nullptr;
+    const FloorMap::Stretch* last = nullptr;
+    for (const FloorMap::Stretch& stretch : map.stretches) {
+      if (stretch.path != path || stretch.points.empty()) continue;
+      if (!first) first = &stretch;
+      last = &stretch;
+    }
+    if (!first) continue;
+    const Eigen::Vector2d start = first->points.front();
     cairo_arc(cr, start.x(), start.y(), kFloorMapStretchWidth * 1.4, 0, 2 * std::numbers::pi);
     cairo_fill(cr);
-  }
-  if (!map.stretches.empty() && map.stretches.back().points.size() >= 2) {
-    const auto& line = map.stretches.back().points;
+    const auto& line = last->points;
     const Eigen::Vector2d tip = line.back();
-    Eigen::Vector2d back = line[line.size() - 2];
-    for (std::size_t i = line.size() - 1; i-- > 0 && (tip - line[i]).norm() < kFloorMapArrow;)
+    Eigen::Vector2d back = line.front();
+    for (std::size_t i = line.size() - 1; i-- > 0;) {
       back = line[i];
-    if ((tip - back).norm() > 0) {
-      const Eigen::Vector2d along = (tip - back).normalized(), across(-along.y(), along.x());
-      const Eigen::Vector2d base = tip - along * kFloorMapArrow;
-      cairo_move_to(cr, tip.x(), tip.y());
-      cairo_line_to(cr, base.x() + across.x() * kFloorMapArrow * 0.45,
-                    base.y() + across.y() * kFloorMapArrow * 0.45);
-      cairo_line_to(cr, base.x() - across.x() * kFloorMapArrow * 0.45,
-                    base.y() - across.y() * kFloorMapArrow * 0.45);
-      cairo_close_path(cr);
-      cairo_fill(cr);
+      if ((tip - line[i]).norm() >= kFloorMapArrow) break;
     }
+    if ((tip - back).norm() < kFloorMapArrow / 2) continue;  // it stays: the dot says so
+    const Eigen::Vector2d along = (tip - back).normalized(), across(-along.y(), along.x());
+    const Eigen::Vector2d base = tip - along * kFloorMapArrow;
+    cairo_move_to(cr, tip.x(), tip.y());
+    cairo_line_to(cr, base.x() + across.x() * kFloorMapArrow * 0.45,
+                  base.y() + across.y() * kFloorMapArrow * 0.45);
+    cairo_line_to(cr, base.x() - across.x() * kFloorMapArrow * 0.45,
+                  base.y() - across.y() * kFloorMapArrow * 0.45);
+    cairo_close_path(cr);
+    cairo_fill(cr);
   }
   for (const FloorMap::Stretch& stretch : map.stretches)
     if (stretch.label) draw_placed(cr, *stretch.label, look);

@@ -90,21 +90,29 @@ double ghost_strength(int ghost, int count, double lightest) {
   return 1.0 - (1.0 - lightest) * static_cast<double>(ghost) / static_cast<double>(count - 1);
 }
 
-// The colour of a limb on `side`: the figure's, its left limbs a lighter
-// tone so that left and right are told apart in any view and in grey.
-Color side_color(const Color& figure, const Color& fill, BodySide side, double left_tone) {
-  return side == BodySide::kLeft ? mix(figure, fill, left_tone) : figure;
+// The colour of a bone on `side` (the template's, figure_colors).
+const Color& side_color(const FigureColors& colors, BodySide side) {
+  switch (side) {
+    case BodySide::kLeft:
+      return colors.left;
+    case BodySide::kRight:
+      return colors.right;
+    case BodySide::kCentre:
+      break;
+  }
+  return colors.centre;
 }
-
-// How much lighter left limbs are drawn than right ones and the trunk.
-constexpr double kLeftTone = 0.45;
 // The nose tick's width relative to the limbs'.
 constexpr double kNoseWidthFactor = 0.8;
 
 void paint_pose(cairo_t* cr, const Scene2D::KeyPose& pose, const SceneTransform& to_page,
-                const ComicTemplate& look, double strength, double limb_width, double halo) {
+                const ComicTemplate& look, const FigureColors& figure, double strength,
+                double limb_width, double halo) {
   const Color& fill = look.panel.fill;
-  const Color color = mix(fill, look.figure.color, strength);
+  // Older poses are mixed towards the fill (ghosts).
+  const FigureColors colors{mix(fill, figure.centre, strength), mix(fill, figure.left, strength),
+                            mix(fill, figure.right, strength)};
+  const Color& color = colors.centre;
   const double head_radius =
       pose.head ? pose.head->radius * to_page.scale * look.figure.head_scale : 0;
   const Eigen::Vector2d head =
@@ -130,11 +138,18 @@ void paint_pose(cairo_t* cr, const Scene2D::KeyPose& pose, const SceneTransform&
       cairo_fill(cr);
     }
   }
-  // Bones come far to near: nearer limbs cross over farther ones, each with
-  // a thin halo of the fill where it crosses.
+  // Bones come far to near: nearer limbs cross over farther ones. A
+  // template may also fade the far side (by depth) towards the fill.
+  double near = -1e300, far = 1e300;
+  for (const Scene2D::Bone& bone : pose.bones) {
+    near = std::max(near, bone.depth);
+    far = std::min(far, bone.depth);
+  }
+  const double depth_span = near - far;
   cairo_set_line_width(cr, limb_width);
   for (const Scene2D::Bone& bone : pose.bones) {
-    set_color(cr, side_color(color, fill, bone.side, kLeftTone));
+    const double farness = depth_span > 0 ? (near - bone.depth) / depth_span : 0;
+    set_color(cr, mix(side_color(colors, bone.side), fill, look.figure.far_side_fade * farness));
     move_line(cr, to_page.apply(bone.from), to_page.apply(bone.to));
     cairo_stroke(cr);
   }
@@ -350,15 +365,17 @@ void paint_panel(cairo_t* cr, const Scene2D& scene, const Rect& panel, const Com
   struct Drawn {
     const Scene2D::KeyPose* pose;
     double strength;
+    int subject;
   };
   std::vector<Drawn> drawn;
   std::vector<GhostBox> boxes;
   double figure_size = 0;
-  for (const Scene2D::Subject& subject : scene.subjects) {
+  for (std::size_t s = 0; s < scene.subjects.size(); ++s) {
+    const Scene2D::Subject& subject = scene.subjects[s];
     const int count = static_cast<int>(subject.key_poses.size());
     for (const Scene2D::KeyPose& pose : subject.key_poses) {
       const double strength = ghost_strength(pose.ghost, count, look.figure.ghost_lightest);
-      drawn.push_back({&pose, strength});
+      drawn.push_back({&pose, strength, static_cast<int>(s)});
       boxes.push_back({pose_box(pose, to_page), strength});
       const PoseBox& b = boxes.back().box;
       if (b.min.x() <= b.max.x())
@@ -373,7 +390,10 @@ void paint_panel(cairo_t* cr, const Scene2D& scene, const Rect& panel, const Com
   const double halo = look.figure.halo * thinning;
 
   paint_ground(cr, scene, to_page, inner, look, boxes);
-  for (const Drawn& d : drawn) paint_pose(cr, *d.pose, to_page, look, d.strength, limb_width, halo);
+  for (const Drawn& d : drawn) {
+    paint_pose(cr, *d.pose, to_page, look, figure_colors(look, d.subject), d.strength, limb_width,
+               halo);
+  }
   // Arrowheads shrink with the panel, never beyond a third of its height.
   const double cue_scale = std::min(1.0, inner.h / (3 * look.cue_size));
   std::size_t k = 0;

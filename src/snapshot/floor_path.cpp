@@ -15,7 +15,7 @@ constexpr double kVerticalEpsilon = 1e-9;
 
 }  // namespace
 
-FloorPath floor_path(const Poses& poses, const BodyModel& body, const Snapshot& root) {
+FloorPath floor_path(const Poses& poses, const BodyModel& body, const Snapshot& root, int subject) {
   // Up the map: away from the whole motion's camera; for a view from
   // straight above, its screen up.
   Eigen::Vector3d away(-root.view_direction.x(), 0.0, -root.view_direction.z());
@@ -30,8 +30,13 @@ FloorPath floor_path(const Poses& poses, const BodyModel& body, const Snapshot& 
   FloorPath path;
   const auto add = [&](int f) {
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    for (int k = 0; k < body.point_count(); ++k)
+    double total = 0;
+    for (int k = 0; k < body.point_count(); ++k) {
+      if (subject >= 0 && body.point_subject[k] != subject) continue;
       centre += body.weights[k] * poses.at(f, body.points[k]);
+      total += body.weights[k];
+    }
+    if (total > 0) centre /= total;
     const Eigen::Vector2d p(centre.dot(right) * scale, -centre.dot(away) * scale);
     const bool last = f == poses.frame_count - 1;
     if (!path.points.empty() && !last && (p - path.points.back()).norm() < kFloorPathMinSpacing)

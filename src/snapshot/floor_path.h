@@ -12,12 +12,11 @@
 
 namespace dyncomic {
 
-// The body centre's path on the floor (the weighted mean of every body
-// point, all subjects, its height dropped), in picture units (scene2d.h: a
-// thousandth of the body height), seen from straight above the way the
-// whole motion's view `root` looks at it: x to the right of that view, y
-// down the map towards its camera, so a travel that reads left to right in
-// the panels reads left to right on the map. A point every
+// The body centre's path on the floor (the weighted mean of the body
+// points of `subject`, or of all subjects for -1, its height dropped), in picture units (scene2d.h:
+// a thousandth of the body height), seen from straight above the way the whole motion's view `root`
+// looks at it: x to the right of that view, y down the map towards its camera, so a travel that
+// reads left to right in the panels reads left to right on the map. A point every
 // kFloorPathStepSeconds (the first and the last frame always), none nearer
 // than kFloorPathMinSpacing to the one before (a figure on the spot is a
 // few points).
@@ -25,7 +24,8 @@ struct FloorPath {
   std::vector<Eigen::Vector2d> points;
   std::vector<int> frames;  // per point, ascending
 };
-FloorPath floor_path(const Poses& poses, const BodyModel& body, const Snapshot& root);
+FloorPath floor_path(const Poses& poses, const BodyModel& body, const Snapshot& root,
+                     int subject = -1);
 
 // Whether a path travels: its farthest point from its start at least
 // kFloorMapMinTravelFraction of the body height away. What `--floor-map

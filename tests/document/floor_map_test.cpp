@@ -60,6 +60,7 @@ TEST(FloorMap, EveryPageOfEveryWalkLeftAndRightClipHasOneAMotionOnTheSpotNone) {
       for (const PanelContent& p : page.panels) EXPECT_GE(p.panel.y, map.box.y + map.box.h);
       // A stretch per panel, numbered as the panels; every point in the box.
       ASSERT_EQ(map.stretches.size(), page.panels.size());
+      ASSERT_EQ(map.paths.size(), 1u);
       for (const FloorMap::Stretch& s : map.stretches) {
         ++panel;
         if (s.label) {
@@ -73,7 +74,7 @@ TEST(FloorMap, EveryPageOfEveryWalkLeftAndRightClipHasOneAMotionOnTheSpotNone) {
         }
       }
       // The walk reads left to right on the map as in the panels.
-      EXPECT_GT(map.path.back().x(), map.path.front().x());
+      EXPECT_GT(map.paths[0].back().x(), map.paths[0].front().x());
     }
   }
   EXPECT_EQ(clips, 30);

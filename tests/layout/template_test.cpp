@@ -82,8 +82,8 @@ TEST(ParseTemplate, ErrorsAreLocated) {
        "t.xml:2:10: '#ff00zz' is no colour (expected #rgb, #rrggbb, #rrggbbaa, black, white or "
        "transparent)"},
       {"<template>\n  <figure widht=\"2pt\"/>\n</template>",
-       "t.xml:2:11: unknown attribute 'widht' on <figure> (expected one of: color, width, "
-       "head-scale, ghost-lightest, halo, far-side-fade)"},
+       "t.xml:2:11: unknown attribute 'widht' on <figure> (expected one of: color, left-color, "
+       "right-color, width, head-scale, ghost-lightest, halo, far-side-fade)"},
       {"<template>\n  <figure ghost-lightest=\"1.5\"/>\n</template>",
        "t.xml:2:11: '1.5' is out of range (expected 0 to 1)"},
       {"<template><trajectories cue=\"wiggle\"/></template>",
@@ -148,6 +148,42 @@ TEST(ShippedTemplates, AllParseWithTheirFonts) {
 }
 
 // Greyscale-safe: the paper template's trajectories differ in dash, not only in hue.
+TEST(ParseTemplate, SideColoursAndSubjects) {
+  const ComicTemplate t = parse_template(
+      "<template><panel fill=\"#ffffff\"/>"
+      "<figure color=\"#000000\" left-color=\"#808080\">"
+      "<subject color=\"#ff0000\"/><subject color=\"#0000ff\" right-color=\"#00ff00\"/>"
+      "</figure></template>",
+      "t.xml", testing::project_data_dirs());
+  const FigureColors first = figure_colors(t, 0);
+  EXPECT_EQ(first.centre, (Color{0, 0, 0, 1}));
+  EXPECT_NEAR(first.left.r, 128 / 255.0, 1e-9);
+  EXPECT_EQ(first.right, first.centre);
+  // Subject 1 takes the first <subject>: its left limbs the default tone.
+  const FigureColors second = figure_colors(t, 1);
+  EXPECT_EQ(second.centre, (Color{1, 0, 0, 1}));
+  EXPECT_EQ(second.left, mix(second.centre, t.panel.fill, kLeftToneDefault));
+  EXPECT_EQ(figure_colors(t, 2).right, (Color{0, 1, 0, 1}));
+  EXPECT_EQ(figure_colors(t, 3).centre, second.centre);  // cycling
+}
+
+// Left and right limbs are told apart in every shipped template, by more than
+// a reader's eye needs (a luminance or colour difference of 0.15).
+TEST(ShippedTemplates, LeftAndRightLimbsDiffer) {
+  for (const std::string& name : shipped_names(testing::project_data_dirs(), "templates")) {
+    SCOPED_TRACE(name);
+    const ComicTemplate t = load_template(name, testing::project_data_dirs());
+    for (int subject : {0, 1}) {
+      const FigureColors c = figure_colors(t, subject);
+      const double difference = std::abs(c.left.r - c.right.r) + std::abs(c.left.g - c.right.g) +
+                                std::abs(c.left.b - c.right.b);
+      EXPECT_GT(difference, 3 * 0.15);
+    }
+    // A second subject is drawn unlike the first.
+    EXPECT_FALSE(t.subjects.empty());
+  }
+}
+
 TEST(ShippedTemplates, PaperTellsTrajectoriesApartWithoutColour) {
   const ComicTemplate t = load_template("paper", testing::project_data_dirs());
   EXPECT_NE(t.trajectories[0].dash.empty(), t.trajectories[1].dash.empty());
