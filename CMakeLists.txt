@@ -38,7 +38,8 @@ if(DYNCOMIC_SANITIZERS)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Dependencies: Debian 12 packages (see README and docs/dependencies.md).
+# Dependencies: Debian 12 packages (.ci/debian-packages; docs/dependencies.md
+# says which stage uses which).
 find_package(PkgConfig REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(FastFloat REQUIRED)
@@ -63,8 +64,10 @@ pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 set(DYNCOMIC_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder with real motion capture for tests (../shared/data)")
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 add_subdirectory(examples)
+add_subdirectory(packaging)
 if(DYNCOMIC_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -36,6 +36,10 @@ constexpr double kFloorMapPathWidth = 0.8;
 constexpr double kFloorMapStretchWidth = 1.4;
 constexpr double kFloorMapLightTone = 0.5;
 constexpr double kFloorMapArrow = 4.5;
+// The start dot's radius in stretch widths, the arrowhead's half width in
+// its lengths (as the panels' trajectories draw them).
+constexpr double kFloorMapStartDot = 1.4;
+constexpr double kFloorMapArrowHalfWidth = 0.45;
 
 void set_color(cairo_t* cr, const Color& c, double alpha = 1) {
   cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a * alpha);
@@ -182,7 +186,8 @@ void paint_floor_map(cairo_t* cr, const FloorMap& map, const ComicTemplate& look
     }
     if (!first) continue;
     const Eigen::Vector2d start = first->points.front();
-    cairo_arc(cr, start.x(), start.y(), kFloorMapStretchWidth * 1.4, 0, 2 * std::numbers::pi);
+    cairo_arc(cr, start.x(), start.y(), kFloorMapStretchWidth * kFloorMapStartDot, 0,
+              2 * std::numbers::pi);
     cairo_fill(cr);
     const auto& line = last->points;
     const Eigen::Vector2d tip = line.back();
@@ -195,10 +200,10 @@ void paint_floor_map(cairo_t* cr, const FloorMap& map, const ComicTemplate& look
     const Eigen::Vector2d along = (tip - back).normalized(), across(-along.y(), along.x());
     const Eigen::Vector2d base = tip - along * kFloorMapArrow;
     cairo_move_to(cr, tip.x(), tip.y());
-    cairo_line_to(cr, base.x() + across.x() * kFloorMapArrow * 0.45,
-                  base.y() + across.y() * kFloorMapArrow * 0.45);
-    cairo_line_to(cr, base.x() - across.x() * kFloorMapArrow * 0.45,
-                  base.y() - across.y() * kFloorMapArrow * 0.45);
+    cairo_line_to(cr, base.x() + across.x() * kFloorMapArrow * kFloorMapArrowHalfWidth,
+                  base.y() + across.y() * kFloorMapArrow * kFloorMapArrowHalfWidth);
+    cairo_line_to(cr, base.x() - across.x() * kFloorMapArrow * kFloorMapArrowHalfWidth,
+                  base.y() - across.y() * kFloorMapArrow * kFloorMapArrowHalfWidth);
     cairo_close_path(cr);
     cairo_fill(cr);
   }

@@ -6,39 +6,18 @@
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/tree/tree_builder.h"
 
-#include "support/motion_files.h"
+#include "support/example_tree.h"
 #include "support/shared_data.h"
 
 namespace dyncomic {
 namespace {
 
-// The shipped example, its body and tree.
-struct Example {
-  Poses poses;
-  BodyAnalysis body;
-  SnapshotTree tree;
-};
-const Example& example() {
-  static const Example value = [] {
-    Example e;
-    e.poses = testing::load_poses(testing::test_source_dir().parent_path() /
-                                  "examples/walk_and_wave.bvh");
-    e.body = analyze_body(e.poses);
-    e.tree = build_snapshot_tree(e.poses, e.body);
-    return e;
-  }();
-  return value;
-}
-
 // One outline entry per motion, one child per page when a motion takes
 // several; every page of every motion in one document.
 TEST(ComicDocument, OutlinePerMotion) {
-  const Example& e = example();
+  const testing::ExampleTree& e = testing::example_tree();
   const Layout layout = load_layout("letter-landscape", testing::project_data_dirs());
-  PlanRequest all;
-  all.mode = PlanRequest::Mode::kPanels;
-  all.panels = e.tree.leaf_count();
-  const PageLayout many = plan_pages(e.tree, layout.geometry, all);
+  const PageLayout many = plan_pages(e.tree, layout.geometry, testing::every_leaf(e.tree));
   const PageLayout few = plan_pages(e.tree, layout.geometry, PlanRequest{});
   ASSERT_GE(many.pages.size(), 2u);
   const std::vector<ComicSection> sections{{&e.poses, &e.body.body, &e.tree, &many, "all leaves"},
@@ -60,12 +39,9 @@ TEST(ComicDocument, OutlinePerMotion) {
 // bleed, every panel's picture and caption box, headers and footers with
 // their placeholders replaced, and where each text came from.
 TEST(ComicDocument, PagesCarryTheirBandsAndCaptions) {
-  const Example& e = example();
+  const testing::ExampleTree& e = testing::example_tree();
   const Layout layout = load_layout("comic-book", testing::project_data_dirs());
-  PlanRequest request;
-  request.mode = PlanRequest::Mode::kPanels;
-  request.panels = e.tree.leaf_count();
-  const PageLayout plan = plan_pages(e.tree, layout.geometry, request);
+  const PageLayout plan = plan_pages(e.tree, layout.geometry, testing::every_leaf(e.tree));
   const ComicSection section{&e.poses, &e.body.body, &e.tree, &plan, ""};
   const ComicDocument document = make_comic_document(std::span(&section, 1), layout, "");
   EXPECT_EQ(document.title, "walk_and_wave");  // the motion's name when none is given
