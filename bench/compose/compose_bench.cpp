@@ -71,8 +71,21 @@ const SnapshotTree& ten_minute_tree() {
   return tree;
 }
 
-void plan(benchmark::State& state, const SnapshotTree& tree, const PlanRequest& request) {
-  const PageGeometry geometry;  // A4
+// The shipped a4-storyboard's geometry: panels 40 to 120 mm high, the
+// planner choosing the height that fills the pages (docs/composition.md).
+PageGeometry storyboard() {
+  constexpr double kMm = 72 / 25.4;
+  PageGeometry g;
+  g.margin_top = 12 * kMm, g.margin_right = 12 * kMm, g.margin_bottom = 11 * kMm;
+  g.margin_left = 12 * kMm;
+  g.panel_height = 40 * kMm, g.panel_height_max = 120 * kMm;
+  g.gutter = 3.5 * kMm, g.row_gutter = 4 * kMm, g.caption_height = 7.5 * kMm;
+  g.header_height = 9 * kMm, g.footer_height = 6 * kMm;
+  return g;
+}
+
+void plan(benchmark::State& state, const SnapshotTree& tree, const PlanRequest& request,
+          const PageGeometry& geometry = PageGeometry{}) {  // A4
   int pages = 0, panels = 0;
   for (auto _ : state) {
     const PageLayout layout = plan_pages(tree, geometry, request);
@@ -128,7 +141,8 @@ const std::optional<SnapshotTree>& long_tree() {
   return tree;
 }
 
-void plan_long(benchmark::State& state, PlanRequest request) {
+void plan_long(benchmark::State& state, PlanRequest request,
+               const PageGeometry& geometry = PageGeometry{}) {
   if (!long_tree()) {
     state.SkipWithError(("no long motion at " + long_motion_path() +
                          " (see the comment at the top of compose_bench.cpp)")
@@ -137,7 +151,7 @@ void plan_long(benchmark::State& state, PlanRequest request) {
   }
   if (request.mode == Mode::kPanels && request.panels == 0)
     request.panels = long_tree()->leaf_count();
-  plan(state, *long_tree(), request);
+  plan(state, *long_tree(), request, geometry);
   state.counters["frames"] = long_tree()->frame_count;
 }
 
@@ -150,7 +164,17 @@ void BM_LongMotionFit(benchmark::State& state) { plan_long(state, {.mode = Mode:
 void BM_LongMotionTimebar(benchmark::State& state) {
   plan_long(state, {.mode = Mode::kTimebar, .timebar_width = 500});
 }
+// On a storyboard whose panel height varies: the planner plans at every
+// height from 40 to 120 mm (81 of them).
+void BM_LongMotionAllLeavesStoryboard(benchmark::State& state) {
+  plan_long(state, {.mode = Mode::kPanels}, storyboard());
+}
+void BM_LongMotionFitStoryboard(benchmark::State& state) {
+  plan_long(state, {.mode = Mode::kFit}, storyboard());
+}
 BENCHMARK(BM_LongMotionAllLeaves)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LongMotionAllLeavesStoryboard)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LongMotionFitStoryboard)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LongMotionDefault)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LongMotionThreshold)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LongMotionFit)->Unit(benchmark::kMillisecond);

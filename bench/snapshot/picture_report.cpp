@@ -2,7 +2,7 @@
 // "What the pictures show"): the checks on trajectories, reading direction,
 // heads and page fill, measured over many files at once.
 //
-//   dyncomic_picture_report FILE.bvh...   (e.g. ../shared/data/*/*.bvh ../shared/data/*/data/*.bvh)
+//   picture_report FILE.bvh...   (e.g. ../shared/data/*/*.bvh ../shared/data/*/data/*.bvh)
 //
 // Per file it builds the snapshot tree and plans the default and the --fit
 // comic on a4-storyboard and letter-landscape, then reports, per dataset (the
@@ -20,9 +20,10 @@
 // - reading direction: for motions whose body centre travels at least one
 //   body height, whether the root's picture shows that travel left to right,
 //   and the share of travelling panels of the default comic that do;
-// - fill: the share of the content area panels cover, on every page but the
-//   last of the default comic and on the page of every --fit comic of three
-//   or more panels.
+// - fill: the share of the layout's content area panels cover, on every page
+//   but the last of the default comic and on the page of every --fit comic
+//   of three or more panels, planned as the command plans (with a floor map
+//   in the header where one is shown, which the panels then do not cover).
 // Paths are measured in the picture plane of each node's view, on frames at
 // most 1/30 s apart (what a reader sees of a path, without sensor jitter).
 #include <algorithm>
@@ -38,6 +39,7 @@
 
 #include "dyncomic/compose/complexity_cuts.h"
 #include "dyncomic/compose/page_planner.h"
+#include "dyncomic/document/floor_map.h"
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/motion/load.h"
 #include "dyncomic/snapshot/body_analysis.h"
@@ -142,6 +144,7 @@ struct DatasetReport {
 struct FillReport {
   std::vector<double> default_fill, last_fill, fit_fill;
   int default_pages = 0, fit_pages = 0;
+  int with_map = 0;  // motions whose pages show a floor map
 };
 
 }  // namespace
@@ -286,7 +289,14 @@ int main(int argc, char** argv) {
     // Fill.
     for (const Layout& layout : layouts) {
       FillReport& fill = fills[layout.name];
-      const PageLayout plan = plan_pages(tree, layout.geometry, {});
+      // Planned as `dyncomic comic` plans: with the floor map's header where
+      // one is shown; the fill is of the layout's own content area.
+      const bool map =
+          shows_floor_map(FloorMapMode::kAuto, layout, poses, body, tree.nodes[tree.root].snapshot);
+      if (map) ++fill.with_map;
+      const PageGeometry planned =
+          map ? geometry_with_floor_map(layout.geometry, layout) : layout.geometry;
+      const PageLayout plan = plan_pages(tree, planned, {});
       for (std::size_t p = 0; p + 1 < plan.pages.size(); ++p) {
         fill.default_fill.push_back(page_fill(plan.pages[p], layout.geometry));
         ++fill.default_pages;
@@ -294,7 +304,7 @@ int main(int argc, char** argv) {
       fill.last_fill.push_back(page_fill(plan.pages.back(), layout.geometry));
       PlanRequest fit;
       fit.mode = PlanRequest::Mode::kFit;
-      const PageLayout fitted = plan_pages(tree, layout.geometry, fit);
+      const PageLayout fitted = plan_pages(tree, planned, fit);
       int panels = 0;
       for (const auto& page : fitted.pages)
         for (const auto& row : page.rows) panels += static_cast<int>(row.panels.size());
@@ -350,6 +360,7 @@ int main(int argc, char** argv) {
         "%ld\n",
         name.c_str(), f.default_pages, quantile(f.default_fill, 0), quantile(f.default_fill, 0.1),
         quantile(f.default_fill, 0.5), 100 * kMinFill, below(f.default_fill));
+    std::printf("  %-17s motions with a floor map (auto): %d\n", name.c_str(), f.with_map);
     std::printf("  %-17s default, last (or only) page: min %.2f p10 %.2f median %.2f\n",
                 name.c_str(), quantile(f.last_fill, 0), quantile(f.last_fill, 0.1),
                 quantile(f.last_fill, 0.5));

@@ -122,9 +122,16 @@ std::vector<PageLayoutPage> paginate(std::vector<RowLayout> rows,
 
 // `rows` rows over as few pages of `per_page` rows as hold them, spread as
 // evenly as possible (the earlier pages take the one extra row): 11 rows of 5
-// a page make pages of 4, 4 and 3 rows, not 5, 5 and 1.
-std::vector<int> spread_rows(int rows, int per_page) {
+// a page make pages of 4, 4 and 3 rows, not 5, 5 and 1; with `full_pages`,
+// 5, 5 and 1.
+std::vector<int> spread_rows(int rows, int per_page, bool full_pages) {
   const int pages = (rows + per_page - 1) / per_page;
+  if (full_pages) {
+    // Every page full but the last, which takes what is left (pages that are full).
+    std::vector<int> counts(pages, per_page);
+    counts.back() = rows - per_page * (pages - 1);
+    return counts;
+  }
   std::vector<int> counts(pages, rows / pages);
   for (int p = 0; p < rows % pages; ++p) ++counts[p];
   return counts;
@@ -236,7 +243,7 @@ namespace {
 // modes but kTimebar), `cut` given or (nullopt, kFit) chosen for the page.
 PageLayout plan_at_height(const SnapshotTree& tree, const PageGeometry& g,
                           const PlanRequest& request, const std::optional<Cut>& given,
-                          bool exact_rows = false, int max_rows = 0) {
+                          bool exact_rows = false, int max_rows = 0, bool full_pages = false) {
   using Mode = PlanRequest::Mode;
   const int per_page = rows_per_page(g);
   PageLayout layout;
@@ -269,7 +276,7 @@ PageLayout plan_at_height(const SnapshotTree& tree, const PageGeometry& g,
     // then infinite).
     const int rows = max_rows > 0 ? std::min(panels, max_rows) : panels;
     breaks = wrap_rows_any_count(natural, g.gutter, g.content_width(), rows, kMinRowScale);
-    rows_on_page = spread_rows(static_cast<int>(breaks.row_starts.size()), per_page);
+    rows_on_page = spread_rows(static_cast<int>(breaks.row_starts.size()), per_page, full_pages);
   }
   layout.row_cost = breaks.cost;
   layout.pages = paginate(place_rows(tree, cut, natural, breaks, g), rows_on_page, g);
@@ -337,6 +344,7 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
       break;  // kFit: chosen per height; kTimebar: handled above
   }
   if (!g.panel_height_varies()) return plan_at_height(tree, g, request, cut);
+  // Where the height varies the pages are full: rows fill every page but the last.
 
   // Pages that are full: the panel height between the geometry's least and
   // largest that fills the pages best.
@@ -344,19 +352,36 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
   at.panel_height_max = 0;
   const std::vector<double> heights = candidate_heights(g);
   if (request.mode == Mode::kFit) {
-    // §6.3 at every height (its comic and the exact row breaks), then the
-    // height whose page its panels fill most; the smaller height on ties
-    // (more panels for the same fill). Where even the comic of every leaf is
-    // shorter than the page's rows, both of §6.3's wrappings are tried:
-    // exactly R rows, and the best count of at most R.
-    PageLayout best;
-    double best_fill = -1;
+    // §6.3 at every height (its comic and the exact row breaks; where even
+    // the comic of every leaf is shorter than the page's rows, both of §6.3's
+    // wrappings: exactly R rows, and the best count of at most R), then the
+    // lowest height whose page its panels fill well (kFitWellFilled, or
+    // within kFitFillSlack of the fullest where no height does): big panels
+    // where a short motion needs them to fill the page, and no fewer panels
+    // than needed where smaller ones fill it well.
+    std::vector<std::pair<PageLayout, double>> plans;  // ascending heights
+    double fullest = 0;
     for (const double h : heights) {
       at.panel_height = h;
       for (const bool exact : {false, true}) {
         PageLayout layout = plan_at_height(tree, at, request, std::nullopt, exact);
         const double fill = page_fill(layout.pages.front(), at);
-        if (fill > best_fill + kFillTolerance) best = std::move(layout), best_fill = fill;
+        fullest = std::max(fullest, fill);
+        plans.emplace_back(std::move(layout), fill);
+      }
+    }
+    const double enough = std::min(kFitWellFilled, fullest - kFitFillSlack);
+    PageLayout best;
+    double best_fill = -1;
+    for (auto& [layout, fill] : plans) {
+      if (fill < enough) continue;
+      // The first (lowest) height within the slack; at that height the fuller wrapping.
+      if (best_fill < 0 || (layout.geometry.panel_height == best.geometry.panel_height &&
+                            fill > best_fill + kFillTolerance)) {
+        best = std::move(layout);
+        best_fill = fill;
+      } else {
+        break;
       }
     }
     best.geometry.panel_height_max = g.panel_height_max;
@@ -371,14 +396,14 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
     return sum;
   };
   at.panel_height = heights.front();
-  PageLayout best = plan_at_height(tree, at, request, cut);
+  PageLayout best = plan_at_height(tree, at, request, cut, false, 0, true);
   const std::size_t pages = best.pages.size();
   double best_area = area(best);
   for (std::size_t k = 1; k < heights.size(); ++k) {
     at.panel_height = heights[k];
     // At most the rows those pages hold at this height.
     const int rows = static_cast<int>(pages) * rows_per_page(at);
-    PageLayout layout = plan_at_height(tree, at, request, cut, false, rows);
+    PageLayout layout = plan_at_height(tree, at, request, cut, false, rows, true);
     if (!std::isfinite(layout.row_cost) || layout.pages.size() > pages) continue;
     const double covered = area(layout);
     if (covered > best_area + kFillTolerance) best = std::move(layout), best_area = covered;

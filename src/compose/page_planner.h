@@ -22,10 +22,11 @@
 // comic (kPanels, kThreshold, kDefault) takes the height at which its panels
 // cover the most of its pages (summed page_fill) among those that keep it on
 // as few pages as the least height does, so a short motion's comic uses big
-// panels instead of a third of a page. kFit runs §6.3 at every height —
+// panels instead of a third of a page; its rows fill every page but the last
+// (rather than being spread evenly over the pages). kFit runs §6.3 at every height —
 // the comic of the §6.1 sequence that fits that height's R rows, its exact
-// row breaks — and takes the height whose page the panels fill most
-// (page_fill), the lower one on ties. kTimebar keeps the least height.
+// row breaks — and takes the lowest height whose page the panels fill well
+// (page_fill; kFitWellFilled, kFitFillSlack). kTimebar keeps the least height.
 #pragma once
 
 #include <string>
@@ -57,6 +58,14 @@ inline constexpr double kDefaultComplexityThreshold = 0.5;
 inline constexpr double kPanelHeightStep = 72.0 / 25.4;
 // Fills this close are equal (a fraction of a point's area on a page).
 inline constexpr double kFillTolerance = 1e-9;
+// --fit takes the lowest panel height whose page its panels fill well: at
+// least kFitWellFilled of the content area, or within kFitFillSlack of the
+// fullest page where none is filled that well. More panels show more of the
+// motion; a long motion's wide pictures fill any row, and at the fullest
+// page a ten-minute motion would be two panels. A short motion's three
+// panels of 40 mm fill 30% of an A4 page: it gets taller ones.
+inline constexpr double kFitWellFilled = 0.7;
+inline constexpr double kFitFillSlack = 0.05;
 
 // The share of the content area (content width × content height) that the
 // panels of `page` cover, captions not counted.

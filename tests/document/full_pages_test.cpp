@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "dyncomic/compose/page_planner.h"
+#include "dyncomic/document/floor_map.h"
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/tree/tree_builder.h"
 
@@ -37,12 +38,18 @@ TEST(FullPages, StoryboardPagesAreFullOnEveryMotion) {
   for (const auto& path : testing::shared_bvh_files()) {
     SCOPED_TRACE(path.filename().string());
     const Poses poses = testing::load_poses(path);
-    const SnapshotTree tree = build_snapshot_tree(poses, analyze_body(poses));
+    const BodyAnalysis body = analyze_body(poses);
+    const SnapshotTree tree = build_snapshot_tree(poses, body);
     for (const Layout& layout : layouts) {
       SCOPED_TRACE(layout.name);
       const PageGeometry& g = layout.geometry;
       ASSERT_TRUE(g.panel_height_varies());
-      const PageLayout comic = plan_pages(tree, g, {});
+      // As the command plans: with the floor map's header where one is
+      // shown; the fill is of the layout's own content area.
+      const bool map = shows_floor_map(FloorMapMode::kAuto, layout, poses, body.body,
+                                       tree.nodes[tree.root].snapshot);
+      const PageGeometry planned = map ? geometry_with_floor_map(g, layout) : g;
+      const PageLayout comic = plan_pages(tree, planned, {});
       for (std::size_t p = 0; p + 1 < comic.pages.size(); ++p) {
         ++full_pages;
         EXPECT_GE(page_fill(comic.pages[p], g), kMinFill) << "page " << p + 1;
@@ -50,7 +57,7 @@ TEST(FullPages, StoryboardPagesAreFullOnEveryMotion) {
       if (comic.pages.size() == 1) single_page += page_fill(comic.pages[0], g), ++singles;
       PlanRequest fit;
       fit.mode = PlanRequest::Mode::kFit;
-      const PageLayout fitted = plan_pages(tree, g, fit);
+      const PageLayout fitted = plan_pages(tree, planned, fit);
       ASSERT_EQ(fitted.pages.size(), 1u);
       if (panel_count(fitted) < 3) continue;
       ++fit_pages;
