@@ -14,7 +14,7 @@
 //   kPartSeparation body heights apart along the bones, or of different
 //   subjects);
 // - two subjects (files with two ROOTs, e.g. joined by
-//   ../shared/tools/join_subjects.py): the panels of the default comic where
+//   bench/join_subjects.py): the panels of the default comic where
 //   both move (some point of each travels 0.1 body heights) and those that
 //   show a trajectory of each;
 // - reading direction: for motions whose body centre travels at least one

@@ -34,7 +34,10 @@ constexpr double kLinkOpacity = 0.28;
 constexpr double kFloorMapFrameWidth = 0.6;
 constexpr double kFloorMapPathWidth = 0.8;
 constexpr double kFloorMapStretchWidth = 1.4;
-constexpr double kFloorMapLightTone = 0.5;
+constexpr double kFloorMapLightTone = 0.4;
+// The whole path (other pages' stretches) is the ground colour this much
+// towards the fill, so this page's lighter stretches still stand out.
+constexpr double kFloorMapPathFade = 0.45;
 constexpr double kFloorMapArrow = 4.5;
 // The start dot's radius in stretch widths, the arrowhead's half width in
 // its lengths (as the panels' trajectories draw them).
@@ -164,7 +167,7 @@ void paint_floor_map(cairo_t* cr, const FloorMap& map, const ComicTemplate& look
     for (std::size_t i = 1; i < line.size(); ++i) cairo_line_to(cr, line[i].x(), line[i].y());
     cairo_stroke(cr);
   };
-  set_color(cr, look.ground.color);
+  set_color(cr, mix(look.ground.color, look.panel.fill, kFloorMapPathFade));
   cairo_set_line_width(cr, kFloorMapPathWidth);
   for (const auto& path : map.paths) stroke(path);
   const Color light = mix(look.figure.color, look.panel.fill, kFloorMapLightTone);

@@ -201,7 +201,7 @@ TEST(Pictures, EverySubjectHasItsHeadAndItsTrajectories) {
         std::pair{"dataset-1_walk-left_normal_001.bvh", "dataset-1_walk_happy_001.bvh"}}) {
     SCOPED_TRACE(std::string(a) + " + " + b);
     const TwoSubjects t = two_subjects(a, b);
-    if (t.poses.frame_count == 0) GTEST_SKIP() << "python3 or join_subjects.py is missing";
+    if (t.poses.frame_count == 0) GTEST_SKIP() << "python3 is missing (bench/join_subjects.py)";
     const BodyModel& body = t.body.body;
     ASSERT_EQ(body.subject_count, 2);
     for (const SnapshotNode& node : t.tree.nodes) {

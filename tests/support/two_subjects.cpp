@@ -30,7 +30,8 @@ std::filesystem::path joined_subjects(const std::filesystem::path& a,
                                       const std::filesystem::path& b, double shift) {
   const std::filesystem::path data = shared_data_dir();
   if (data.empty()) return {};
-  const std::filesystem::path tool = data.parent_path() / "tools" / "join_subjects.py";
+  const std::filesystem::path tool =
+      std::filesystem::path(DYNCOMIC_SOURCE_DIR) / "bench" / "join_subjects.py";
   if (!std::filesystem::exists(tool)) return {};
   char shift_text[32];
   std::snprintf(shift_text, sizeof shift_text, "%g", shift);

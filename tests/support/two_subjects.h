@@ -1,6 +1,6 @@
 // Two-subject motions for the tests: two real clips joined as two ROOTs by
-// ../shared/tools/join_subjects.py, made in a temporary folder at test time
-// (never kept in the repository).
+// bench/join_subjects.py, made in a temporary folder at test time (never
+// kept in the repository).
 #pragma once
 
 #include <filesystem>
@@ -10,18 +10,9 @@ namespace dyncomic::testing {
 
 // The path of a BVH file holding clip `a` and clip `b` (paths) as two
 // subjects, the second shifted `shift` file units along x; made once per
-// (a, b, shift) in the temporary folder. Empty when python3 or the joining
-// tool is not there (the caller skips).
+// (a, b, shift) in the temporary folder. Empty when python3 or the data is
+// not there (the caller skips).
 std::filesystem::path joined_subjects(const std::filesystem::path& a,
                                       const std::filesystem::path& b, double shift);
 
 }  // namespace dyncomic::testing
-
-// Skips the current test, with the reason, unless `path` (from
-// joined_subjects) could be made.
-#define DYNCOMIC_REQUIRE_JOINED(path)                                                          \
-  do {                                                                                         \
-    if ((path).empty())                                                                        \
-      GTEST_SKIP() << "two-subject test skipped: python3 or ../shared/tools/join_subjects.py " \
-                      "is not available";                                                      \
-  } while (0)
