@@ -173,6 +173,29 @@ TEST(ComicCommand, FitRowCostIsTheOptimumOfThePlansNaturalWidths) {
   }
 }
 
+TEST(ComicCommand, FloorMapOnOffAutoAndItsPlace) {
+  // The shipped example walks a curve: by default its pages have a floor
+  // map, the header band grows to the map's height and the rows start below
+  // it; off puts the rows back under the layout's own header.
+  const auto first_row_y = [](const json& plan) {
+    return plan["pages"][0]["rows"][0]["y"].get<double>();
+  };
+  const double with_map = first_row_y(plan_of(kExample, {}));
+  const double without = first_row_y(plan_of(kExample, {"--floor-map", "off"}));
+  EXPECT_NEAR(with_map - without, (30 - 9) * 72 / 25.4,
+              1e-6);  // a4-storyboard: 30 mm map, 9 mm header
+  EXPECT_DOUBLE_EQ(first_row_y(plan_of(kExample, {"--floor-map", "on"})), with_map);
+  // A layout without a place for one: on is bad usage naming the option.
+  const auto strip = run_dyncomic(
+      {"comic", kExample, "--layout", "figure-strip", "--floor-map", "on", "--plan", "-"});
+  EXPECT_EQ(strip.exit_code, 2);
+  EXPECT_NE(
+      strip.err.find("--floor-map on: the layout 'figure-strip' has no place for a floor map"),
+      std::string::npos)
+      << strip.err;
+  EXPECT_EQ(run_dyncomic({"comic", kExample, "--floor-map", "maybe", "--plan", "-"}).exit_code, 2);
+}
+
 TEST(ComicCommand, TimebarIsOneRowAsLongAsTheBar) {
   const json strip = plan_of(kExample, {"--timebar", "180mm"});
   EXPECT_EQ(strip["mode"], "timebar");
