@@ -19,7 +19,7 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180;
 
-// Every structural promise of SnapshotTree (tree/snapshot_tree.h).
+// Every structural promise of SnapshotTree (snapshot_tree.h, tree_builder.h).
 void check_invariants(const SnapshotTree& tree, const Poses& poses) {
   const int leaves = tree.leaf_count();
   ASSERT_GE(leaves, 1);
@@ -65,12 +65,15 @@ void check_invariants(const SnapshotTree& tree, const Poses& poses) {
       EXPECT_EQ(tree.nodes[right].parent, i);
       ++parents_seen[left];
       ++parents_seen[right];
-      // Its combining complexity (Eq. 9) from its terms, each in [0, 1].
+      // Its combining complexity (Eq. 9) from its terms: C'plane and C'pose in
+      // [0, 1], C'length the merged duration's (unbounded).
       ASSERT_TRUE(node.complexity.has_value());
-      for (double term : {node.plane_term, node.pose_term, node.length_term}) {
+      for (double term : {node.plane_term, node.pose_term}) {
         EXPECT_GE(term, 0.0);
         EXPECT_LE(term, 1.0);
       }
+      EXPECT_EQ(node.length_term, length_term(a, b, tree.frame_time));
+      EXPECT_GT(node.length_term, 0.0);
       EXPECT_NEAR(*node.complexity,
                   kPlaneWeight * node.plane_term + kPoseWeight * node.pose_term +
                       kLengthWeight * node.length_term,
