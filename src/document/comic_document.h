@@ -73,8 +73,23 @@ struct TimeAxis {
   std::vector<Tick> ticks;
 };
 
+// A floor map: the bodies' paths on the floor seen from above (the whole
+// motion's, faint, one per subject), the stretches of this page's panels
+// over them, numbered as the panels. Page points.
+struct FloorMap {
+  Rect box;
+  std::vector<std::vector<Eigen::Vector2d>> paths;
+  struct Stretch {
+    int path = 0;  // the subject's path (index into paths) it lies on
+    std::vector<Eigen::Vector2d> points;
+    std::optional<PlacedText> label;  // the panel's number; none where it would cover another
+  };
+  std::vector<Stretch> stretches;  // in panel order, subject after subject
+};
+
 struct DocumentPage {
   DocumentBand header, footer;
+  std::optional<FloorMap> floor_map;
   std::optional<PlacedText> title;  // a figure's own title line (the time-bar figure)
   std::vector<PanelContent> panels;
   std::optional<TimeAxis> axis;  // drawn with its links under the panels

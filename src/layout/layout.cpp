@@ -66,6 +66,11 @@ void read_margins(const ElementReader& margins, PageGeometry& g) {
 void read_panels(const ElementReader& panels, PageGeometry& g) {
   panels.children({});
   if (const auto v = panels.length("height", 1, kMaxPageSide)) g.panel_height = *v;
+  if (const auto v = panels.length("max-height", 1, kMaxPageSide)) {
+    if (*v < g.panel_height)
+      panels.fail("max-height", "the largest panel height must be at least the panel height");
+    g.panel_height_max = *v;
+  }
   if (const auto v = panels.length("gutter", 0, kMaxPageSide)) g.gutter = *v;
   if (const auto v = panels.length("row-gutter", 0, kMaxPageSide)) g.row_gutter = *v;
   if (const auto rows = panels.string("rows")) {
@@ -90,6 +95,19 @@ void read_band(const ElementReader& band, PageBand& text, double& height) {
   }
 }
 
+// The floor map's box: 20 mm or more a side, so its numbers stay legible.
+constexpr double kMinFloorMapSide = 20 * kPointsPerInch / 25.4;
+
+void read_floor_map(const ElementReader& map, FloorMapPlace& place) {
+  map.children({});
+  using Position = FloorMapPlace::Position;
+  place.position =
+      map.choice<Position>("position", {{"header", Position::kHeader}, {"none", Position::kNone}})
+          .value_or(Position::kHeader);
+  place.width = map.length("width", kMinFloorMapSide, kMaxPageSide).value_or(48 * 72 / 25.4);
+  place.height = map.length("height", kMinFloorMapSide, kMaxPageSide).value_or(30 * 72 / 25.4);
+}
+
 // The page must hold one row at least, or the planner could never place a panel.
 void check_room(const ElementReader& root, const Layout& layout) {
   const PageGeometry& g = layout.geometry;
@@ -107,6 +125,18 @@ void check_room(const ElementReader& root, const Layout& layout) {
   // Whatever else the planner would refuse (rows="N" that do not fit, ...).
   if (const std::string problem = page_geometry_problem(g); !problem.empty())
     root.fail("", problem);
+  // A floor map in the header must leave room for one row of the least panels.
+  if (layout.floor_map.position == FloorMapPlace::Position::kHeader) {
+    PageGeometry with_map = g;
+    with_map.header_height = std::max(g.header_height, layout.floor_map.height);
+    if (!page_geometry_problem(with_map).empty() ||
+        layout.floor_map.width > g.content_width() / 2) {
+      root.fail("", str_cat("the floor map (", points_text(layout.floor_map.width), " x ",
+                            points_text(layout.floor_map.height),
+                            ") in the header leaves no room for a row of panels, or is wider "
+                            "than half the page"));
+    }
+  }
 }
 
 }  // namespace
@@ -126,7 +156,7 @@ Layout parse_layout(std::string_view text, const std::string& file_name) {
   layout.description = root.string("description").value_or("");
   std::vector<std::string> seen;
   for (const pugi::xml_node child :
-       root.children({"page", "margins", "panels", "caption", "header", "footer"})) {
+       root.children({"page", "margins", "panels", "caption", "header", "footer", "floor-map"})) {
     const std::string name = child.name();
     if (std::find(seen.begin(), seen.end(), name) != seen.end())
       throw InputError(file.where(child), str_cat("<", name, "> given twice"));
@@ -138,10 +168,13 @@ Layout parse_layout(std::string_view text, const std::string& file_name) {
       read_margins(ElementReader(file, child, {"all", "top", "right", "bottom", "left"}),
                    layout.geometry);
     } else if (name == "panels") {
-      read_panels(ElementReader(file, child, {"height", "gutter", "row-gutter", "rows"}),
-                  layout.geometry);
+      read_panels(
+          ElementReader(file, child, {"height", "max-height", "gutter", "row-gutter", "rows"}),
+          layout.geometry);
     } else if (name == "caption") {
       read_caption(ElementReader(file, child, {"height", "text"}), layout);
+    } else if (name == "floor-map") {
+      read_floor_map(ElementReader(file, child, {"position", "width", "height"}), layout.floor_map);
     } else if (name == "header") {
       read_band(ElementReader(file, child, {"height"}), layout.header,
                 layout.geometry.header_height);

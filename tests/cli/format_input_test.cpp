@@ -303,8 +303,10 @@ TEST(FormatInput, AHumanMl3dArrayOfACaptureCutsWhereTheCaptureDoes) {
     load.fps = fps;
     const Poses array_poses = load_motion(npy.string(), load).poses;
     const BodyModel body = make_body_model(array_poses);
-    ASSERT_GE(body.head, 0);
-    EXPECT_EQ(array_poses.joint_names[static_cast<std::size_t>(body.head)], "head");
+    ASSERT_EQ(body.subjects.size(), 1u);
+    const int head = body.subjects[0].head;
+    ASSERT_GE(head, 0);
+    EXPECT_EQ(array_poses.joint_names[static_cast<std::size_t>(head)], "head");
     // 21 links, less Bandai's zero-length spine2 -> spine3 (both its Chest)
     // and CMU's pelvis -> spine1 and spine3 -> collars (coincident joints).
     std::size_t zero_links = 0;

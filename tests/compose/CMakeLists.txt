@@ -1,6 +1,7 @@
 # compose stage tests (§5.3, §6): synthetic trees with known answers and
 # properties against brute force, and the same on the snapshot trees of
-# every motion under ../shared/data.
+# every motion under ../shared/data; what those comics show (pictures_test:
+# trajectories that move, travel left to right, every subject drawn).
 add_library(dyncomic_compose_test_support STATIC synthetic_tree.cpp layout_checks.cpp)
 target_link_libraries(dyncomic_compose_test_support PUBLIC dyncomic::compose GTest::gtest)
 
@@ -11,4 +12,5 @@ dyncomic_test_suite(compose
     row_wrapping_test.cpp
     timebar_test.cpp
     real_motion_test.cpp
+    pictures_test.cpp
   LIBS dyncomic_compose_test_support dyncomic::tree dyncomic_test_motion)

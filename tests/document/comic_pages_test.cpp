@@ -68,7 +68,8 @@ TEST(ComicDocument, PagesCarryTheirBandsAndCaptions) {
         const PanelContent& panel = page.panels[k++];
         ++panel_number;
         EXPECT_DOUBLE_EQ(panel.panel.x, placement.panel.x);
-        EXPECT_FALSE(panel.scene.key_poses.empty());
+        ASSERT_FALSE(panel.scene.subjects.empty());
+        EXPECT_FALSE(panel.scene.subjects[0].key_poses.empty());
         ASSERT_TRUE(panel.caption);
         EXPECT_DOUBLE_EQ(panel.caption->box.y, placement.caption.y + kCaptionGap);
         EXPECT_EQ(panel.caption->origin.name, e.poses.source);
