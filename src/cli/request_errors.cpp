@@ -42,6 +42,7 @@ std::string describe_request_error(const RequestError& error) {
       {"dpi", "--dpi"},
       {"title", "--title"},
       {"floor_map", "--floor-map"},
+      {"cut", "--cut"},
   };
   std::string option = error.field();
   for (const auto& [field, name] : kOptions)
