@@ -32,8 +32,10 @@ const std::map<std::string, std::set<std::string>>& stage_order() {
       {"compose", {"common", "page", "motion", "snapshot", "tree"}},
       {"document", {"common", "page", "layout", "motion", "snapshot", "tree", "compose"}},
       {"render", {"common", "page", "layout", "snapshot", "document"}},
+      {"explore", {"common", "page", "layout", "motion", "snapshot", "tree", "compose"}},
       {"cli",
-       {"common", "page", "layout", "motion", "snapshot", "tree", "compose", "document", "render"}},
+       {"common", "page", "layout", "motion", "snapshot", "tree", "compose", "document", "render",
+        "explore"}},
   };
   return order;
 }

@@ -8,6 +8,7 @@ dyncomic_test_suite(cli
     format_input_test.cpp
     tree_command_test.cpp
     comic_command_test.cpp
+    explore_command_test.cpp
     render_commands_test.cpp
     packaging_test.cpp
   LIBS dyncomic_test_cli dyncomic_test_pdf dyncomic::document PkgConfig::LIBZIP)
