@@ -120,7 +120,7 @@ try {
       const shownBefore = await page.evaluate(() => window.dyncomic.panels().length);
       const target = await page.evaluate(() => window.dyncomic.panels().find((p) => p.last > p.first + 1 && document.querySelector(`.panel[data-node="${p.node}"]:not(.leaf)`))?.node ?? -1);
       if (target >= 0) {
-        await page.click(`.panel[data-node="${target}"] svg`);
+        await page.click(`.panel[data-node="${target}"] .box`);
         const afterClick = await page.evaluate(() => window.dyncomic.panels().length);
         check(afterClick === shownBefore + 1, `${motion.name}: a click on panel ${target} gave ${afterClick} panels, not ${shownBefore + 1}`);
         await page.evaluate((t) => window.dyncomic.collapse(t), target);
@@ -191,7 +191,7 @@ try {
     // Pictures are drawn as panels come into view: two frames later they are.
     await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
     const boxes = await page.evaluate(() => [...document.querySelectorAll('#comic .panel')].map((e) => {
-      const r = e.querySelector('svg').getBoundingClientRect();
+      const r = e.querySelector('.box').getBoundingClientRect();
       return { x: r.x, y: r.y + window.scrollY, w: r.width, h: r.height };
     }));
     const shot = path.join(work, motion.name + '.png');

@@ -278,13 +278,17 @@
     const radius = look.corner * PX_PER_PT;
     // The outer svg is the panel (its width set by the layout); the inner
     // one the picture, fitted and centred in the padding as fit_scene does.
+    // The box is the panel (its width set by the layout; the frame's stroke
+    // inside it, as the renderer draws it); the picture in it keeps its size
+    // at the panel's height, centred (fit_scene), and is scaled down by a
+    // transform only where a row is shrunk: a new width lays out no picture.
+    const pw = inner * s.w / Math.max(1, s.h);
+    e._pw = pw;
     e.innerHTML =
-      '<svg xmlns="' + SVG + '" height="' + panelHeight + '" preserveAspectRatio="none" aria-hidden="true">' +
-      '<rect class="fill" x="' + frame / 2 + '" y="' + frame / 2 + '" height="' + (panelHeight - frame) + '" rx="' + radius +
-      '" fill="' + css(look.fill) + '" stroke="' + (frame > 0 ? css(look.frame_color) : 'none') + '" stroke-width="' + frame + '"/>' +
-      '<svg class="picture" x="' + pad + '" y="' + pad + '" height="' + inner + '" viewBox="0 0 ' + s.w + ' ' + s.h +
-      '" preserveAspectRatio="xMidYMid meet" overflow="hidden"><g class="scene" fill="none" stroke-linecap="round" stroke-linejoin="round">' +
-      '</g><g class="live"></g></svg></svg>' +
+      '<div class="box" style="height:' + panelHeight + 'px;background:' + css(look.fill) + ';border:' + frame + 'px solid ' +
+      (frame > 0 ? css(look.frame_color) : 'transparent') + ';border-radius:' + radius + 'px">' +
+      '<svg class="picture" xmlns="' + SVG + '" aria-hidden="true" width="' + num(pw) + '" height="' + num(inner) + '" viewBox="0 0 ' + s.w + ' ' + s.h +
+      '"><g class="scene" fill="none" stroke-linecap="round" stroke-linejoin="round"></g><g class="live"></g></svg></div>' +
       '<div class="caption">' + node.f + '–' + node.l + ' · ' + seconds(node.l - node.f + 1) + '</div>';
     if (!isLeaf(n) || node.p >= 0) {
       const b = document.createElement('button');
@@ -345,13 +349,12 @@
     if (e._w === w) return;
     e._w = w;
     e.style.width = w + 'px';
-    const svg = e.firstChild;
-    svg.setAttribute('width', w);
-    svg.setAttribute('viewBox', '0 0 ' + w + ' ' + panelHeight);
-    const frame = look.frame * PX_PER_PT;
-    const pad = (look.padding + look.frame / 2) * PX_PER_PT;
-    svg.firstChild.setAttribute('width', Math.max(0, w - frame));
-    svg.lastChild.setAttribute('width', Math.max(0, w - 2 * pad));
+    const room = w - 2 * (look.padding + look.frame / 2) * PX_PER_PT;
+    const zoom = room < e._pw ? Math.max(0, room) / e._pw : 1;
+    if (zoom !== e._zoom) {
+      e._zoom = zoom;
+      e.querySelector('.picture').style.transform = 'translate(-50%, -50%) scale(' + zoom + ')';
+    }
   }
 
   // ---- rows (§6.3, compose/row_wrapping.h) ----
@@ -409,51 +412,86 @@
   handle.setAttribute('aria-valuemin', 1);
   handle.setAttribute('aria-valuemax', leafCount);
 
+  // Panels are placed absolutely; only those within a screen's height of
+  // the window are in the document (a long motion's comic has hundreds).
+  // Re-wrapping moves the attached ones, it does not re-attach them (which
+  // would lay out and paint their pictures again).
+  const CAPTION_PX = 16, ROW_GAP_PX = 6;
+  const attached = new Set();
+  let placements = [];  // [element, x, y, width] of every shown panel, in order
   function layoutRows() {
     const style = getComputedStyle(comic);
-    const rowWidth = Math.max(panelHeight, comic.clientWidth - parseFloat(style.paddingLeft) - parseFloat(style.paddingRight) - 16);
+    const left = parseFloat(style.paddingLeft), top = parseFloat(style.paddingTop);
+    const rowWidth = Math.max(panelHeight, comic.clientWidth - left - parseFloat(style.paddingRight) - 16);
     const widths = shown.map((n) => naturalWidth(nodes[n].a, rowWidth));
     const starts = wrapRows(widths, rowWidth);
-    const rows = [];
+    const pitch = panelHeight + CAPTION_PX + ROW_GAP_PX;
+    placements = [];
+    let x = left;
     starts.forEach((start, r) => {
       const end = r + 1 < starts.length ? starts[r + 1] : shown.length;
-      const row = rowElements[r] || (rowElements[r] = document.createElement('div'));
-      row.className = 'row';
-      row.style.gap = gutter + 'px';
       // Justification (row_wrapping.h, justify_row): one factor for the
       // row, at most max_row_stretch.
       let sum = 0;
       for (let i = start; i < end; ++i) sum += widths[i];
       const scale = Math.min(rules.max_row_stretch, (rowWidth - gutter * (end - start - 1)) / sum);
-      row._next = [];
+      x = left;
+      const y = top + r * pitch;
       for (let i = start; i < end; ++i) {
-        const e = panelElement(shown[i]);
-        setPanelWidth(e, Math.floor(widths[i] * scale));
-        row._next.push(e);
+        const w = Math.floor(widths[i] * scale);
+        placements.push([shown[i], x, y, w]);
+        x += w + gutter;
       }
-      rows.push(row);
     });
-    // Rows whose panels are unchanged are left alone (no relayout of them).
-    rows.forEach((row, r) => {
-      const want = r === rows.length - 1 ? [...row._next, handle] : row._next;
-      const have = row.children;
-      let same = have.length === want.length && row.parentNode === comic;
-      for (let i = 0; same && i < want.length; ++i) same = have[i] === want[i];
-      if (!same) row.replaceChildren(...want);
-    });
-    while (comic.children.length > rows.length) comic.lastChild.remove();
-    rows.forEach((row, r) => { if (comic.children[r] !== row) comic.insertBefore(row, comic.children[r] || null); });
+    handle.style.left = (x - gutter + 4) + 'px';
+    handle.style.top = (top + (starts.length - 1) * pitch) + 'px';
+    handle.style.height = panelHeight + 'px';
+    if (handle.parentNode !== comic) comic.appendChild(handle);
+    comic.style.height = (top + starts.length * pitch + parseFloat(style.paddingBottom)) + 'px';
+    attachInView();
   }
-  const rowElements = [];
+
+  // Attaches the panels within a screen's height above and below the window.
+  function attachInView() {
+    const offset = comic.getBoundingClientRect().top;
+    const screen = window.innerHeight;
+    const lo = -offset - screen, hi = -offset + 2 * screen;
+    const now = new Set();
+    for (const [n, x, y, w] of placements) {
+      if (y + panelHeight < lo || y > hi) continue;
+      const e = panelElement(n);
+      setPanelWidth(e, w);
+      if (e._x !== x || e._y !== y) {
+        e._x = x;
+        e._y = y;
+        e.style.left = x + 'px';
+        e.style.top = y + 'px';
+      }
+      now.add(e);
+      if (!attached.has(e)) comic.appendChild(e);
+    }
+    for (const e of attached) if (!now.has(e) && e !== document.activeElement) e.remove();
+    for (const e of attached) if (e.isConnected) now.add(e);
+    attached.clear();
+    for (const e of now) attached.add(e);
+  }
+  let scrollQueued = false;
+  window.addEventListener('scroll', () => {
+    if (scrollQueued) return;
+    scrollQueued = true;
+    requestAnimationFrame(() => { scrollQueued = false; attachInView(); });
+  }, { passive: true });
 
   function drawTimebar() {
     const w = 1000;
     let out = '<rect x="0" y="4" width="' + w + '" height="18" fill="#f0f0f0"/>';
+    // The panels' stretches, alternately shaded: two paths, whatever their number.
+    const shades = ['', ''];
     shown.forEach((n, i) => {
       const x0 = nodes[n].f / D.frame_count * w, x1 = (nodes[n].l + 1) / D.frame_count * w;
-      out += '<rect class="seg" data-node="' + n + '" x="' + num(x0) + '" y="4" width="' + num(Math.max(0.5, x1 - x0)) +
-             '" height="18" fill="' + (i % 2 ? '#d6d6d6' : '#bcbcbc') + '"/>';
+      shades[i % 2] += 'M' + num(x0) + ' 4h' + num(Math.max(0.5, x1 - x0)) + 'v18h' + num(-Math.max(0.5, x1 - x0)) + 'z';
     });
+    out += '<path d="' + shades[0] + '" fill="#bcbcbc"/><path d="' + shades[1] + '" fill="#d6d6d6"/>';
     out += '<rect id="mark" y="2" height="22" fill="' + css(look.trajectories[1].color) + '" opacity="0.45" width="0"/>';
     out += '<line id="playhead" y1="0" y2="30" stroke="' + css(look.trajectories[0].color) + '" stroke-width="2"/>';
     timebar.setAttribute('viewBox', '0 0 ' + w + ' 30');
