@@ -61,4 +61,6 @@ console.log(`${path.basename(html)}: ${runs} loads`);
 console.log(`  interactive (mark dyncomic-interactive): median ${median(interactive).toFixed(0)} ms, max ${Math.max(...interactive).toFixed(0)} ms; load event ${median(loads).toFixed(0)} ms`);
 console.log(`  slider step to the next frame: median ${median(steps.map((s) => s.ms)).toFixed(1)} ms, max ${Math.max(...steps.map((s) => s.ms)).toFixed(1)} ms over ${steps.length} steps`);
 const worst = steps.reduce((a, b) => (b.ms > a.ms ? b : a));
+const over = steps.filter((s) => s.ms > 50);
+console.log(`  steps over 50 ms: ${over.length}${over.length ? ' (' + over.map((s) => s.k + ' panels ' + s.ms.toFixed(0) + ' ms').join(', ') + ')' : ''}`);
 console.log(`  slowest step: to ${worst.k} panels, ${worst.ms.toFixed(1)} ms`);

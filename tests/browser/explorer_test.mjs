@@ -148,6 +148,29 @@ try {
       check(await page.$eval(`.panel[data-node="${mid}"]`, (e) => e.classList.contains('current')), `${motion.name}: the playhead's panel is not marked`);
     }
 
+    // Fit (§6.3): a narrower window wraps the same panels into more rows.
+    if (leaves >= 6) {
+      const rowsAt = async (width) => {
+        await page.setViewport({ width, height: 900 });
+        await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+        return page.evaluate(() => new Set([...document.querySelectorAll('#comic .panel')].map((e) => e.style.top)).size);
+      };
+      await page.evaluate((k) => window.dyncomic.setLength(k), Math.min(leaves, 8));
+      const wide = await rowsAt(1600), narrow = await rowsAt(600);
+      check(narrow > wide, `${motion.name}: ${wide} rows at 1600 px and ${narrow} at 600 px`);
+      await page.setViewport({ width: 1200, height: 900 });
+    }
+
+    // Play: the playhead moves and the panel under it draws the figure.
+    {
+      await page.evaluate(() => window.dyncomic.setPlayhead(0));
+      await page.click('#play');
+      await new Promise((r) => setTimeout(r, 400));
+      const played = await page.evaluate(() => ({ at: window.dyncomic.playhead(), live: document.querySelector('.panel.current .live')?.childElementCount ?? 0 }));
+      await page.click('#play');
+      check(played.at > 0 && played.live > 0, `${motion.name}: play reached frame ${played.at}, ${played.live} live strokes`);
+    }
+
     // Back to print: the printed --cut command reproduces the screen's panels.
     const k = Math.max(1, Math.min(leaves, Math.round(leaves / 2)));
     const state = await page.evaluate((k) => {
