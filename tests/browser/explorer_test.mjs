@@ -161,6 +161,19 @@ try {
       await page.setViewport({ width: 1200, height: 900 });
     }
 
+    // The drag handle at the comic's end: dragging it right lengthens the comic.
+    if (leaves >= 5) {
+      await page.evaluate(() => { window.scrollTo(0, 0); window.dyncomic.setLength(2); });
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      const box = await (await page.$('#comic .handle')).boundingBox();
+      await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+      await page.mouse.down();
+      await page.mouse.move(box.x + box.width / 2 + 3 * 24 + 4, box.y + box.height / 2, { steps: 4 });
+      await page.mouse.up();
+      const dragged = await page.evaluate(() => window.dyncomic.panels().length);
+      check(dragged === 5, `${motion.name}: dragging the handle 3 steps gave ${dragged} panels, not 5`);
+    }
+
     // Play: the playhead moves and the panel under it draws the figure.
     {
       await page.evaluate(() => window.dyncomic.setPlayhead(0));

@@ -470,7 +470,10 @@
       now.add(e);
       if (!attached.has(e)) comic.appendChild(e);
     }
-    for (const e of attached) if (!now.has(e) && e !== document.activeElement) e.remove();
+    // A focused panel still shown stays (focus is not lost by scrolling).
+    for (const e of attached) {
+      if (!now.has(e) && !(e === document.activeElement && shownSet.has(Number(e.dataset.node)))) e.remove();
+    }
     for (const e of attached) if (e.isConnected) now.add(e);
     attached.clear();
     for (const e of now) attached.add(e);
