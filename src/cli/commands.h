@@ -26,6 +26,15 @@ class UsageError : public std::runtime_error {
 // the last"). Every command's options map here, in one table.
 std::string describe_request_error(const RequestError& error);
 
+// The option that sets a library field ("fps" → "--fps"); the field itself
+// where no option sets it.
+std::string option_for_field(const std::string& field);
+
+// An InputError as the command line prints it: "file:line: message", with
+// the option of its remedy where it has one ("... to read the file anyway
+// (--fps)").
+std::string describe_input_error(const InputError& error);
+
 // What the user typed for the options behind some library fields, so that
 // a RequestError quotes it ("--timebar 200mm: ...") rather than the value
 // the library was given ("566.929 pt"). A command sets it before calling

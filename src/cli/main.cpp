@@ -64,7 +64,7 @@ int main(int argc, char** argv) {
     std::cerr << "dyncomic: " << dyncomic::cli::describe_request_error(e) << "\n";
     return 2;
   } catch (const dyncomic::InputError& e) {
-    std::cerr << e.what() << "\n";
+    std::cerr << dyncomic::cli::describe_input_error(e) << "\n";
     return 1;
   } catch (const std::bad_alloc&) {
     std::cerr << "dyncomic: out of memory\n";

@@ -22,7 +22,7 @@ void name_option_values(std::initializer_list<std::pair<std::string, std::string
     if (!text.empty()) given_values()[field] = text;
 }
 
-std::string describe_request_error(const RequestError& error) {
+std::string option_for_field(const std::string& field) {
   // Library field → the option that sets it. A field without an option here
   // is printed as the library names it.
   static constexpr std::pair<std::string_view, std::string_view> kOptions[] = {
@@ -43,13 +43,22 @@ std::string describe_request_error(const RequestError& error) {
       {"title", "--title"},
       {"floor_map", "--floor-map"},
   };
-  std::string option = error.field();
-  for (const auto& [field, name] : kOptions)
-    if (field == error.field()) option = name;
+  for (const auto& [known, option] : kOptions)
+    if (known == field) return std::string(option);
+  return field;
+}
+
+std::string describe_request_error(const RequestError& error) {
+  std::string option = option_for_field(error.field());
   const auto given = given_values().find(error.field());
   const std::string value = given != given_values().end() ? given->second : error.value();
   if (!value.empty()) option += " " + value;
   return option + ": " + error.message();
+}
+
+std::string describe_input_error(const InputError& error) {
+  if (error.remedy_field().empty()) return error.what();
+  return std::string(error.what()) + " (" + option_for_field(error.remedy_field()) + ")";
 }
 
 }  // namespace dyncomic::cli

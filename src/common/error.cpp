@@ -11,10 +11,11 @@ std::string SourceLocation::to_string() const {
   return text;
 }
 
-InputError::InputError(SourceLocation where, std::string message)
+InputError::InputError(SourceLocation where, std::string message, std::string remedy_field)
     : std::runtime_error(where.to_string() + ": " + message),
       where_(std::move(where)),
-      message_(std::move(message)) {}
+      message_(std::move(message)),
+      remedy_field_(std::move(remedy_field)) {}
 
 RequestError::RequestError(std::string field, std::string message)
     : RequestError(std::move(field), "", std::move(message)) {}

@@ -28,16 +28,23 @@ struct SourceLocation {
 
 // Bad external input. what() is the full one-line message
 // "file:line:column: message"; message() is the part after the location.
+//
+// remedy_field() names the request parameter that would let the input be
+// read anyway, in the library's terms ("fps": a frame rate given in place of
+// a file's unusable one), or is empty; the message says what to give, and
+// the command line adds the option that gives it.
 class InputError : public std::runtime_error {
  public:
-  InputError(SourceLocation where, std::string message);
+  InputError(SourceLocation where, std::string message, std::string remedy_field = {});
 
   const SourceLocation& where() const { return where_; }
   const std::string& message() const { return message_; }
+  const std::string& remedy_field() const { return remedy_field_; }
 
  private:
   SourceLocation where_;
   std::string message_;
+  std::string remedy_field_;
 };
 
 // A request the library cannot carry out as asked: a parameter out of its

@@ -50,8 +50,9 @@ constexpr std::size_t kMaxMessage = 200;
 // Frames per thread below which threads cost more than they save.
 constexpr std::size_t kFramesPerThread = 512;
 
-[[noreturn]] void fail(const std::string& path, const std::string& message) {
-  throw InputError({path, 0, 0}, message);
+[[noreturn]] void fail(const std::string& path, const std::string& message,
+                       std::string remedy_field = {}) {
+  throw InputError({path, 0, 0}, message, std::move(remedy_field));
 }
 
 // Assimp's message as one line of ours.
@@ -512,10 +513,12 @@ SceneMotion read_scene_file(const std::string& path, const SceneReadOptions& opt
   const double max_frames =
       static_cast<double>(kMaxPositions / std::max<std::size_t>(1, joint_count));
   if (!(span_frames + 1 <= max_frames)) {
-    fail(path, "too large: sampling the animation at its key rate gives " +
-                   std::to_string(static_cast<long long>(std::min(span_frames, 1e18))) +
-                   " frames of " + std::to_string(joint_count) + " joints, over the limit of " +
-                   std::to_string(kMaxPositions) + " joint positions (a lower --fps helps)");
+    fail(path,
+         "too large: sampling the animation at its key rate gives " +
+             std::to_string(static_cast<long long>(std::min(span_frames, 1e18))) + " frames of " +
+             std::to_string(joint_count) + " joints, over the limit of " +
+             std::to_string(kMaxPositions) + " joint positions; a lower frame rate helps",
+         "fps");
   }
   const auto frames = static_cast<std::size_t>(std::floor(span_frames + 0.5)) + 1;
   // Spread the frames evenly over the keys' span, so that every sample lands

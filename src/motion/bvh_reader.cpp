@@ -816,13 +816,16 @@ Motion read_bvh(std::string_view text, const std::string& file_name,
     }
     motion.frame_time = 1.0 / *options.fps;
   } else if (!header.frame_time_usable) {
-    const std::string hint = "; give the frame rate (--fps) to read the file anyway";
+    const std::string hint = "; give the frame rate to read the file anyway";
     if (header.frame_time > kMaxFrameTime) {
-      throw InputError(header.frame_time_at, "frame time " + quote(header.frame_time_text) +
-                                                 " is out of range (at most 60 seconds)" + hint);
+      throw InputError(header.frame_time_at,
+                       "frame time " + quote(header.frame_time_text) +
+                           " is out of range (at most 60 seconds)" + hint,
+                       "fps");
     }
     throw InputError(header.frame_time_at,
-                     "frame time must be positive, found " + quote(header.frame_time_text) + hint);
+                     "frame time must be positive, found " + quote(header.frame_time_text) + hint,
+                     "fps");
   } else {
     motion.frame_time = header.frame_time;
   }

@@ -32,7 +32,7 @@ PosesFile read_poses_json_file(const std::string& path, std::optional<double> fp
   const InputFile file(path, kMaxPosesJsonBytes);
   const nlohmann::json json = parse_json(file.bytes(), path);
   if (!json.is_object())
-    fail(path, "expected a JSON object as `dyncomic poses --format json` writes it");
+    fail(path, "expected a JSON object of poses (\"joints\", \"parents\", \"positions\")");
   const auto member = [&](const char* key) { return json.find(key); };
 
   const auto joints = member("joints");

@@ -32,7 +32,8 @@ TEST(MalformedInput, EachCaseExitsOneWithAOneLineMessageNamingFileAndLine) {
     write_file(path, c.text);
     std::string location = path.string() + ":" + std::to_string(c.line);
     if (c.column > 0) location += ":" + std::to_string(c.column);
-    const auto expected = location + ": " + c.message + "\n";
+    const std::string remedy = c.remedy_field.empty() ? "" : " (--" + c.remedy_field + ")";
+    const auto expected = location + ": " + c.message + remedy + "\n";
     for (const std::vector<std::string>& args :
          {std::vector<std::string>{"info", path.string()},
           std::vector<std::string>{"poses", path.string(), "-o", (dir / "out.json").string()}}) {
@@ -96,7 +97,7 @@ TEST(MalformedInput, AFrameTimeOfZeroNeedsAFrameRate) {
   EXPECT_EQ(without.exit_code, 1);
   EXPECT_EQ(without.err, path.string() +
                              ":18:13: frame time must be positive, found '0'; give the frame "
-                             "rate (--fps) to read the file anyway\n");
+                             "rate to read the file anyway (--fps)\n");
   const auto with = testing::run_dyncomic({"info", "--json", "--fps", "24", path.string()});
   EXPECT_EQ(with.exit_code, 0);
   EXPECT_NE(with.out.find("\"fps\": 24.0"), std::string::npos) << with.out;

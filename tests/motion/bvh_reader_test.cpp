@@ -174,6 +174,7 @@ TEST(BvhReader, ReportsEveryMalformedCaseWithItsLineAndColumn) {
       EXPECT_EQ(error.where().line, c.line);
       EXPECT_EQ(error.where().column, c.column);
       EXPECT_EQ(error.message(), c.message);
+      EXPECT_EQ(error.remedy_field(), c.remedy_field);
     }
   }
 }

@@ -57,6 +57,9 @@ struct MalformedCase {
   int line;
   int column;           // 0 when the message names only the line
   std::string message;  // the message after "file:line[:col]: "
+  // The reader option that would read the file anyway (InputError's remedy
+  // field), or empty; the command line names its option after the message.
+  std::string remedy_field = {};
 };
 
 inline std::vector<MalformedCase> malformed_cases() {
@@ -130,17 +133,19 @@ inline std::vector<MalformedCase> malformed_cases() {
       {"frame_time_missing", valid_with("Frame Time: 0.033333", "Frame Rate: 30"), 18, 7,
        "expected 'Frame Time:', found 'Frame Rate:'"},
       {"frame_time_zero", valid_with("Frame Time: 0.033333", "Frame Time: 0"), 18, 13,
-       "frame time must be positive, found '0'; give the frame rate (--fps) to read the file "
-       "anyway"},
+       "frame time must be positive, found '0'; give the frame rate to read the file anyway",
+       "fps"},
       {"frame_time_negative", valid_with("Frame Time: 0.033333", "Frame Time: -0.03"), 18, 13,
-       "frame time must be positive, found '-0.03'; give the frame rate (--fps) to read the file "
-       "anyway"},
+       "frame time must be positive, found '-0.03'; give the frame rate to read the file anyway",
+       "fps"},
       {"frame_time_nan", valid_with("Frame Time: 0.033333", "Frame Time: nan"), 18, 13,
-       "frame time must be positive, found 'nan'; give the frame rate (--fps) to read the file "
-       "anyway"},
+       "frame time must be positive, found 'nan'; give the frame rate to read the file anyway",
+       "fps"},
       {"frame_time_absurd", valid_with("Frame Time: 0.033333", "Frame Time: 1e6"), 18, 13,
-       "frame time '1e6' is out of range (at most 60 seconds); give the frame rate (--fps) to read "
-       "the file anyway"},
+       "frame time '1e6' is out of range (at most 60 seconds); give the frame rate to read the "
+       "file "
+       "anyway",
+       "fps"},
       {"text_after_frame_time", valid_with("Frame Time: 0.033333", "Frame Time: 0.033333 fps"), 18,
        22, "unexpected 'fps' after the frame time"},
       {"frame_line_too_short", valid_with("1 0 0 0 0 0 0 90 0", "1 0 0 0 0 0 0 90"), 20, 0,
