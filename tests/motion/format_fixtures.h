@@ -153,6 +153,52 @@ inline std::filesystem::path write_gltf(const std::filesystem::path& dir, const 
   return path;
 }
 
+// A skeleton-only Collada 1.4.1 document (nodes of type JOINT, no
+// geometry, as rigging tools export a mocap skeleton), metres, y up: Hips
+// at (0, 1, 0) with Spine 0.3 above it, turned 90° about z, so that Head
+// (0.4 along Spine's y) lies 0.4 along -x; LeftLeg 0.1 right of and 0.9
+// below Hips. Animation "Walk": Hips' x goes 0, 0.5, 1, 1.5 at 0, 0.5, 1,
+// 1.5 s (linear keys). Returns the path of NAME.dae in `dir`.
+inline std::filesystem::path write_collada(const std::filesystem::path& dir,
+                                           const std::string& name) {
+  const auto source = [](const std::string& id, const std::string& param, const std::string& values,
+                         const char* array = "float_array", const char* type = "float") {
+    return "<source id=\"" + id + "\"><" + array + " id=\"" + id + "-array\" count=\"4\">" +
+           values + "</" + array + "><technique_common><accessor source=\"#" + id +
+           "-array\" count=\"4\" stride=\"1\"><param name=\"" + param + "\" type=\"" + type +
+           "\"/></accessor></technique_common></source>\n";
+  };
+  const std::string document =
+      "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
+      "<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">\n"
+      "<asset><unit name=\"meter\" meter=\"1\"/><up_axis>Y_UP</up_axis></asset>\n"
+      "<library_animations><animation id=\"Hips-anim\" name=\"Walk\">\n" +
+      source("Hips-time", "TIME", "0 0.5 1 1.5") + source("Hips-x", "X", "0 0.5 1 1.5") +
+      source("Hips-interp", "INTERPOLATION", "LINEAR LINEAR LINEAR LINEAR", "Name_array", "name") +
+      "<sampler id=\"Hips-sampler\"><input semantic=\"INPUT\" source=\"#Hips-time\"/>"
+      "<input semantic=\"OUTPUT\" source=\"#Hips-x\"/>"
+      "<input semantic=\"INTERPOLATION\" source=\"#Hips-interp\"/></sampler>\n"
+      "<channel source=\"#Hips-sampler\" target=\"Hips/location.X\"/>\n"
+      "</animation></library_animations>\n"
+      "<library_visual_scenes><visual_scene id=\"Scene\" name=\"Scene\">\n"
+      "<node id=\"Hips\" sid=\"Hips\" name=\"Hips\" type=\"JOINT\">"
+      "<translate sid=\"location\">0 1 0</translate>\n"
+      " <node id=\"Spine\" sid=\"Spine\" name=\"Spine\" type=\"JOINT\">"
+      "<translate sid=\"location\">0 0.3 0</translate><rotate sid=\"rotationZ\">0 0 1 90</rotate>\n"
+      "  <node id=\"Head\" sid=\"Head\" name=\"Head\" type=\"JOINT\">"
+      "<translate sid=\"location\">0 0.4 0</translate></node>\n"
+      " </node>\n"
+      " <node id=\"LeftLeg\" sid=\"LeftLeg\" name=\"LeftLeg\" type=\"JOINT\">"
+      "<translate sid=\"location\">0.1 -0.9 0</translate></node>\n"
+      "</node>\n"
+      "</visual_scene></library_visual_scenes>\n"
+      "<scene><instance_visual_scene url=\"#Scene\"/></scene>\n"
+      "</COLLADA>\n";
+  const auto path = dir / (name + ".dae");
+  write_bytes(path, document);
+  return path;
+}
+
 // A malformed input of a format other than BVH and the one line it must
 // give: "<error_file><where>: <message>", where error_file is the motion
 // (or `error_in`, a file beside it) and `where` is "" or ":line:col".

@@ -130,6 +130,30 @@ TEST(SceneReader, RefusesAnImportPastItsDeadline) {
   }
 }
 
+TEST(SceneReader, ReadsASkeletonOnlyCollada) {
+  const TempDir dir("collada");
+  const auto path = testing::write_collada(dir.path(), "walk");
+  const MotionSummary summary = describe_motion(path.string());
+  EXPECT_EQ(summary.format, "Collada");
+  EXPECT_EQ(summary.animations, (std::vector<std::string>{"Walk"}));
+  EXPECT_EQ(summary.frame_count, 4);
+  EXPECT_NEAR(summary.frame_time, 0.5, 1e-9);
+  LoadOptions file_space;
+  file_space.space = PoseSpace::kFile;
+  const Poses poses = load_motion(path.string(), file_space).poses;
+  ASSERT_EQ(poses.frame_count, 4);
+  const auto joint = [&](const std::string& name) {
+    const auto it = std::find(poses.joint_names.begin(), poses.joint_names.end(), name);
+    EXPECT_NE(it, poses.joint_names.end()) << name;
+    return static_cast<int>(it - poses.joint_names.begin());
+  };
+  // Frame 3: Hips at x = 1.5; Spine's 90° turn about z points Head along -x.
+  const auto at = [&](int frame, const std::string& name) { return poses.at(frame, joint(name)); };
+  EXPECT_LT((at(3, "Hips") - Eigen::Vector3d(1.5, 1.0, 0)).norm(), 1e-6);
+  EXPECT_LT((at(3, "Head") - Eigen::Vector3d(1.1, 1.3, 0)).norm(), 1e-6);
+  EXPECT_LT((at(0, "LeftLeg") - Eigen::Vector3d(0.1, 0.1, 0)).norm(), 1e-6);
+}
+
 TEST(SceneReader, ReadsARealBinaryFbxRig) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   const auto path = testing::shared_data_dir() / "fbx" / "huesitos.fbx";
