@@ -128,7 +128,7 @@ void run_comic(const ComicOptions& options) {
 
   const Poses poses = load_poses(options.input);
   const BodyAnalysis body = analyze_body(poses);
-  const SnapshotTree tree = build_snapshot_tree(poses, body);
+  const SnapshotTree tree = build_snapshot_tree(poses, body, {.threads = options.input.jobs});
   // A floor map on every page where asked (or, by default, where the body
   // travels), above the rows in the header band.
   const bool floor_map = checked.request.mode != PlanRequest::Mode::kTimebar &&
@@ -166,6 +166,7 @@ void add_comic_command(CLI::App& app) {
       "comic",
       "Draw a full-frame comic of a motion on pages: PDF, SVG or PNG (-o), plan as JSON (--plan)");
   add_motion_input(*command, options->input);
+  add_jobs_option(*command, options->input.jobs);
   command
       ->add_option("--plan", options->plan_path,
                    "Write the page plan as JSON to FILE ('-': standard output): pages, rows "
