@@ -77,7 +77,7 @@ void run_explore(const ExploreOptions& options) {
 
   const Poses poses = load_poses(options.input);
   const BodyAnalysis body = analyze_body(poses);
-  const SnapshotTree tree = build_snapshot_tree(poses, body);
+  const SnapshotTree tree = build_snapshot_tree(poses, body, {.threads = options.input.jobs});
   ExplorerRequest request;
   request.title = options.title.empty() ? motion_name(poses) : options.title;
   request.print_command = print_command(options);
@@ -109,6 +109,7 @@ void add_explore_command(CLI::App& app) {
       "--cut` command that prints what is on screen and saves it as a plan file\n"
       "(docs/explorer.md).");
   add_motion_input(*command, options->input);
+  add_jobs_option(*command, options->input.jobs);
   command
       ->add_option("-o,--output", options->output, "The HTML file to write ('-': standard output)")
       ->required()
