@@ -77,9 +77,9 @@ set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME dyncomic-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 # The headers use Eigen, pugixml, Cairo, HarfBuzz, FreeType (and one motion
 # reader header nlohmann-json); the static libraries link Assimp, libzip,
-# Poppler and fontconfig.
+# Poppler, qpdf and fontconfig.
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-    "dyncomic (= ${PROJECT_VERSION}), libeigen3-dev, libpugixml-dev, libcairo2-dev, libharfbuzz-dev, libfreetype-dev, libfontconfig-dev, libpoppler-glib-dev, libassimp-dev, libzip-dev, nlohmann-json3-dev, pkg-config")
+    "dyncomic (= ${PROJECT_VERSION}), libeigen3-dev, libpugixml-dev, libcairo2-dev, libharfbuzz-dev, libfreetype-dev, libfontconfig-dev, libpoppler-glib-dev, libassimp-dev, libzip-dev, libqpdf-dev, nlohmann-json3-dev, pkg-config")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "${PROJECT_DESCRIPTION}: the dyncomic command")
 set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
     "${PROJECT_DESCRIPTION}: the pipeline as a C++ library (static, headers, CMake package)")

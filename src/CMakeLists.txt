@@ -47,6 +47,7 @@ add_subdirectory(snapshot)
 add_subdirectory(tree)
 add_subdirectory(compose)
 add_subdirectory(layout)
+add_subdirectory(notes)
 add_subdirectory(document)
 add_subdirectory(render)
 
@@ -56,6 +57,6 @@ set_target_properties(dyncomic_pipeline PROPERTIES EXPORT_NAME pipeline)
 install(TARGETS dyncomic_pipeline EXPORT dyncomicTargets COMPONENT development)
 target_link_libraries(dyncomic_pipeline INTERFACE
   dyncomic::common dyncomic::page dyncomic::motion dyncomic::snapshot dyncomic::tree
-  dyncomic::compose dyncomic::layout dyncomic::document dyncomic::render)
+  dyncomic::compose dyncomic::layout dyncomic::notes dyncomic::document dyncomic::render)
 
 add_subdirectory(cli)

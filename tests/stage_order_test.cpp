@@ -30,10 +30,12 @@ const std::map<std::string, std::set<std::string>>& stage_order() {
       {"snapshot", {"common", "motion"}},
       {"tree", {"common", "motion", "snapshot"}},
       {"compose", {"common", "page", "motion", "snapshot", "tree"}},
-      {"document", {"common", "page", "layout", "motion", "snapshot", "tree", "compose"}},
+      {"notes", {"common"}},
+      {"document", {"common", "page", "layout", "notes", "motion", "snapshot", "tree", "compose"}},
       {"render", {"common", "page", "layout", "snapshot", "document"}},
       {"cli",
-       {"common", "page", "layout", "motion", "snapshot", "tree", "compose", "document", "render"}},
+       {"common", "page", "layout", "notes", "motion", "snapshot", "tree", "compose", "document",
+        "render"}},
   };
   return order;
 }

@@ -4,6 +4,7 @@
 // the layout in the chosen mode and writes what was asked for: the drawn
 // pages (-o OUT: PDF, SVG or PNG) and/or the plan as JSON (--plan), both of
 // the same plan.
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -15,12 +16,15 @@
 #include "dyncomic/cli/option_values.h"
 #include "dyncomic/cli/output.h"
 #include "dyncomic/cli/render_output.h"
+#include "dyncomic/compose/cut_selection.h"
 #include "dyncomic/compose/page_planner.h"
 #include "dyncomic/document/captions.h"
 #include "dyncomic/document/comic_pages.h"
 #include "dyncomic/document/floor_map.h"
 #include "dyncomic/document/timebar_document.h"
+#include "dyncomic/document/timecode.h"
 #include "dyncomic/layout/resources.h"
+#include "dyncomic/notes/cues.h"
 #include "dyncomic/render/document_renderer.h"
 #include "dyncomic/tree/tree_builder.h"
 
@@ -38,7 +42,17 @@ struct ComicOptions {
   std::string layout = std::string(kDefaultLayout);  // --layout NAME|FILE
   std::string floor_map = "auto";                    // --floor-map on|off|auto
   RenderOutput render;                               // -o, --template, --title, --format, --dpi
+  std::optional<double> timecode_fps;                // --timecode-fps FPS
+  std::string timecode_start;                        // --timecode-start HH:MM:SS:FF
+  std::string notes;                                 // --notes FILE.vtt|FILE.srt
+  bool notes_cut = false;                            // --notes-cut
+  std::string panels_only;                           // --panels-only 3,5-7
 };
+
+// --notes-cut: a cue boundary snaps to a tree node boundary at most this far
+// away, seconds: half a second, about the length of one step of a walk
+// (a cue rarely starts on the exact frame an action does).
+constexpr double kNoteCutTolerance = 0.5;
 
 std::string footer() {
   char threshold[32];
@@ -103,6 +117,10 @@ CheckedOptions check_options(const ComicOptions& options, const PageGeometry& la
   } else if (timebar_width) {
     checked.request = {.mode = Mode::kTimebar, .timebar_width = *timebar_width};
   }
+  if (!options.panels_only.empty())
+    checked.request.only_panels = parse_panel_selection(options.panels_only);
+  if (options.notes_cut && options.notes.empty())
+    throw UsageError("--notes-cut: needs --notes FILE (the cues whose boundaries become cuts)");
   checked.geometry = page_geometry(options, layout_page, timebar_width);
   // The planner's own checks, before the motion is read.
   check_plan_request(checked.geometry, checked.request);
@@ -126,9 +144,35 @@ void run_comic(const ComicOptions& options) {
   check_output_path("--plan", options.plan_path, inputs);
   check_distinct_outputs("-o", options.render.output, "--plan", options.plan_path);
 
+  // The timecode's rate and start, checked as far as they can be without
+  // the motion (its rate is the default one).
+  std::optional<TimecodeRate> timecode_rate_given;
+  if (options.timecode_fps) timecode_rate_given = timecode_rate(*options.timecode_fps);
+  if (!options.timecode_start.empty())
+    parse_timecode(options.timecode_start, timecode_rate_given.value_or(timecode_rate(120)));
+  std::optional<CueTrack> notes;
+  if (!options.notes.empty()) notes = read_cue_file(options.notes);
+
   const Poses poses = load_poses(options.input);
   const BodyAnalysis body = analyze_body(poses);
-  const SnapshotTree tree = build_snapshot_tree(poses, body);
+  // Pages that read right to left show travel right to left (manga).
+  const SnapshotTree tree =
+      build_snapshot_tree(poses, body, {.right_to_left = layout.geometry.right_to_left});
+  TimecodeClock clock = default_timecode_clock(poses);
+  if (timecode_rate_given) clock.rate = *timecode_rate_given;
+  if (!options.timecode_start.empty())
+    clock.start = parse_timecode(options.timecode_start, clock.rate);
+  PlanRequest request = checked.request;
+  if (options.notes_cut) {
+    // Cue boundaries as frames of the comic (0 at the first frame read).
+    for (const double t : cue_boundaries(*notes)) {
+      const double frame = std::round(t / poses.frame_time) - poses.first_source_frame;
+      if (frame > 0 && frame < poses.frame_count)
+        request.preferred_frames.push_back(static_cast<int>(frame));
+    }
+    request.preferred_tolerance =
+        static_cast<int>(std::lround(kNoteCutTolerance / poses.frame_time));
+  }
   // A floor map on every page where asked (or, by default, where the body
   // travels), above the rows in the header band.
   const bool floor_map = checked.request.mode != PlanRequest::Mode::kTimebar &&
@@ -136,13 +180,14 @@ void run_comic(const ComicOptions& options) {
                                          body.body, tree.nodes[tree.root].snapshot);
   const PageLayout plan = plan_pages(
       tree, floor_map ? geometry_with_floor_map(checked.geometry, layout) : checked.geometry,
-      checked.request);
+      request);
   // Render before writing anything, so a failure leaves no output behind.
   std::string drawing;
   if (render) {
     Layout page = layout;
     page.geometry = checked.geometry;
-    const ComicSection section{&poses, &body.body, &tree, &plan, "", floor_map};
+    const ComicSection section{&poses, &body.body, &tree, &plan,
+                               "",     floor_map,  clock, notes ? &*notes : nullptr};
     const ComicDocument document =
         checked.request.mode == PlanRequest::Mode::kTimebar
             ? make_timebar_document(
@@ -198,7 +243,8 @@ void add_comic_command(CLI::App& app) {
   command
       ->add_option("--layout", options->layout,
                    "Pages: a shipped layout (a4-storyboard, letter-landscape, figure-strip, "
-                   "comic-book) or an XML file (docs/layout-format.md); default a4-storyboard")
+                   "comic-book, manga) or an XML file (docs/layout-format.md); default "
+                   "a4-storyboard")
       ->type_name("NAME|FILE");
   command
       ->add_option("--floor-map", options->floor_map,
@@ -208,6 +254,30 @@ void add_comic_command(CLI::App& app) {
                    "letter-landscape)")
       ->check(CLI::IsMember({"on", "off", "auto"}))
       ->type_name("on|off|auto");
+  command
+      ->add_option("--timecode-fps", options->timecode_fps,
+                   "Rate of {timecode} in captions: 23.976, 24, 25, 29.97 (drop-frame), 30, 48, "
+                   "50, 59.94 (drop-frame), 60 or 120; default the motion's rate rounded to one "
+                   "of them")
+      ->type_name("FPS");
+  command
+      ->add_option("--timecode-start", options->timecode_start,
+                   "Timecode of the motion's first frame, HH:MM:SS:FF (01:00:00:00); default "
+                   "00:00:00:00")
+      ->type_name("TC");
+  command
+      ->add_option("--notes", options->notes,
+                   "Notes under the panels from a caption track, WebVTT (.vtt) or SubRip (.srt): "
+                   "each panel's {note} shows the cues overlapping its frames")
+      ->type_name("FILE");
+  command->add_flag("--notes-cut", options->notes_cut,
+                    "Cue boundaries of --notes become cuts: each splits the panel across the "
+                    "nearest tree node boundary within 0.5 s");
+  command
+      ->add_option("--panels-only", options->panels_only,
+                   "Print only these panels of the comic, keeping their numbers: a list such "
+                   "as 3,5-7")
+      ->type_name("LIST");
   add_render_output(*command, options->render, /*output_required=*/false, "the motion's name");
   panels->excludes(threshold)->excludes(fit)->excludes(timebar);
   threshold->excludes(fit)->excludes(timebar);

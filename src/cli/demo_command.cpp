@@ -49,7 +49,9 @@ void run(const DemoOptions& options) {
   input.path = motion.string();
   const Poses poses = load_poses(input);
   const BodyAnalysis body = analyze_body(poses);
-  const SnapshotTree tree = build_snapshot_tree(poses, body);
+  // Pages that read right to left show travel right to left (manga).
+  const SnapshotTree tree =
+      build_snapshot_tree(poses, body, {.right_to_left = layout.geometry.right_to_left});
   // The demo walks a curve: a floor map where the layout has a place for one.
   const bool floor_map = shows_floor_map(FloorMapMode::kAuto, layout, poses, body.body,
                                          tree.nodes[tree.root].snapshot);
@@ -80,7 +82,7 @@ void add_demo_command(CLI::App& app) {
   command
       ->add_option("--layout", options->layout,
                    "Pages: a shipped layout (a4-storyboard, letter-landscape, figure-strip, "
-                   "comic-book) or an XML file")
+                   "comic-book, manga) or an XML file")
       ->type_name("NAME|FILE");
   add_render_output(*command, options->render, /*output_required=*/true,
                     std::string("'") + kDemoTitle + "'");

@@ -42,6 +42,10 @@ std::string describe_request_error(const RequestError& error) {
       {"dpi", "--dpi"},
       {"title", "--title"},
       {"floor_map", "--floor-map"},
+      {"timecode_fps", "--timecode-fps"},
+      {"timecode_start", "--timecode-start"},
+      {"panels_only", "--panels-only"},
+      {"preferred_frames", "--notes-cut"},
   };
   std::string option = error.field();
   for (const auto& [field, name] : kOptions)

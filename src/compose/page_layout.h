@@ -11,7 +11,8 @@
 namespace dyncomic {
 
 struct PanelPlacement {
-  int node = 0;  // index into SnapshotTree::nodes
+  int node = 0;    // index into SnapshotTree::nodes
+  int number = 0;  // the panel's 1-based number in the comic ({panel})
   FrameRange frames;
   Rect panel;                // where the picture goes
   Rect caption;              // the caption box under it

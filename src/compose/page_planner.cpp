@@ -12,6 +12,7 @@
 
 #include "dyncomic/common/error.h"
 #include "dyncomic/compose/complexity_cuts.h"
+#include "dyncomic/compose/cut_selection.h"
 #include "dyncomic/compose/panel_width.h"
 #include "dyncomic/compose/row_wrapping.h"
 #include "dyncomic/compose/timebar.h"
@@ -111,6 +112,12 @@ std::vector<PageLayoutPage> paginate(std::vector<RowLayout> rows,
       for (PanelPlacement& panel : row.panels) {
         panel.panel.y = y;
         panel.caption.y = y + g.panel_height;
+        // Right to left: the row mirrored within its width, the comic's
+        // first panel at the right margin.
+        if (g.right_to_left) {
+          panel.panel.x = 2 * g.margin_left + row.width - panel.panel.x - panel.panel.w;
+          panel.caption.x = panel.panel.x;
+        }
       }
       page.rows.push_back(std::move(row));
     }
@@ -222,6 +229,15 @@ void check_plan_request(const PageGeometry& geometry, const PlanRequest& request
     if (!(request.timebar_width > 0) || !std::isfinite(request.timebar_width))
       throw RequestError("timebar_width", bar, "the time bar must be longer than 0");
   }
+  const bool cut_given = request.mode != Mode::kFit && request.mode != Mode::kTimebar;
+  if (!request.preferred_frames.empty() && !cut_given) {
+    throw RequestError("preferred_frames", plan_mode_name(request.mode),
+                       "preferred cut points refine a given comic: not with fit or timebar");
+  }
+  if (!request.only_panels.empty() && !cut_given) {
+    throw RequestError("panels_only", plan_mode_name(request.mode),
+                       "a choice of panels is of a given comic: not with fit or timebar");
+  }
   // The request's own values first: a strip page made for a bar of 0 has no room.
   if (const std::string problem = page_geometry_problem(geometry); !problem.empty())
     throw RequestError("page", problem);
@@ -283,6 +299,17 @@ PageLayout plan_at_height(const SnapshotTree& tree, const PageGeometry& g,
   return layout;
 }
 
+// Numbers the panels in order: `numbers` where given, else 1, 2, ...
+void number_panels(PageLayout& layout, const std::vector<int>& numbers) {
+  std::size_t k = 0;
+  for (PageLayoutPage& page : layout.pages)
+    for (RowLayout& row : page.rows)
+      for (PanelPlacement& panel : row.panels) {
+        panel.number = k < numbers.size() ? numbers[k] : static_cast<int>(k) + 1;
+        ++k;
+      }
+}
+
 // The panel heights tried between the geometry's least and largest, a
 // kPanelHeightStep apart, ascending, the largest included; only those of
 // which a row fits the page (a layout's largest panels on a smaller --page).
@@ -320,6 +347,7 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
   if (request.mode == Mode::kTimebar) {
     PageLayout layout = plan_timebar(tree, g, request.timebar_width);
     layout.mode = plan_mode_name(request.mode);
+    number_panels(layout, {});
     return layout;
   }
 
@@ -343,7 +371,26 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
     case Mode::kTimebar:
       break;  // kFit: chosen per height; kTimebar: handled above
   }
-  if (!g.panel_height_varies()) return plan_at_height(tree, g, request, cut);
+  if (cut && !request.preferred_frames.empty())
+    cut =
+        cut_at_preferred_frames(tree, *cut, request.preferred_frames, request.preferred_tolerance);
+  if (cut && !request.only_panels.empty()) {
+    Cut chosen;
+    for (const int number : request.only_panels) {
+      if (number < 1 || number > cut->panel_count()) {
+        throw RequestError("panels_only", std::to_string(number),
+                           "the comic has " + std::to_string(cut->panel_count()) +
+                               " panels, numbered 1 to " + std::to_string(cut->panel_count()));
+      }
+      chosen.nodes.push_back(cut->nodes[static_cast<std::size_t>(number - 1)]);
+    }
+    cut = std::move(chosen);
+  }
+  if (!g.panel_height_varies()) {
+    PageLayout layout = plan_at_height(tree, g, request, cut);
+    number_panels(layout, request.only_panels);
+    return layout;
+  }
   // Where the height varies the pages are full: rows fill every page but the last.
 
   // Pages that are full: the panel height between the geometry's least and
@@ -385,6 +432,7 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
       }
     }
     best.geometry.panel_height_max = g.panel_height_max;
+    number_panels(best, {});
     return best;
   }
   // A given comic: the height at which its panels cover the most of its
@@ -409,6 +457,7 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
     if (covered > best_area + kFillTolerance) best = std::move(layout), best_area = covered;
   }
   best.geometry.panel_height_max = g.panel_height_max;
+  number_panels(best, request.only_panels);
   return best;
 }
 

@@ -30,6 +30,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "dyncomic/compose/page_layout.h"
 #include "dyncomic/tree/snapshot_tree.h"
@@ -42,6 +43,17 @@ struct PlanRequest {
   int panels = 0;            // kPanels
   double threshold = 0;      // kThreshold
   double timebar_width = 0;  // kTimebar: bar width in points
+  // Preferred cut points (the boundaries of a caption track's cues): frames
+  // where a panel should start; each within `preferred_tolerance` frames of
+  // a tree node boundary snaps to it and splits the panel across it
+  // (cut_at_preferred_frames). kDefault, kPanels and kThreshold only, after
+  // their cut is chosen (so kPanels may end with more panels than asked).
+  std::vector<int> preferred_frames{};
+  int preferred_tolerance = 0;
+  // Only these panels of the comic (1-based numbers, ascending), laid out on
+  // pages as a comic of their own but keeping their numbers
+  // (PanelPlacement::number); empty: every panel. Not with kFit, kTimebar.
+  std::vector<int> only_panels{};
 };
 
 // The combining complexity below which kDefault collapses a node (§6.1's
@@ -82,13 +94,17 @@ int rows_per_page(const PageGeometry& geometry);
 // Everything about a request that can be checked without the tree: throws
 // RequestError naming the field when the geometry has a problem ("page",
 // page_geometry_problem), kPanels asks for fewer than 1 panel ("panels"),
-// the threshold is not a finite number ("threshold"), or the time bar is not
-// positive or longer than the page's content width ("timebar_width").
+// the threshold is not a finite number ("threshold"), the time bar is not
+// positive or longer than the page's content width ("timebar_width"), or
+// preferred frames or a panel selection go with kFit or kTimebar
+// ("preferred_frames", "panels_only").
 void check_plan_request(const PageGeometry& geometry, const PlanRequest& request);
 
-// Lays the requested comic out on pages of `geometry`. Throws RequestError
-// as check_plan_request does, and ("panels") when kPanels asks for more
-// panels than the tree has leaves.
+// Lays the requested comic out on pages of `geometry`, its panels numbered
+// 1, 2, ... in time order (or as only_panels says). Throws RequestError as
+// check_plan_request does, ("panels") when kPanels asks for more panels than
+// the tree has leaves, and ("panels_only") when the selection names a panel
+// the comic does not have.
 PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
                       const PlanRequest& request);
 

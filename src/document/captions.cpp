@@ -47,8 +47,12 @@ std::string motion_file_name(const Poses& poses) {
   return std::filesystem::path(poses.source).filename().string();
 }
 
+TimecodeClock default_timecode_clock(const Poses& poses) {
+  return {nearest_timecode_rate(poses.frame_time > 0 ? 1 / poses.frame_time : 24), 0};
+}
+
 std::string caption_text(const std::string& format, const Poses& poses, FrameRange frames,
-                         int panel_number) {
+                         int panel_number, const CaptionExtras& extras) {
   const int first = poses.first_source_frame + frames.first;
   const int last = poses.first_source_frame + frames.last;
   // A panel covers its frames' time: from its first frame to the end of its
@@ -67,7 +71,20 @@ std::string caption_text(const std::string& format, const Poses& poses, FrameRan
   text = replace_all(text, "{duration}",
                      str_cat(format_seconds(end - start), end - start < 60 ? " s" : ""));
   text = replace_all(text, "{panel}", std::to_string(panel_number));
-  return replace_all(text, "{motion}", motion_name(poses));
+  text = replace_all(text, "{motion}", motion_name(poses));
+  if (text.find("{timecode") != std::string::npos) {
+    const TimecodeClock clock =
+        extras.timecode != nullptr ? *extras.timecode : default_timecode_clock(poses);
+    text = replace_all(text, "{timecode}", timecode_at(start, clock));
+    text = replace_all(text, "{timecode-out}", timecode_at(end, clock));
+  }
+  // A line of nothing but {note} goes when there is no note, so panels
+  // without one keep their frames and times at the band's full size.
+  if (extras.note.empty()) {
+    text = replace_all(text, "\n{note}", "");
+    text = replace_all(text, "{note}\n", "");
+  }
+  return replace_all(text, "{note}", extras.note);
 }
 
 std::string page_band_text(const std::string& format, const PageText& values) {

@@ -32,6 +32,9 @@ struct PlacedText {
   std::optional<TextAlign> align;  // across the box; nullopt: the template's for that font
   VerticalAlign vertical = VerticalAlign::kTop;
   TextOrigin origin;  // named by errors about the text
+  // Where the box shortens it (an ellipsis), a PDF keeps the whole text in
+  // a text annotation at the box (a panel's notes).
+  bool keep_whole = false;
 };
 
 // One panel: the snapshot picture of a duration (§4) and its caption.
@@ -105,9 +108,27 @@ struct OutlineEntry {
 struct ComicDocument {
   std::string title;    // PDF title, SVG <title>
   std::string subject;  // PDF subject
-  // Each output page: the trim page plus the bleed on every side. Points.
+  // Each output page (the PDF's MediaBox): the trim page plus the bleed on
+  // every side, plus, with crop marks, the marks' room beyond it. Points.
   double width = 0, height = 0;
-  double bleed = 0;  // where the trim page starts on the output page, both ways
+  double bleed = 0;       // printed beyond the trim edge on every side
+  double mark_space = 0;  // beyond the bleed on every side: where crop marks go
+  // The crop marks, from point (x0, y0) to (x1, y1) on the output page, all
+  // outside the bleed box; none when the layout asks for none.
+  struct Line {
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  };
+  std::vector<Line> crop_marks{};
+
+  // Where the trim page starts on the output page, both ways.
+  double trim_offset() const { return bleed + mark_space; }
+  // The page as cut (PDF TrimBox) and as printed (BleedBox), on the output page.
+  Rect trim_box() const {
+    return {trim_offset(), trim_offset(), width - 2 * trim_offset(), height - 2 * trim_offset()};
+  }
+  Rect bleed_box() const {
+    return {mark_space, mark_space, width - 2 * mark_space, height - 2 * mark_space};
+  }
   std::vector<DocumentPage> pages;
   std::vector<OutlineEntry> outline;  // parents before children
 };

@@ -30,6 +30,25 @@ DocumentBand make_band(const DocumentBand& format, const PageText& values, const
   return band;
 }
 
+// Crop marks: two at each corner of the trim box, on its edges' lines,
+// from kCropMarkOffset beyond the bleed outwards (outside the BleedBox, so
+// trimming never leaves a mark on the page).
+std::vector<ComicDocument::Line> crop_marks(const ComicDocument& document) {
+  const Rect trim = document.trim_box();
+  const double near = document.mark_space - kCropMarkOffset;  // from the media edge
+  const double far = near - kCropMarkLength;
+  std::vector<ComicDocument::Line> marks;
+  for (const double x : {trim.x, trim.x + trim.w}) {
+    marks.push_back({x, far, x, near});
+    marks.push_back({x, document.height - near, x, document.height - far});
+  }
+  for (const double y : {trim.y, trim.y + trim.h}) {
+    marks.push_back({far, y, near, y});
+    marks.push_back({document.width - near, y, document.width - far, y});
+  }
+  return marks;
+}
+
 }  // namespace
 
 ComicDocument document_on_layout(std::vector<PanelPage> pages, const Layout& layout,
@@ -41,6 +60,8 @@ ComicDocument document_on_layout(std::vector<PanelPage> pages, const Layout& lay
   document.width = layout.media_width();
   document.height = layout.media_height();
   document.bleed = layout.bleed;
+  document.mark_space = layout.mark_space();
+  if (layout.crop_marks) document.crop_marks = crop_marks(document);
   DocumentBand header, footer;
   header.area = {g.margin_left, g.margin_top, g.content_width(), g.header_height};
   header.font = FontRole::kHeader;
@@ -98,13 +119,30 @@ ComicDocument make_comic_document(std::span<const ComicSection> sections, const 
           const Snapshot& snapshot =
               tree.nodes.at(static_cast<std::size_t>(placement.node)).snapshot;
           PanelContent panel{placement.panel, make_scene(poses, *section.body, snapshot), {}};
+          // The plan numbers the panels (a choice of panels keeps the comic's numbers).
+          panel_number = placement.number > 0 ? placement.number : panel_number + 1;
+          CaptionExtras extras;
+          if (section.timecode) extras.timecode = &*section.timecode;
+          if (section.notes != nullptr) {
+            const double start =
+                (poses.first_source_frame + placement.frames.first) * poses.frame_time;
+            const double end =
+                (poses.first_source_frame + placement.frames.last + 1) * poses.frame_time;
+            extras.note = cue_text_between(*section.notes, start, end);
+          }
           const std::string caption =
-              caption_text(layout.caption, poses, placement.frames, ++panel_number);
+              caption_text(layout.caption, poses, placement.frames, panel_number, extras);
           const Rect box{placement.caption.x, placement.caption.y + kCaptionGap,
                          placement.caption.w, placement.caption.h - kCaptionGap};
           if (!caption.empty() && box.h > 0)
-            panel.caption = PlacedText{
-                caption, box, FontRole::kCaption, std::nullopt, VerticalAlign::kTop, motion};
+            panel.caption =
+                PlacedText{caption,
+                           box,
+                           FontRole::kCaption,
+                           std::nullopt,
+                           VerticalAlign::kTop,
+                           extras.note.empty() ? motion : TextOrigin::file(section.notes->source),
+                           !extras.note.empty()};
           out.panels.push_back(std::move(panel));
           numbered.push_back({placement.frames, panel_number});
           span = span ? FrameRange{span->first, placement.frames.last} : placement.frames;

@@ -1,14 +1,17 @@
 // Comic pages: a motion's page plan made into a document (§6.3's pages).
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "dyncomic/compose/page_layout.h"
 #include "dyncomic/document/comic_document.h"
+#include "dyncomic/document/timecode.h"
 #include "dyncomic/layout/layout.h"
 #include "dyncomic/motion/poses.h"
+#include "dyncomic/notes/cues.h"
 #include "dyncomic/snapshot/body_model.h"
 #include "dyncomic/tree/snapshot_tree.h"
 
@@ -26,6 +29,12 @@ struct ComicSection {
   // Every page shows a floor map in the layout's place for one
   // (shows_floor_map; the plan made on geometry_with_floor_map).
   bool floor_map = false;
+  // {timecode}'s clock; none: the motion's rate rounded to a standard
+  // timecode rate, from 00:00:00:00 (default_timecode_clock).
+  std::optional<TimecodeClock> timecode{};
+  // {note}: under each panel the texts of the cues overlapping its frames
+  // (cue times in seconds from the file's first frame); none: no notes.
+  const CueTrack* notes = nullptr;
 };
 
 // The pages of `sections` on `layout`'s paper, each motion from a new page:

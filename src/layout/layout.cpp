@@ -50,6 +50,10 @@ void read_page(const ElementReader& page, Layout& layout) {
     if ((g.width > g.height) != landscape) std::swap(g.width, g.height);
   }
   if (const auto bleed = page.length("bleed", 0, 36)) layout.bleed = *bleed;
+  layout.crop_marks =
+      page.choice<bool>("crop-marks", {{"true", true}, {"false", false}}).value_or(false);
+  if (const auto reading = page.choice<bool>("reading", {{"ltr", false}, {"rtl", true}}))
+    g.right_to_left = *reading;
 }
 
 void read_margins(const ElementReader& margins, PageGeometry& g) {
@@ -141,6 +145,8 @@ void check_room(const ElementReader& root, const Layout& layout) {
 
 }  // namespace
 
+double Layout::mark_space() const { return crop_marks ? kCropMarkSpace : 0; }
+
 Layout parse_layout(std::string_view text, const std::string& file_name) {
   const XmlFile file{std::string(text), file_name};
   const pugi::xml_node root_node = file.root();
@@ -162,7 +168,9 @@ Layout parse_layout(std::string_view text, const std::string& file_name) {
       throw InputError(file.where(child), str_cat("<", name, "> given twice"));
     seen.push_back(name);
     if (name == "page") {
-      read_page(ElementReader(file, child, {"size", "width", "height", "orientation", "bleed"}),
+      read_page(ElementReader(
+                    file, child,
+                    {"size", "width", "height", "orientation", "bleed", "crop-marks", "reading"}),
                 layout);
     } else if (name == "margins") {
       read_margins(ElementReader(file, child, {"all", "top", "right", "bottom", "left"}),

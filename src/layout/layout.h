@@ -28,26 +28,40 @@ struct FloorMapPlace {
   double width = 0, height = 0;  // points
 };
 
+// Crop marks (the print shop's cut lines): each starts kCropMarkOffset
+// beyond the bleed, so none prints on the page, and is kCropMarkLength long;
+// the media box grows by kCropMarkSpace on every side to hold them. Points:
+// 3 pt and 1/4 in are the marks of common imposition tools.
+inline constexpr double kCropMarkOffset = 3;
+inline constexpr double kCropMarkLength = 18;
+inline constexpr double kCropMarkSpace = kCropMarkOffset + kCropMarkLength + 3;
+
 struct Layout {
   std::string name;  // the <layout name="..."> or the file's stem
   std::string description;
   std::string source;  // the file it was read from, for messages
   // The trim page (what the reader holds), margins, gutters, panel height,
   // caption band, header and footer heights, rows per page: what the page
-  // planner (compose/) needs. Points.
+  // planner (compose/) needs; <page reading="rtl"> sets its right_to_left. Points.
   PageGeometry geometry;
   // Printed beyond the trim edge on every side, so backgrounds reach the
   // cut after trimming; the output page is the trim page plus twice this. Points.
   double bleed = 0;
+  // <page crop-marks="true">: crop marks at the trim lines, drawn outside
+  // the bleed on a media box kCropMarkSpace larger on every side.
+  bool crop_marks = false;
   // Each panel's caption, with placeholders ({frames}, {first}, {last},
   // {time}, {start}, {end}, {duration}, {panel}, {motion}); "\n" breaks lines.
   std::string caption = "{frames}\n{time}";
   PageBand header, footer;
   FloorMapPlace floor_map;  // <floor-map>; none when absent
 
-  // The size of each output page (trim plus bleed), points.
-  double media_width() const { return geometry.width + 2 * bleed; }
-  double media_height() const { return geometry.height + 2 * bleed; }
+  // Room beyond the bleed on every side for crop marks; 0 without them. Points.
+  double mark_space() const;
+  // The size of each output page (trim plus bleed, plus the crop marks'
+  // room), points.
+  double media_width() const { return geometry.width + 2 * (bleed + mark_space()); }
+  double media_height() const { return geometry.height + 2 * (bleed + mark_space()); }
 };
 
 // Parses a layout. `file_name` is used in messages. Throws InputError

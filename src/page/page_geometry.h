@@ -20,6 +20,9 @@ struct PageGeometry {
   double header_height = 0;    // bands inside the margins, kept free of rows
   double footer_height = 0;
   int rows_per_page = 0;  // 0 = as many as fit
+  // Panels read right to left, top to bottom (manga order): each row starts
+  // at the right margin. A time bar's row reads left to right as its axis.
+  bool right_to_left = false;
 
   // Whether the planner chooses the panel height in [panel_height, panel_height_max].
   bool panel_height_varies() const { return panel_height_max > panel_height; }

@@ -1,6 +1,6 @@
 # The render stage: Cairo drawing of Scene2D panels and pages, text shaped by
 # HarfBuzz with FreeType fonts (fontconfig fallback), background sheets through
-# Poppler → PDF / SVG / PNG.
+# Poppler → PDF / SVG / PNG; qpdf finishes PDFs (page boxes, annotations).
 dyncomic_stage(render
   SOURCES
     output_format.cpp
@@ -11,9 +11,10 @@ dyncomic_stage(render
     polyline.cpp
     panel_painter.cpp
     background_sheet.cpp
+    pdf_boxes.cpp
     render_surface.cpp
     document_renderer.cpp
   # Cairo, HarfBuzz and FreeType types appear in the stage's headers
   # (render/panel_painter.h, render/shaped_text.h).
   DEPENDS dyncomic::document PkgConfig::CAIRO PkgConfig::HARFBUZZ PkgConfig::FREETYPE
-  PRIVATE_LIBS PkgConfig::POPPLER_GLIB PkgConfig::FONTCONFIG)
+  PRIVATE_LIBS PkgConfig::POPPLER_GLIB PkgConfig::FONTCONFIG PkgConfig::QPDF)

@@ -43,6 +43,8 @@ constexpr double kFloorMapArrow = 4.5;
 // its lengths (as the panels' trajectories draw them).
 constexpr double kFloorMapStartDot = 1.4;
 constexpr double kFloorMapArrowHalfWidth = 0.45;
+// Crop marks: 0.25 pt, the hairline print shops expect.
+constexpr double kCropMarkWidth = 0.25;
 
 void set_color(cairo_t* cr, const Color& c, double alpha = 1) {
   cairo_set_source_rgba(cr, c.r, c.g, c.b, c.a * alpha);
@@ -215,13 +217,38 @@ void paint_floor_map(cairo_t* cr, const FloorMap& map, const ComicTemplate& look
   cairo_restore(cr);
 }
 
+// Crop marks in registration black (every ink at full, so they print on
+// every plate), hairline thin.
+void paint_crop_marks(cairo_t* cr, const std::vector<ComicDocument::Line>& marks) {
+  if (marks.empty()) return;
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, kCropMarkWidth);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  for (const ComicDocument::Line& mark : marks) {
+    cairo_move_to(cr, mark.x0, mark.y0);
+    cairo_line_to(cr, mark.x1, mark.y1);
+  }
+  cairo_stroke(cr);
+}
+
 void paint_page(cairo_t* cr, const ComicDocument& document, const DocumentPage& page,
                 const ComicTemplate& look, const BackgroundPainter* background) {
+  // The page colour and background sheet reach the bleed box's edges; the
+  // crop marks' room beyond stays blank paper.
+  const Rect bleed = document.bleed_box();
+  cairo_save(cr);
+  if (document.mark_space > 0) {
+    cairo_translate(cr, bleed.x, bleed.y);
+    cairo_rectangle(cr, 0, 0, bleed.w, bleed.h);
+    cairo_clip(cr);
+  }
   set_color(cr, look.page_color);
   cairo_paint(cr);
-  if (background != nullptr) background->paint(cr, document.width, document.height);
+  if (background != nullptr) background->paint(cr, bleed.w, bleed.h);
+  cairo_restore(cr);
+  paint_crop_marks(cr, document.crop_marks);
   // Everything else is placed on the trim page.
-  cairo_translate(cr, document.bleed, document.bleed);
+  cairo_translate(cr, document.trim_offset(), document.trim_offset());
   paint_band(cr, page.header, look);
   paint_band(cr, page.footer, look);
   if (page.floor_map) paint_floor_map(cr, *page.floor_map, look);
@@ -248,6 +275,26 @@ std::string render_document(const ComicDocument& document, const ComicTemplate& 
   request.subject = document.subject;
   request.outline = document.outline;
   request.source = look.source;
+  // A print shop's boxes where the page has a bleed or crop marks; without
+  // them every box is the media box, as PDF's defaults make it.
+  if (document.bleed > 0 || document.mark_space > 0)
+    request.boxes = PageBoxes{document.trim_box(), document.bleed_box()};
+  // Notes the caption band shortens keep their whole text in the PDF.
+  if (options.format == OutputFormat::kPdf) {
+    for (std::size_t p = 0; p < document.pages.size(); ++p) {
+      for (const PanelContent& panel : document.pages[p].panels) {
+        if (!panel.caption || !panel.caption->keep_whole) continue;
+        const PlacedText& caption = *panel.caption;
+        FontStyle font = font_of(look, caption.font);
+        if (caption.align) font.align = *caption.align;
+        if (!fit_text_box(caption.text, caption.box, font, caption.origin).truncated) continue;
+        Rect box = caption.box;
+        box.x += document.trim_offset();
+        box.y += document.trim_offset();
+        request.notes.push_back({static_cast<int>(p), box, caption.text});
+      }
+    }
+  }
   return render_pages(request, options, [&](cairo_t* cr, int page) {
     if (document.pages.empty()) {
       set_color(cr, look.page_color);

@@ -92,6 +92,12 @@ std::string render_pdf(const SurfaceRequest& request, const RenderOptions& optio
                                                     : static_cast<cairo_pdf_outline_flags_t>(0)));
   }
   finish_stream_surface(cr, surface, "PDF", request.source);
+  // What Cairo cannot write (page boxes, annotations), qpdf adds; PDFs
+  // without either keep Cairo's bytes.
+  if (request.boxes || !request.notes.empty()) {
+    const PageBoxes boxes = request.boxes.value_or(PageBoxes{});
+    bytes = finish_pdf(bytes, boxes.trim, boxes.bleed, request.notes, request.source);
+  }
   return bytes;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -9,8 +10,16 @@
 
 #include "dyncomic/document/comic_document.h"
 #include "dyncomic/render/output_format.h"
+#include "dyncomic/render/pdf_boxes.h"
 
 namespace dyncomic {
+
+// A PDF page's boxes (ISO 32000 §14.11.2) on the output page, points, y
+// down from its top-left corner: TrimBox (the page as cut) and BleedBox (as
+// printed, the trim plus the bleed).
+struct PageBoxes {
+  Rect trim, bleed;
+};
 
 struct SurfaceRequest {
   // The file named when Cairo fails to draw (the template, whose colours,
@@ -21,6 +30,10 @@ struct SurfaceRequest {
   std::string title;  // PDF metadata (and the SVG's <title>)
   std::string subject;
   std::vector<OutlineEntry> outline;  // PDF only
+  // PDF only: every page's TrimBox and BleedBox; none: all boxes are the MediaBox.
+  std::optional<PageBoxes> boxes{};
+  // PDF only: full texts kept as text annotations (drawn shortened).
+  std::vector<PdfNote> notes{};
 };
 
 // Calls `paint(cr, page)` for every page on a fresh context whose origin is

@@ -196,7 +196,8 @@ EntireView find_entire_view(const Poses& poses, const SnapshotContext& context) 
   const FrameRange all{0, poses.frame_count - 1};
   const std::array<int, 2> joints = select_trajectory_joints(poses, body, all);
   const std::vector<int> keys = select_key_frames(context.body.clouds, all, context.key_frame_pool);
-  const ViewContent content = view_content(poses, body, all, joints, keys);
+  ViewContent content = view_content(poses, body, all, joints, keys);
+  if (context.right_to_left) content.travel = -content.travel;
   const Eigen::Vector3d provisional_up(0.0, 0.0, -1.0);
   EntireView view;
   view.direction = choose_view(content, poses.body_height, std::nullopt, provisional_up).direction;
@@ -211,8 +212,11 @@ Snapshot make_snapshot(const Poses& poses, FrameRange range, const SnapshotConte
   snapshot.range = range;
   snapshot.trajectory_joints = select_trajectory_joints(poses, body, range);
   snapshot.key_frames = select_key_frames(context.body.clouds, range, context.key_frame_pool);
-  const ViewContent content =
+  ViewContent content =
       view_content(poses, body, range, snapshot.trajectory_joints, snapshot.key_frames);
+  // Pages read right to left: travel should read that way too (the side of
+  // the body seen is the other one, the picture the mirror image).
+  if (context.right_to_left) content.travel = -content.travel;
   const ViewChoice choice =
       choose_view(content, poses.body_height, context.entire_view, context.top_view_up);
   snapshot.view_direction = choice.direction;

@@ -24,6 +24,9 @@ struct SnapshotContext {
   Eigen::Vector3d entire_view = Eigen::Vector3d::UnitZ();
   // The screen-up of views from straight above (find_entire_view finds it).
   Eigen::Vector3d top_view_up{0.0, 0.0, -1.0};
+  // The pages read right to left (manga order): views are chosen so that
+  // travel reads right to left rather than left to right (view_selection.h).
+  bool right_to_left = false;
 };
 
 // The whole motion's view (§4.3): n*_entire, found without the 90° limit for

@@ -53,6 +53,7 @@ SnapshotTree build_snapshot_tree(const Poses& poses, const BodyAnalysis& analysi
     if (leaf.last != 0) tree.key_frame_pool.push_back(leaf.last);
 
   SnapshotContext context(analysis, tree.key_frame_pool);
+  context.right_to_left = options.right_to_left;
   const EntireView entire = find_entire_view(poses, context);
   context.entire_view = entire.direction;
   context.top_view_up = entire.top_view_up;

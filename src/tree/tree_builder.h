@@ -12,6 +12,9 @@ namespace dyncomic {
 // calibration and for measuring the sampled one).
 struct TreeOptions {
   PoseComplexityMethod pose_complexity = PoseComplexityMethod::kSampled;
+  // Pages that read right to left: snapshots show travel right to left
+  // (SnapshotContext::right_to_left).
+  bool right_to_left = false;
 };
 
 // Segments the motion (§5.1), makes a snapshot per leaf, then repeatedly

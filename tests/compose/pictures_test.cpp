@@ -175,6 +175,36 @@ TEST(Pictures, TravelReadsLeftToRight) {
   EXPECT_GE(reading, 0.95 * count);
 }
 
+// Pages read right to left (manga order, <page reading="rtl">): the walks
+// to the left and to the right of bandai-1 read right to left, the whole
+// motion and every travelling panel of its default comic.
+TEST(Pictures, TravelReadsRightToLeftOnRightToLeftPages) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
+  const auto dir = testing::shared_data_dir() / "bandai-1/data";
+  int travelling = 0;
+  for (const char* direction : {"walk-left", "walk-right"}) {
+    for (const char* style : {"normal", "happy", "old", "tired"}) {
+      const std::string name = std::string("dataset-1_") + direction + "_" + style + "_001.bvh";
+      SCOPED_TRACE(name);
+      const Poses poses = testing::load_poses(dir / name);
+      const BodyAnalysis body = analyze_body(poses);
+      const SnapshotTree tree = build_snapshot_tree(poses, body, {.right_to_left = true});
+      const double h = poses.body_height;
+      const Snapshot& root = tree.nodes[tree.root].snapshot;
+      ASSERT_GE(floor_travel(poses, body.body, root.range).norm(), kTravellingMotion * h);
+      EXPECT_LT(make_scene(poses, body.body, root).subjects[0].travel.x(), 0);
+      for (int n : cut_by_threshold(tree, kDefaultComplexityThreshold).nodes) {
+        const Snapshot& s = tree.nodes[n].snapshot;
+        if (floor_travel(poses, body.body, s.range).norm() < kTravellingPanel * h) continue;
+        ++travelling;
+        EXPECT_LT(make_scene(poses, body.body, s).subjects[0].travel.x(), 0)
+            << "frames " << s.range.first << "-" << s.range.last;
+      }
+    }
+  }
+  EXPECT_GE(travelling, 8);
+}
+
 // Two bandai-1 clips side by side as two ROOTs, the second 1.5 m along x.
 struct TwoSubjects {
   Poses poses;

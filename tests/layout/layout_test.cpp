@@ -95,7 +95,7 @@ TEST(ParseLayout, ErrorsAreLocated) {
        "<caption>, <header>, <footer>, <floor-map>)"},
       {"<layout>\n  <page size=\"A4\" colour=\"red\"/>\n</layout>",
        "t.xml:2:19: unknown attribute 'colour' on <page> (expected one of: size, width, height, "
-       "orientation, bleed)"},
+       "orientation, bleed, crop-marks, reading)"},
       {"<layout>\n<margins top=\"12\"/></layout>",
        "t.xml:2:10: '12' is no length (expected a number with a unit: mm, cm, in, pt, px)"},
       {"<layout>\n<margins top=\"-3mm\"/></layout>",
@@ -173,6 +173,7 @@ TEST(ShippedLayouts, SizesAndBands) {
       {"letter-landscape", 792, 612, 0},
       {"figure-strip", 180 * kMm, 40 * kMm, 1},
       {"comic-book", (6.625 + 0.25) * 72, (10.25 + 0.25) * 72, 0},
+      {"manga", 182 * kMm, 257 * kMm, 0},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
@@ -188,6 +189,35 @@ TEST(ShippedLayouts, SizesAndBands) {
   EXPECT_GT(load_layout("letter-landscape", testing::project_data_dirs()).geometry.width,
             load_layout("letter-landscape", testing::project_data_dirs()).geometry.height);
   EXPECT_TRUE(load_layout("figure-strip", testing::project_data_dirs()).header.empty());
+  EXPECT_TRUE(load_layout("manga", testing::project_data_dirs()).geometry.right_to_left);
+  EXPECT_FALSE(load_layout("a4-storyboard", testing::project_data_dirs()).geometry.right_to_left);
+  // The storyboard layouts number their panels and show their timecode.
+  for (const char* name : {"a4-storyboard", "letter-landscape", "manga"}) {
+    const std::string caption = load_layout(name, testing::project_data_dirs()).caption;
+    EXPECT_NE(caption.find("{panel}"), std::string::npos) << name;
+    EXPECT_NE(caption.find("{timecode}"), std::string::npos) << name;
+    EXPECT_NE(caption.find("{note}"), std::string::npos) << name;
+  }
+}
+
+TEST(Layout, CropMarksAndReadingDirection) {
+  const Layout marked = parse_layout(
+      "<layout><page size=\"Comic\" bleed=\"9pt\" crop-marks=\"true\" reading=\"rtl\"/></layout>",
+      "m.xml");
+  EXPECT_TRUE(marked.crop_marks);
+  EXPECT_TRUE(marked.geometry.right_to_left);
+  EXPECT_DOUBLE_EQ(marked.mark_space(), kCropMarkSpace);
+  EXPECT_DOUBLE_EQ(marked.media_width(), marked.geometry.width + 2 * (9 + kCropMarkSpace));
+  const Layout plain =
+      parse_layout("<layout><page size=\"A4\" crop-marks=\"false\"/></layout>", "p.xml");
+  EXPECT_FALSE(plain.crop_marks);
+  EXPECT_DOUBLE_EQ(plain.media_width(), plain.geometry.width);
+  try {
+    parse_layout("<layout><page reading=\"ttb\"/></layout>", "r.xml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "r.xml:1:15: 'ttb' is no valid reading (expected one of: ltr, rtl)");
+  }
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 TEST(Resources, ShippedNames) {
   EXPECT_EQ(shipped_names(testing::project_data_dirs(), "layouts"),
             (std::vector<std::string>{"a4-storyboard", "comic-book", "figure-strip",
-                                      "letter-landscape"}));
+                                      "letter-landscape", "manga"}));
   const auto templates = shipped_names(testing::project_data_dirs(), "templates");
   for (const char* name : {"blueprint", "classic", "paper"})
     EXPECT_NE(std::find(templates.begin(), templates.end(), name), templates.end()) << name;
@@ -31,7 +31,7 @@ TEST(Resources, UnknownNameListsShipped) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
                  "a5-booklet: no such layout (shipped: a4-storyboard, comic-book, figure-strip, "
-                 "letter-landscape; or give the path of an XML file)");
+                 "letter-landscape, manga; or give the path of an XML file)");
   }
   EXPECT_THROW(load_template("nope", testing::project_data_dirs()), InputError);
 }
