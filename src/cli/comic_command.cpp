@@ -139,7 +139,8 @@ void run_comic(const ComicOptions& options) {
     look = load_template(options.render.look, data_dirs());
   }
 
-  const std::string inputs[] = {options.input.path, layout.source, look ? look->source : ""};
+  const std::string inputs[] = {options.input.path, layout.source, look ? look->source : "",
+                                options.notes};
   check_output_path("-o", options.render.output, inputs);
   check_output_path("--plan", options.plan_path, inputs);
   check_distinct_outputs("-o", options.render.output, "--plan", options.plan_path);

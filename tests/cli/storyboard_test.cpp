@@ -404,6 +404,12 @@ TEST_F(StoryboardCli, NotesCutSplitsPanelsAtCueBoundaries) {
   bool near = false;
   for (const int f : firsts) near = near || std::abs(f * frame_time - at) <= 0.5 + frame_time;
   EXPECT_TRUE(near) << "no panel starts within 0.5 s of " << at << " s";
+  // The notes file is an input: -o never overwrites it.
+  const auto over =
+      run_dyncomic({"comic", kExample, "--notes", notes, "-o", notes, "--format", "pdf"});
+  EXPECT_EQ(over.exit_code, 2) << over.err;
+  EXPECT_NE(over.err.find("that is the input"), std::string::npos) << over.err;
+  EXPECT_TRUE(read(notes).starts_with("WEBVTT"));
   const auto alone = run_dyncomic({"comic", kExample, "--notes-cut", "--plan", "-"});
   EXPECT_EQ(alone.exit_code, 2);
   EXPECT_NE(alone.err.find("--notes-cut"), std::string::npos) << alone.err;
