@@ -157,8 +157,8 @@ void run_comic(const ComicOptions& options) {
   const Poses poses = load_poses(options.input);
   const BodyAnalysis body = analyze_body(poses);
   // Pages that read right to left show travel right to left (manga).
-  const SnapshotTree tree =
-      build_snapshot_tree(poses, body, {.right_to_left = layout.geometry.right_to_left});
+  const SnapshotTree tree = build_snapshot_tree(
+      poses, body, {.threads = options.input.jobs, .right_to_left = layout.geometry.right_to_left});
   TimecodeClock clock = default_timecode_clock(poses);
   if (timecode_rate_given) clock.rate = *timecode_rate_given;
   if (!options.timecode_start.empty())
@@ -212,6 +212,7 @@ void add_comic_command(CLI::App& app) {
       "comic",
       "Draw a full-frame comic of a motion on pages: PDF, SVG or PNG (-o), plan as JSON (--plan)");
   add_motion_input(*command, options->input);
+  add_jobs_option(*command, options->input.jobs);
   command
       ->add_option("--plan", options->plan_path,
                    "Write the page plan as JSON to FILE ('-': standard output): pages, rows "
