@@ -43,6 +43,10 @@ std::string option_for_field(const std::string& field) {
       {"title", "--title"},
       {"floor_map", "--floor-map"},
       {"cut", "--cut"},
+      {"timecode_fps", "--timecode-fps"},
+      {"timecode_start", "--timecode-start"},
+      {"panels_only", "--panels-only"},
+      {"preferred_frames", "--notes-cut"},
   };
   for (const auto& [known, option] : kOptions)
     if (known == field) return std::string(option);

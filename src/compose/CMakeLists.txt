@@ -4,6 +4,7 @@ dyncomic_stage(compose
   SOURCES
     complexity_cuts.cpp
     cut_ranges.cpp
+    cut_selection.cpp
     page_planner.cpp
     panel_width.cpp
     row_wrapping.cpp

@@ -48,6 +48,17 @@ struct PlanRequest {
   // kCut: the panels' frame ranges, each a node of the tree (cut_of_ranges),
   // tiling the frames in order: a comic picked by hand.
   std::vector<FrameRange> cut = {};
+  // Preferred cut points (the boundaries of a caption track's cues): frames
+  // where a panel should start; each within `preferred_tolerance` frames of
+  // a tree node boundary snaps to it and splits the panel across it
+  // (cut_at_preferred_frames). kDefault, kPanels and kThreshold only, after
+  // their cut is chosen (so kPanels may end with more panels than asked).
+  std::vector<int> preferred_frames{};
+  int preferred_tolerance = 0;
+  // Only these panels of the comic (1-based numbers, ascending), laid out on
+  // pages as a comic of their own but keeping their numbers
+  // (PanelPlacement::number); empty: every panel. Not with kFit, kTimebar.
+  std::vector<int> only_panels{};
 };
 
 // The combining complexity below which kDefault collapses a node (§6.1's
@@ -88,15 +99,18 @@ int rows_per_page(const PageGeometry& geometry);
 // Everything about a request that can be checked without the tree: throws
 // RequestError naming the field when the geometry has a problem ("page",
 // page_geometry_problem), kPanels asks for fewer than 1 panel ("panels"),
-// the threshold is not a finite number ("threshold"), or the time bar is not
-// positive or longer than the page's content width ("timebar_width"), or
-// kCut gives no ranges ("cut").
+// the threshold is not a finite number ("threshold"), the time bar is not
+// positive or longer than the page's content width ("timebar_width"), kCut
+// gives no ranges ("cut"), or preferred frames or a panel selection go with
+// kFit or kTimebar ("preferred_frames", "panels_only").
 void check_plan_request(const PageGeometry& geometry, const PlanRequest& request);
 
-// Lays the requested comic out on pages of `geometry`. Throws RequestError
-// as check_plan_request does, ("panels") when kPanels asks for more
-// panels than the tree has leaves, and ("cut") when kCut's ranges are not
-// nodes of the tree tiling its frames (cut_of_ranges).
+// Lays the requested comic out on pages of `geometry`, its panels numbered
+// 1, 2, ... in time order (or as only_panels says). Throws RequestError as
+// check_plan_request does, ("panels") when kPanels asks for more panels than
+// the tree has leaves, ("cut") when kCut's ranges are not nodes of the tree
+// tiling its frames (cut_of_ranges), and ("panels_only") when the selection
+// names a panel the comic does not have.
 PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
                       const PlanRequest& request);
 
