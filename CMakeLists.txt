@@ -14,6 +14,7 @@ option(DYNCOMIC_BUILD_TESTS "Build the test suite" ON)
 option(DYNCOMIC_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 option(DYNCOMIC_WERROR "Treat warnings as errors" OFF)
 option(DYNCOMIC_SANITIZERS "Instrument with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DYNCOMIC_FUZZ "Build the libFuzzer targets of fuzz/ (Clang only; fuzz/README.md)" OFF)
 
 # Warnings on everywhere, none left (see docs/conventions.md).
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -35,6 +36,17 @@ if(DYNCOMIC_SANITIZERS)
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# The fuzz targets (fuzz/README.md): every library instrumented for
+# libFuzzer's coverage and for ASan/UBSan, each target linked with
+# libFuzzer's main. A separate build tree, configured with CC=clang CXX=clang++.
+if(DYNCOMIC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DYNCOMIC_FUZZ needs Clang (CXX=clang++) and libclang-rt-dev")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -74,4 +86,7 @@ if(DYNCOMIC_BUILD_TESTS)
 endif()
 if(DYNCOMIC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(DYNCOMIC_FUZZ OR DYNCOMIC_BUILD_TESTS)
+  add_subdirectory(fuzz)
 endif()

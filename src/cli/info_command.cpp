@@ -54,7 +54,8 @@ void run_info(const InfoOptions& options) {
     info["height"] = summary.body_height;
     info["unit_guess"] = unit;
     info["helper_links"] = summary.helper_links;
-    std::cout << info.dump(2) << "\n";
+    // File and joint names may hold invalid UTF-8: written as U+FFFD.
+    std::cout << info.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     return;
   }
   std::cout << "file        " << summary.file << "\n"

@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 
 #include "dyncomic/cli/commands.h"
+#include "dyncomic/cli/output.h"
 #include "dyncomic/common/error.h"
 #include "dyncomic/common/version.h"
 
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
     }
   }
 
+  dyncomic::cli::remove_temporary_output_on_signals();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

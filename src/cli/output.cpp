@@ -1,13 +1,18 @@
 #include "dyncomic/cli/output.h"
 
+#include <array>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <pthread.h>
 #include <string>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include <climits>
 
 #include "dyncomic/cli/commands.h"
 #include "dyncomic/common/error.h"
@@ -16,6 +21,40 @@ namespace dyncomic::cli {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The temporary file being written, for the signal handler. A fixed buffer
+// and a flag, as an async-signal-safe handler may touch nothing else
+// (signal-safety(7)); PATH_MAX is Linux's limit on a path passed to a call.
+std::array<char, PATH_MAX> pending_temp{};
+volatile std::sig_atomic_t has_pending_temp = 0;
+
+constexpr std::array kCleanupSignals{SIGINT, SIGTERM, SIGHUP};
+
+extern "C" void remove_pending_temp_and_die(int signal_number) {
+  if (has_pending_temp != 0) ::unlink(pending_temp.data());
+  // Die of the signal, as without the handler: the shell (and a parent
+  // waiting for us) sees "interrupted", not an exit code of ours.
+  ::signal(signal_number, SIG_DFL);
+  ::raise(signal_number);
+}
+
+// Blocks the cleanup signals while the pending temporary changes, so the
+// handler never sees a path half copied or a file not yet registered.
+class CleanupSignalsBlocked {
+ public:
+  CleanupSignalsBlocked() {
+    sigset_t set;
+    ::sigemptyset(&set);
+    for (const int signal_number : kCleanupSignals) ::sigaddset(&set, signal_number);
+    ::pthread_sigmask(SIG_BLOCK, &set, &saved_);
+  }
+  ~CleanupSignalsBlocked() { ::pthread_sigmask(SIG_SETMASK, &saved_, nullptr); }
+  CleanupSignalsBlocked(const CleanupSignalsBlocked&) = delete;
+  CleanupSignalsBlocked& operator=(const CleanupSignalsBlocked&) = delete;
+
+ private:
+  sigset_t saved_{};
+};
 
 [[noreturn]] void fail(const std::string& path, const std::string& what, int error) {
   throw InputError({path, 0, 0}, what + ": " + std::strerror(error));
@@ -52,7 +91,16 @@ void write_by_rename(const std::string& path, const std::filesystem::path& targe
   temp_name += target.filename().string();
   temp_name += ".XXXXXX";
   std::string temp = (target.parent_path() / temp_name).string();
-  const int fd = ::mkstemp(temp.data());
+  if (temp.size() >= pending_temp.size()) fail(path, "cannot create output", ENAMETOOLONG);
+  int fd = -1;
+  {
+    const CleanupSignalsBlocked blocked;
+    fd = ::mkstemp(temp.data());
+    if (fd >= 0) {
+      std::memcpy(pending_temp.data(), temp.c_str(), temp.size() + 1);
+      has_pending_temp = 1;
+    }
+  }
   if (fd < 0) fail(path, "cannot create output", errno);
   // mkstemp creates 0600: give the file the mode of the one it replaces, or
   // the one a plain open() would give a new file.
@@ -70,11 +118,13 @@ void write_by_rename(const std::string& path, const std::filesystem::path& targe
   // only part of the bytes behind it.
   if (error == 0 && ::fsync(fd) != 0 && errno != EINVAL && errno != EROFS) error = errno;
   if (::close(fd) != 0 && error == 0) error = errno;
-  if (error == 0 && std::rename(temp.c_str(), target.c_str()) != 0) error = errno;
-  if (error != 0) {
-    ::unlink(temp.c_str());
-    fail(path, "cannot write", error);
+  {
+    const CleanupSignalsBlocked blocked;
+    if (error == 0 && std::rename(temp.c_str(), target.c_str()) != 0) error = errno;
+    if (error != 0) ::unlink(temp.c_str());
+    has_pending_temp = 0;
   }
+  if (error != 0) fail(path, "cannot write", error);
 }
 
 }  // namespace
@@ -100,6 +150,17 @@ void write_output(const std::string& path, std::string_view bytes) {
   const std::filesystem::path target = std::filesystem::canonical(path, ec);
   if (ec) fail(path, "cannot write output", ec.value());
   write_by_rename(path, target, &followed, bytes);
+}
+
+void remove_temporary_output_on_signals() {
+  for (const int signal_number : kCleanupSignals) {
+    struct sigaction action {};
+    if (::sigaction(signal_number, nullptr, &action) != 0 || action.sa_handler == SIG_IGN) continue;
+    action = {};
+    action.sa_handler = remove_pending_temp_and_die;
+    ::sigemptyset(&action.sa_mask);
+    ::sigaction(signal_number, &action, nullptr);
+  }
 }
 
 void check_output_path(const std::string& option, const std::string& output,

@@ -22,6 +22,13 @@ namespace dyncomic::cli {
 // the device, no permission, a missing folder), with the system's reason.
 void write_output(const std::string& path, std::string_view bytes);
 
+// Makes SIGINT, SIGTERM and SIGHUP remove the temporary file write_output
+// is filling (if any) before the process dies of the signal as it would
+// have, so an interrupted command leaves no partial output and the file it
+// would have replaced untouched. Signals that were ignored when the command
+// started (nohup) stay ignored. Call once, before any output is written.
+void remove_temporary_output_on_signals();
+
 // Throws UsageError when `output` (not "-") names the same file as one of
 // `inputs` (the same inode, whatever the spelling: a link, "./", a hard
 // link): writing it would destroy what the command reads. Call it before

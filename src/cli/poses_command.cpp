@@ -103,7 +103,8 @@ std::string to_json(const Poses& poses, const std::vector<int>& frames, const st
   }
   json["frames"] = std::move(frame_list);
   json["positions"] = std::move(positions);
-  return json.dump() + "\n";
+  // Joint names may hold invalid UTF-8 (a BVH is bytes): written as U+FFFD.
+  return json.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 void run_poses(const PosesOptions& options) {

@@ -445,7 +445,8 @@ std::string page_layout_json(const PageLayout& layout) {
   }
   plan["pages"] = std::move(pages);
   if (layout.mode == "fit") plan["row_cost"] = layout.row_cost;
-  return plan.dump(2) + "\n";
+  // Names from files may hold invalid UTF-8: written as U+FFFD.
+  return plan.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace dyncomic

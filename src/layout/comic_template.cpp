@@ -40,7 +40,7 @@ std::string resolve(const ElementReader& element, std::string_view attribute,
   }
   element.fail(
       attribute,
-      str_cat("file '", value, "' not found (looked beside the template",
+      str_cat("file ", quote_value(value), " not found (looked beside the template",
               given.is_absolute() ? std::string() : str_cat(" and in the shipped ", folder, "/"),
               ")"));
 }

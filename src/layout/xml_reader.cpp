@@ -11,6 +11,7 @@
 
 #include "dyncomic/common/str_cat.h"
 #include "dyncomic/common/text_location.h"
+#include "dyncomic/common/utf8.h"
 #include "dyncomic/page/length.h"
 
 namespace dyncomic {
@@ -52,8 +53,27 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
+std::string quote_value(std::string_view value) {
+  // Enough to recognise the value; a 10 MB attribute makes a one-line message still.
+  constexpr std::size_t kMaxQuotedBytes = 60;
+  std::size_t keep = std::min(value.size(), kMaxQuotedBytes);
+  // Never cut inside a UTF-8 sequence.
+  while (keep < value.size() && keep > 0 &&
+         (static_cast<unsigned char>(value[keep]) & 0xC0) == 0x80)
+    --keep;
+  std::string shown = printable_utf8(value.substr(0, keep));
+  if (keep < value.size()) shown += "…";
+  return "'" + shown + "'";
+}
+
 XmlFile::XmlFile(std::string text, std::string file_name)
     : text_(std::move(text)), file_name_(std::move(file_name)) {
+  // pugixml reads the bytes as they are; text that is not UTF-8 would reach
+  // the pages and the PDF's metadata, so it is refused where it starts.
+  if (const std::size_t bad = invalid_utf8_offset(text_); bad != std::string::npos) {
+    throw InputError(location_at(text_, bad, file_name_),
+                     "invalid UTF-8 (the file must be UTF-8 text)");
+  }
   const pugi::xml_parse_result result =
       document_.load_buffer(text_.data(), text_.size(), pugi::parse_default, pugi::encoding_utf8);
   if (!result) {
@@ -164,11 +184,12 @@ std::optional<double> ElementReader::length(std::string_view name, double min, d
   if (!value) return std::nullopt;
   const auto points = parse_length(*value);
   if (!points) {
-    fail(name, "'" + *value + "' is no length (expected a number with a unit: mm, cm, in, pt, px)");
+    fail(name,
+         quote_value(*value) + " is no length (expected a number with a unit: mm, cm, in, pt, px)");
   }
   if (*points < min || *points > max) {
-    fail(name, "length '" + *value + "' is out of range (expected " + format_number(min) +
-                   " pt to " + format_number(max) + " pt)");
+    fail(name, "length " + quote_value(*value) + " is out of range (expected " +
+                   format_number(min) + " pt to " + format_number(max) + " pt)");
   }
   return points;
 }
@@ -177,9 +198,9 @@ std::optional<double> ElementReader::number(std::string_view name, double min, d
   const auto value = string(name);
   if (!value) return std::nullopt;
   const auto number = parse_number(*value);
-  if (!number) fail(name, "'" + *value + "' is no number");
+  if (!number) fail(name, quote_value(*value) + " is no number");
   if (*number < min || *number > max) {
-    fail(name, "'" + *value + "' is out of range (expected " + format_number(min) + " to " +
+    fail(name, quote_value(*value) + " is out of range (expected " + format_number(min) + " to " +
                    format_number(max) + ")");
   }
   return number;
@@ -192,9 +213,9 @@ std::optional<int> ElementReader::integer(std::string_view name, int min, int ma
   int number = 0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), number);
   if (digits.empty() || error != std::errc() || end != digits.data() + digits.size())
-    fail(name, "'" + *value + "' is no whole number");
+    fail(name, quote_value(*value) + " is no whole number");
   if (number < min || number > max) {
-    fail(name, "'" + *value + "' is out of range (expected " + std::to_string(min) + " to " +
+    fail(name, quote_value(*value) + " is out of range (expected " + std::to_string(min) + " to " +
                    std::to_string(max) + ")");
   }
   return number;
@@ -205,8 +226,8 @@ std::optional<Color> ElementReader::color(std::string_view name) const {
   if (!value) return std::nullopt;
   const auto color = parse_color(trim(*value));
   if (!color) {
-    fail(name, "'" + *value +
-                   "' is no colour (expected #rgb, #rrggbb, #rrggbbaa, black, white or "
+    fail(name, quote_value(*value) +
+                   " is no colour (expected #rgb, #rrggbb, #rrggbbaa, black, white or "
                    "transparent)");
   }
   return color;

@@ -23,6 +23,10 @@
 
 namespace dyncomic {
 
+// `value` in quotes for a message: at most 60 bytes of it (then "…"), its
+// controls replaced (common/utf8.h), so that the message stays one short line.
+std::string quote_value(std::string_view value);
+
 // One XML file, parsed, with its text kept for locations. Not copyable:
 // nodes point into it.
 class XmlFile {

@@ -34,6 +34,7 @@
 
 #include "dyncomic/common/error.h"
 #include "dyncomic/motion/input_file.h"
+#include "dyncomic/motion/limits.h"
 
 namespace dyncomic {
 namespace {
@@ -268,6 +269,10 @@ class HierarchyReader {
   // is its name, which may hold spaces; End Site: named "End Site") and
   // consumes its '{', which may stand on the same line or a later one.
   void open_joint(std::string_view keyword, bool is_end_site, std::vector<int>& open) {
+    if (skeleton_.joint_count() >= kMaxJoints) {
+      in_.fail(in_.pos(), "more than " + std::to_string(kMaxJoints) +
+                              " joints (end sites included): the most one motion may hold");
+    }
     Joint joint;
     joint.is_end_site = is_end_site;
     joint.line = in_.line();

@@ -10,6 +10,7 @@
 #include "dyncomic/motion/forward_kinematics.h"
 #include "dyncomic/motion/frame_sampling.h"
 #include "dyncomic/motion/joint_positions.h"
+#include "dyncomic/motion/limits.h"
 #include "dyncomic/motion/normalize.h"
 #include "dyncomic/motion/npy_reader.h"
 #include "dyncomic/motion/poses_json_reader.h"
@@ -182,6 +183,13 @@ SourceMotion read_source(const std::string& path, const LoadOptions& options,
       source.file_up = file.up;
       break;
     }
+  }
+  // The BVH reader stops at the joint over the limit, with its line; the
+  // other formats are judged here, before any analysis.
+  if (source.poses.joint_count() > kMaxJoints) {
+    throw InputError({path, 0, 0}, std::to_string(source.poses.joint_count()) +
+                                       " joints: more than " + std::to_string(kMaxJoints) +
+                                       " (end sites included), the most one motion may hold");
   }
   return source;
 }

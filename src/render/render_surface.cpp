@@ -11,6 +11,7 @@
 
 #include "dyncomic/common/error.h"
 #include "dyncomic/common/str_cat.h"
+#include "dyncomic/common/utf8.h"
 #include "dyncomic/common/version.h"
 
 namespace dyncomic {
@@ -59,10 +60,16 @@ std::string render_pdf(const SurfaceRequest& request, const RenderOptions& optio
   cairo_surface_t* surface = cairo_pdf_surface_create_for_stream(
       append_bytes, &bytes, request.page_width, request.page_height);
   const std::string date = iso_date(document_timestamp(options));
-  if (!request.title.empty())
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, request.title.c_str());
-  if (!request.subject.empty())
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_SUBJECT, request.subject.c_str());
+  // Cairo's PDF strings need valid UTF-8 (a file name need not be) and end
+  // at a NUL: both are replaced visibly (common/utf8.h).
+  if (!request.title.empty()) {
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE,
+                                   printable_utf8(request.title).c_str());
+  }
+  if (!request.subject.empty()) {
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_SUBJECT,
+                                   printable_utf8(request.subject).c_str());
+  }
   cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, creator().c_str());
   cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, date.c_str());
   cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_MOD_DATE, date.c_str());
@@ -86,10 +93,10 @@ std::string render_pdf(const SurfaceRequest& request, const RenderOptions& optio
                            ? ids[static_cast<std::size_t>(entry.parent)]
                            : CAIRO_PDF_OUTLINE_ROOT;
     const std::string link = str_cat("page=", std::to_string(entry.page + 1));
-    ids.push_back(cairo_pdf_surface_add_outline(surface, parent, entry.label.c_str(), link.c_str(),
-                                                entry.parent < 0
-                                                    ? CAIRO_PDF_OUTLINE_FLAG_OPEN
-                                                    : static_cast<cairo_pdf_outline_flags_t>(0)));
+    ids.push_back(cairo_pdf_surface_add_outline(
+        surface, parent, printable_utf8(entry.label).c_str(), link.c_str(),
+        entry.parent < 0 ? CAIRO_PDF_OUTLINE_FLAG_OPEN
+                         : static_cast<cairo_pdf_outline_flags_t>(0)));
   }
   finish_stream_surface(cr, surface, "PDF", request.source);
   return bytes;
@@ -130,8 +137,10 @@ void add_svg_title(std::string& svg, const std::string& title) {
   const std::size_t root = svg.find("<svg");
   const std::size_t end = root == std::string::npos ? root : svg.find('>', root);
   if (end == std::string::npos) return;
+  // Valid UTF-8 without the controls XML 1.0 forbids, markup escaped: the
+  // SVG stays well-formed whatever the title holds.
   std::string escaped;
-  for (const char c : title) {
+  for (const char c : printable_utf8(title)) {
     switch (c) {
       case '&':
         escaped += "&amp;";
@@ -141,6 +150,9 @@ void add_svg_title(std::string& svg, const std::string& title) {
         break;
       case '>':
         escaped += "&gt;";
+        break;
+      case '"':
+        escaped += "&quot;";
         break;
       default:
         escaped += c;

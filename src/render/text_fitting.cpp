@@ -92,8 +92,12 @@ class Fitter {
   }
 
   // Greedy lines of one paragraph at `size`; a piece wider than a line is cut
-  // between characters.
-  void wrap(std::string_view paragraph, double size, std::vector<std::string>& lines) {
+  // between characters. Stops once `lines` holds more than `max_lines`: the
+  // caller keeps no more than that, so what follows cannot change its
+  // result, and a caption of a 100,000-character word costs the lines it
+  // shows, not its length times its lines. Returns false when it stopped.
+  bool wrap(std::string_view paragraph, double size, std::size_t max_lines,
+            std::vector<std::string>& lines) {
     const double limit = box_.width / size;
     std::string line;
     for (const Piece& piece : split_pieces(paragraph)) {
@@ -104,10 +108,13 @@ class Fitter {
         line = std::move(candidate);
       } else {
         lines.push_back(std::move(line));
+        if (lines.size() > max_lines) return false;
         line = piece.text;
       }
-      // A single piece too wide: cut it where it overflows.
-      while (width(line) > limit) {
+      // A single piece too wide: cut it where it overflows, measuring
+      // prefixes only (never the whole rest of a long word again).
+      if (width(line) <= limit) continue;
+      while (true) {
         std::size_t cut = 0;
         for (std::size_t i = 0; i < line.size();) {
           const std::size_t n = sequence_length(static_cast<unsigned char>(line[i]));
@@ -118,25 +125,36 @@ class Fitter {
           cut = next;
           i = next;
         }
-        if (cut >= line.size()) break;  // one character alone is too wide: keep it
+        if (cut >= line.size()) break;  // the rest fits, or one character alone is too wide
         lines.push_back(line.substr(0, cut));
+        if (lines.size() > max_lines) return false;
         line.erase(0, cut);
       }
     }
     lines.push_back(std::move(line));
+    return lines.size() <= max_lines;
   }
 
-  std::vector<std::string> wrap_all(std::string_view text, double size) {
+  // All paragraphs, stopping as wrap() does.
+  std::vector<std::string> wrap_all(std::string_view text, double size, std::size_t max_lines) {
     std::vector<std::string> lines;
     std::size_t start = 0;
     while (true) {
       const std::size_t end = text.find('\n', start);
-      wrap(text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start),
-           size, lines);
+      if (!wrap(text.substr(start,
+                            end == std::string_view::npos ? std::string_view::npos : end - start),
+                size, max_lines, lines))
+        break;
       if (end == std::string_view::npos) break;
       start = end + 1;
     }
     return lines;
+  }
+
+  // The most lines of `size` the box holds (fits() refuses more).
+  std::size_t max_lines(double size) const {
+    const double lines = std::floor((box_.height + 1e-9) / (size * box_.line_spacing));
+    return lines < 1 ? 0 : static_cast<std::size_t>(std::min(lines, 1e6));
   }
 
   bool fits(const std::vector<std::string>& lines, double size) {
@@ -166,7 +184,7 @@ FittedText fit_text(std::string_view text, const TextBox& box, const MeasureText
   const int steps = static_cast<int>(std::floor((box.max_size - min_size) / kSizeStep + 1e-9));
   for (int k = 0; k <= steps; ++k) {
     const double size = k == steps ? min_size : box.max_size - k * kSizeStep;
-    std::vector<std::string> lines = fitter.wrap_all(text, size);
+    std::vector<std::string> lines = fitter.wrap_all(text, size, fitter.max_lines(size));
     if (fitter.fits(lines, size)) {
       result.size = size;
       result.lines = std::move(lines);
@@ -176,9 +194,9 @@ FittedText fit_text(std::string_view text, const TextBox& box, const MeasureText
   // Nothing fits: keep what does at the smallest size; a box lower than one
   // line shrinks the size to its height instead.
   double size = std::min(min_size, box.height / box.line_spacing);
-  std::vector<std::string> lines = fitter.wrap_all(text, size);
   const auto keep = static_cast<std::size_t>(
       std::max(1.0, std::floor(box.height / (size * box.line_spacing) + 1e-9)));
+  std::vector<std::string> lines = fitter.wrap_all(text, size, keep);
   if (lines.size() > keep || !fitter.fits(lines, size)) {
     result.truncated = true;
     lines.resize(std::min(lines.size(), keep));

@@ -61,7 +61,9 @@ std::string snapshot_tree_json(const SnapshotTree& tree, const Poses& poses,
     j["key_frames"] = s.key_frames;
     j["aspect"] = node.aspect;
     if (!scenes.empty()) j["scene"] = scene_json(scenes[i], names);
-    out += (i == 0 ? "\n    " : ",\n    ") + j.dump();
+    // Joint names are bytes from the file: invalid UTF-8 is written as U+FFFD.
+    out += (i == 0 ? "\n    " : ",\n    ") +
+           j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   }
   out += "\n  ]\n}\n";
   return out;

@@ -5,9 +5,11 @@ dyncomic_test_suite(cli
     motion_commands_test.cpp
     malformed_input_test.cpp
     output_test.cpp
+    interruption_test.cpp
+    hardening_test.cpp
     format_input_test.cpp
     tree_command_test.cpp
     comic_command_test.cpp
     render_commands_test.cpp
     packaging_test.cpp
-  LIBS dyncomic_test_cli dyncomic_test_pdf dyncomic::document PkgConfig::LIBZIP)
+  LIBS dyncomic_test_cli dyncomic_test_pdf dyncomic::document PkgConfig::LIBZIP pugixml::pugixml)

@@ -1,0 +1,165 @@
+// An interrupted command (SIGINT from the terminal, SIGTERM from a job
+// system) leaves no partial output and no temporary file, and a file it
+// would have replaced stays as it was: a real long comic is interrupted
+// while it computes and while it writes.
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <poll.h>
+#include <spawn.h>
+#include <string>
+#include <sys/inotify.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "support/run_command.h"
+#include "support/shared_data.h"
+
+extern char** environ;
+
+namespace dyncomic {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The example played this many times one after another (bench/concat_bvh.py):
+// 40 × 780 frames at 60 fps, 8.7 minutes, a comic of several seconds.
+constexpr int kRepeats = 40;
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+class Interruption : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("dyncomic-test-interrupt-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "out");
+    motion_ = dir_ / "long.bvh";
+    const auto made = testing::run_program(
+        "python3",
+        {(fs::path(DYNCOMIC_SOURCE_DIR) / "bench" / "concat_bvh.py").string(), motion_.string(),
+         testing::example_motion().string(), "--repeat", std::to_string(kRepeats)});
+    if (made.exit_code != 0) motion_.clear();
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+
+  void SetUp() override {
+    if (motion_.empty()) GTEST_SKIP() << "python3 could not make the long motion";
+    for (const auto& entry : fs::directory_iterator(dir_ / "out")) fs::remove_all(entry);
+    std::ofstream(output()) << "the previous comic\n";
+  }
+
+  static fs::path output() { return dir_ / "out" / "comic.pdf"; }
+
+  // Starts `dyncomic comic LONG -o OUTPUT`, its output streams closed.
+  static pid_t start_comic() {
+    const std::vector<std::string> args{DYNCOMIC_EXE, "comic", motion_.string(), "-o",
+                                        output().string()};
+    std::vector<char*> argv;
+    for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    pid_t pid = -1;
+    const int spawned = posix_spawn(&pid, DYNCOMIC_EXE, &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    EXPECT_EQ(spawned, 0);
+    return pid;
+  }
+
+  static int wait_for(pid_t pid) {
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    return status;
+  }
+
+  // The names in the output folder.
+  static std::vector<std::string> left_behind() {
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir_ / "out"))
+      names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+
+  static inline fs::path dir_, motion_;
+};
+
+TEST_F(Interruption, WhileComputingLeavesThePreviousFileAndNothingElse) {
+  for (const int signal_number : {SIGINT, SIGTERM}) {
+    SCOPED_TRACE(strsignal(signal_number));
+    const pid_t pid = start_comic();
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    ASSERT_EQ(::kill(pid, signal_number), 0);
+    const int status = wait_for(pid);
+    ASSERT_TRUE(WIFSIGNALED(status)) << "the comic finished before the signal; status " << status;
+    EXPECT_EQ(WTERMSIG(status), signal_number);
+    EXPECT_EQ(left_behind(), std::vector<std::string>{"comic.pdf"});
+    EXPECT_EQ(read_file(output()), "the previous comic\n");
+  }
+}
+
+// The signal arrives the moment the temporary output appears beside the
+// target (inotify), while its bytes are being written: the handler removes
+// it before the process dies. Where the write wins the race (the rename is
+// done with the signals blocked) the output is the whole new comic.
+TEST_F(Interruption, WhileWritingRemovesTheTemporaryFile) {
+  const int watch_fd = ::inotify_init1(IN_CLOEXEC);
+  ASSERT_GE(watch_fd, 0);
+  ASSERT_GE(::inotify_add_watch(watch_fd, (dir_ / "out").c_str(), IN_CREATE), 0);
+  const pid_t pid = start_comic();
+  bool signalled = false;
+  int status = 0;
+  bool exited = false;
+  alignas(inotify_event) char buffer[4096];
+  while (!signalled && !exited) {
+    pollfd ready{watch_fd, POLLIN, 0};
+    if (::poll(&ready, 1, 100) <= 0) {
+      // Nothing created yet: stop waiting if the command ended without output.
+      exited = ::waitpid(pid, &status, WNOHANG) == pid;
+      continue;
+    }
+    const ssize_t n = ::read(watch_fd, buffer, sizeof buffer);
+    if (n <= 0) break;
+    for (ssize_t at = 0; at < n;) {
+      const auto* event = reinterpret_cast<const inotify_event*>(buffer + at);
+      if (event->len > 0 && event->name[0] == '.') {
+        ::kill(pid, SIGTERM);
+        signalled = true;
+        break;
+      }
+      at += static_cast<ssize_t>(sizeof(inotify_event) + event->len);
+    }
+  }
+  ::close(watch_fd);
+  if (!exited) status = wait_for(pid);
+  ASSERT_TRUE(signalled) << "no temporary file appeared";
+  EXPECT_EQ(left_behind(), std::vector<std::string>{"comic.pdf"});
+  if (WIFSIGNALED(status)) {
+    EXPECT_EQ(WTERMSIG(status), SIGTERM);
+    EXPECT_EQ(read_file(output()), "the previous comic\n");
+  } else {
+    EXPECT_EQ(WEXITSTATUS(status), 0);
+    EXPECT_EQ(read_file(output()).rfind("%PDF-", 0), 0u);
+  }
+}
+
+}  // namespace
+}  // namespace dyncomic
