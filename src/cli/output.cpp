@@ -1,6 +1,7 @@
 #include "dyncomic/cli/output.h"
 
 #include <array>
+#include <atomic>
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
@@ -25,13 +26,16 @@ namespace fs = std::filesystem;
 // The temporary file being written, for the signal handler. A fixed buffer
 // and a flag, as an async-signal-safe handler may touch nothing else
 // (signal-safety(7)); PATH_MAX is Linux's limit on a path passed to a call.
+// The flag is a lock-free atomic, so a handler running on another thread
+// (the tree's workers) sees the path only once it is whole.
 std::array<char, PATH_MAX> pending_temp{};
-volatile std::sig_atomic_t has_pending_temp = 0;
+std::atomic<bool> has_pending_temp{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
 
 constexpr std::array kCleanupSignals{SIGINT, SIGTERM, SIGHUP};
 
 extern "C" void remove_pending_temp_and_die(int signal_number) {
-  if (has_pending_temp != 0) ::unlink(pending_temp.data());
+  if (has_pending_temp.load()) ::unlink(pending_temp.data());
   // Die of the signal, as without the handler: the shell (and a parent
   // waiting for us) sees "interrupted", not an exit code of ours.
   ::signal(signal_number, SIG_DFL);
@@ -98,7 +102,7 @@ void write_by_rename(const std::string& path, const std::filesystem::path& targe
     fd = ::mkstemp(temp.data());
     if (fd >= 0) {
       std::memcpy(pending_temp.data(), temp.c_str(), temp.size() + 1);
-      has_pending_temp = 1;
+      has_pending_temp.store(true);
     }
   }
   if (fd < 0) fail(path, "cannot create output", errno);
@@ -122,7 +126,7 @@ void write_by_rename(const std::string& path, const std::filesystem::path& targe
     const CleanupSignalsBlocked blocked;
     if (error == 0 && std::rename(temp.c_str(), target.c_str()) != 0) error = errno;
     if (error != 0) ::unlink(temp.c_str());
-    has_pending_temp = 0;
+    has_pending_temp.store(false);
   }
   if (error != 0) fail(path, "cannot write", error);
 }
