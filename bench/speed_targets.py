@@ -88,51 +88,66 @@ if not os.path.isdir(shared):
     sys.exit(0)
 
 # Reading.
-x10 = motion("cmu131_x10.bvh", 10)
-megabytes = os.path.getsize(x10) / 1e6
-info = measure([dyncomic, "info", x10])
-print("reading: cmu-131 x 10 (%.1f MB)" % megabytes)
-print("  dyncomic info: %.3f s wall (%.0f MB/s; the parse limit is ~1,000 MB/s per core), %.3f s CPU, %.0f MB peak"
-      % (info[0], megabytes / info[0], info[1], info[2]))
-if shutil.which("assimp"):
-    assimp = measure(["assimp", "info", x10])
-    print("  assimp info:   %.3f s wall" % assimp[0])
-    verdict("idle: %.1fx assimp (target >= 10x)" % (assimp[0] / info[0]), assimp[0] / info[0] >= 10)
-    # A CPU-bound process on one core beside both.
-    burner = subprocess.Popen([sys.executable, "-c", "while True: pass"])
-    try:
-        info_busy = measure([dyncomic, "info", x10])
-        assimp_busy = measure(["assimp", "info", x10])
-    finally:
-        burner.kill()
-        burner.wait()
-    verdict("beside a CPU-bound process: dyncomic %.3f s, assimp %.3f s: %.1fx (target >= 6x)"
-            % (info_busy[0], assimp_busy[0], assimp_busy[0] / info_busy[0]),
-            assimp_busy[0] / info_busy[0] >= 6)
-else:
-    print("  assimp is not installed (apt-get install assimp-utils): no ratio")
+def reading():
+    x10 = motion("cmu131_x10.bvh", 10)
+    megabytes = os.path.getsize(x10) / 1e6
+    info = measure([dyncomic, "info", x10])
+    print("reading: cmu-131 x 10 (%.1f MB)" % megabytes)
+    print("  dyncomic info: %.3f s wall (%.0f MB/s), %.3f s CPU (%.0f MB per CPU second; the parse limit is"
+          " ~1,000 MB/s per core), %.0f MB peak"
+          % (info[0], megabytes / info[0], info[1], megabytes / max(info[1], 1e-9), info[2]))
+    if shutil.which("assimp"):
+        assimp = measure(["assimp", "info", x10])
+        print("  assimp info:   %.3f s wall" % assimp[0])
+        verdict("idle: %.1fx assimp (target >= 10x)" % (assimp[0] / info[0]), assimp[0] / info[0] >= 10)
+        # A CPU-bound process on one core beside both.
+        burner = subprocess.Popen([sys.executable, "-c", "while True: pass"])
+        try:
+            info_busy = measure([dyncomic, "info", x10])
+            assimp_busy = measure(["assimp", "info", x10])
+        finally:
+            burner.kill()
+            burner.wait()
+        verdict("beside a CPU-bound process: dyncomic %.3f s, assimp %.3f s: %.1fx (target >= 6x)"
+                % (info_busy[0], assimp_busy[0], assimp_busy[0] / info_busy[0]),
+                assimp_busy[0] / info_busy[0] >= 6)
+    else:
+        print("  assimp is not installed (apt-get install assimp-utils): no ratio")
+
 
 # The tree.
-ten = motion("cmu131_10min.bvh", 22)
-eighth = motion("cmu131_10min_eighth.bvh", 22, eighth=True)
-tree = measure([dyncomic, "tree", ten])
-tree_1 = measure([dyncomic, "tree", ten, "-j", "1"])
-small = measure([dyncomic, "tree", eighth])
-small_1 = measure([dyncomic, "tree", eighth, "-j", "1"])
-print("snapshot tree: 10 minutes (73,546 frames) and its first eighth")
-verdict("10 minutes, default -j: %.2f s wall (target <= 2.0 s), %.2f s CPU, %.0f MB peak (target <= 300 MB)"
-        % (tree[0], tree[1], tree[2]), tree[0] <= 2.0 and tree[2] <= 300)
-verdict("10 minutes, -j 1: %.2f s wall (target <= 3.5 s), %.2f s CPU" % (tree_1[0], tree_1[1]),
-        tree_1[0] <= 3.5)
-verdict("8x the frames: %.2fx the wall time, %.2fx the CPU time at -j 1 (target <= 9x); eighth %.2f s wall"
-        % (tree[0] / small[0], tree_1[1] / small_1[1], small[0]), tree_1[1] / small_1[1] <= 9)
+def tree():
+    ten = motion("cmu131_10min.bvh", 22)
+    eighth = motion("cmu131_10min_eighth.bvh", 22, eighth=True)
+    tree = measure([dyncomic, "tree", ten])
+    tree_1 = measure([dyncomic, "tree", ten, "-j", "1"])
+    small = measure([dyncomic, "tree", eighth])
+    small_1 = measure([dyncomic, "tree", eighth, "-j", "1"])
+    print("snapshot tree: 10 minutes (73,546 frames) and its first eighth")
+    verdict("10 minutes, default -j: %.2f s wall (target <= 2.0 s), %.2f s CPU, %.0f MB peak (target <= 300 MB)"
+            % (tree[0], tree[1], tree[2]), tree[0] <= 2.0 and tree[2] <= 300)
+    verdict("10 minutes, -j 1: %.2f s wall (target <= 3.5 s), %.2f s CPU" % (tree_1[0], tree_1[1]),
+            tree_1[0] <= 3.5)
+    verdict("8x the frames: %.2fx the wall time, %.2fx the CPU time at -j 1 (target <= 9x); eighth %.2f s wall"
+            % (tree[0] / small[0], tree_1[1] / small_1[1], small[0]), tree_1[1] / small_1[1] <= 9)
+
 
 # Publishing.
-pdf = os.path.join(work, "comic.pdf")
-comic = measure([dyncomic, "comic", ten, "-o", pdf, "--layout", "a4-storyboard"])
-every = measure([dyncomic, "comic", ten, "-o", pdf, "--layout", "a4-storyboard", "--panels", "990"])
-print("publishing: the 10-minute motion, tree included, a4-storyboard PDF")
-verdict("default comic: %.2f s wall (target <= 3.0 s), %.2f s CPU, %.0f MB peak" % comic, comic[0] <= 3.0)
-verdict("every leaf (--panels 990): %.2f s wall (target <= 4.0 s), %.2f s CPU, %.0f MB peak" % every,
-        every[0] <= 4.0)
+def publishing():
+    pdf = os.path.join(work, "comic.pdf")
+    comic = measure([dyncomic, "comic", ten, "-o", pdf, "--layout", "a4-storyboard"])
+    every = measure([dyncomic, "comic", ten, "-o", pdf, "--layout", "a4-storyboard", "--panels", "990"])
+    print("publishing: the 10-minute motion, tree included, a4-storyboard PDF")
+    verdict("default comic: %.2f s wall (target <= 3.0 s), %.2f s CPU, %.0f MB peak" % comic, comic[0] <= 3.0)
+    verdict("every leaf (--panels 990): %.2f s wall (target <= 4.0 s), %.2f s CPU, %.0f MB peak" % every,
+            every[0] <= 4.0)
+
+
+# A failing command (a missing build, a motion that cannot be made) ends its
+# section, not the report.
+for section in (reading, tree, publishing):
+    try:
+        section()
+    except (subprocess.CalledProcessError, OSError) as error:
+        print("  FAILED: %s" % error)
 print(load())
