@@ -46,9 +46,13 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dyncomicConfig.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dyncomic COMPONENT development)
 
 # pkg-config: the static libraries in link order, their dependencies public
-# (a static library's users link them).
+# (a static library's users link them). The stages are declared in the
+# pipeline's order (src/CMakeLists.txt), each after what it uses, so the link
+# order is that list reversed: every library before the ones it needs.
+set(pc_stages ${DYNCOMIC_STAGES})
+list(REVERSE pc_stages)
 set(pc_libs "")
-foreach(stage explore render document layout compose tree snapshot motion page common)
+foreach(stage IN LISTS pc_stages)
   string(APPEND pc_libs " -ldyncomic_${stage}")
 endforeach()
 # Relocatable: the prefix is found from the file's own place.

@@ -170,12 +170,21 @@ std::string ElementReader::text() const {
     if (child.type() == pugi::node_pcdata || child.type() == pugi::node_cdata)
       text += child.value();
   }
+  if (text.size() > kMaxTextBytes) {
+    throw InputError(file_->where(node_),
+                     str_cat("text of ", std::to_string(text.size()), " bytes in <", node_.name(),
+                             ">: at most ", std::to_string(kMaxTextBytes)));
+  }
   return std::string(trim(text));
 }
 
 std::optional<std::string> ElementReader::string(std::string_view name) const {
   const pugi::xml_attribute attribute = node_.attribute(std::string(name).c_str());
   if (!attribute) return std::nullopt;
+  const std::size_t size = std::strlen(attribute.value());
+  if (size > kMaxTextBytes)
+    fail(name, str_cat("a value of ", std::to_string(size), " bytes: at most ",
+                       std::to_string(kMaxTextBytes)));
   return std::string(attribute.value());
 }
 

@@ -7,6 +7,7 @@
 // InputError at its own position (docs/conventions.md, "Errors").
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <initializer_list>
 #include <optional>
@@ -22,6 +23,12 @@
 #include "dyncomic/layout/color.h"
 
 namespace dyncomic {
+
+// The longest text or attribute value a layout or template may hold: far
+// more than any caption, header or font name needs (a page holds a few
+// thousand characters), and small enough that shaping it stays quick; a
+// 10 MB header would take seconds and a gigabyte to shape only to be cut.
+inline constexpr std::size_t kMaxTextBytes = 1 << 20;
 
 // `value` in quotes for a message: at most 60 bytes of it (then "…"), its
 // controls replaced (common/utf8.h), so that the message stays one short line.

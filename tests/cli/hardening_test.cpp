@@ -168,8 +168,8 @@ TEST_F(Hardening, TheNarrowestPanelsStayOnThePage) {
   EXPECT_EQ(count, 27);
 }
 
-// A caption of one 100,000-character word, one of 20,000 words, a 10 MB
-// header: shaped into their bands in bounded time, cut with "…".
+// A caption of one 100,000-character word, one of 20,000 words: shaped
+// into their bands in bounded time, cut with "…"; a 10 MB header: refused.
 TEST_F(Hardening, HugeCaptionsAndHeadersAreShapedInTheirBands) {
   const std::string caption =
       "text=\"#{panel}  frames {first}–{last}&#10;{timecode}  {time}&#10;{note}\"";
@@ -180,8 +180,6 @@ TEST_F(Hardening, HugeCaptionsAndHeadersAreShapedInTheirBands) {
   } cases[] = {
       {"word", layout_with(caption, "text=\"" + std::string(100000, 'W') + "\"")},
       {"words", layout_with(caption, "text=\"" + words + "\"")},
-      {"header",
-       layout_with("<left>{title}</left>", "<left>" + std::string(10 << 20, 'H') + "</left>")},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);
@@ -204,21 +202,45 @@ TEST_F(Hardening, HugeCaptionsAndHeadersAreShapedInTheirBands) {
       {"comic", kExample, "--title", std::string(100000, 'T'), "-o", path("title.pdf")}, "",
       kSeconds);
   EXPECT_EQ(result.exit_code, 0) << result.err;
+  // A 10 MB header is refused where it stands (kMaxTextBytes), before any
+  // shaping: no output.
+  write_file(path("header.xml"), layout_with("<left>{title}</left>",
+                                             "<left>" + std::string(10 << 20, 'H') + "</left>"));
+  const auto header = run_dyncomic(
+      {"comic", kExample, "--layout", path("header.xml"), "-o", path("header.pdf")}, "", kSeconds);
+  EXPECT_EQ(header.exit_code, 1);
+  EXPECT_NE(header.err.find("header.xml:"), std::string::npos) << header.err;
+  EXPECT_NE(header.err.find(": text of 10485760 bytes in <left>: at most 1048576\n"),
+            std::string::npos)
+      << header.err;
+  EXPECT_FALSE(fs::exists(path("header.pdf")));
 }
 
 TEST_F(Hardening, TemplatesWithTenMegabyteStrings) {
+  // A 10 MB description or font name: refused at its attribute (kMaxTextBytes,
+  // docs/limits.md), in a one-line message, with no output.
   const std::string description =
       "description=\"Comic look: ink frames, Comic Neue, red and blue motion lines\"";
-  write_file(path("long.xml"),
-             template_with(description, "description=\"" + std::string(10 << 20, 'd') + "\""));
-  auto result = run_dyncomic(
-      {"comic", kExample, "--template", path("long.xml"), "-o", path("long.pdf")}, "", kSeconds);
-  EXPECT_EQ(result.exit_code, 0) << result.err;
-  // A 10 MB font file name: refused, the message one short line quoting its start.
-  write_file(path("font.xml"), template_with("file=\"comic-neue/ComicNeue-Regular.otf\"",
-                                             "file=\"" + std::string(10 << 20, 'f') + "\""));
-  result = run_dyncomic({"comic", kExample, "--template", path("font.xml"), "-o", path("font.pdf")},
-                        "", kSeconds);
+  const std::string font = "file=\"comic-neue/ComicNeue-Regular.otf\"";
+  const struct {
+    std::string name, from, attribute, where;
+  } cases[] = {{"long", description, "description", ":4:26: "}, {"font", font, "file", ":18:10: "}};
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    write_file(path(c.name + ".xml"),
+               template_with(c.from, c.attribute + "=\"" + std::string(10 << 20, 'x') + "\""));
+    const auto result = run_dyncomic(
+        {"comic", kExample, "--template", path(c.name + ".xml"), "-o", path(c.name + ".pdf")}, "",
+        kSeconds);
+    EXPECT_EQ(result.exit_code, 1);
+    EXPECT_EQ(result.err,
+              path(c.name + ".xml") + c.where + "a value of 10485760 bytes: at most 1048576\n");
+    EXPECT_FALSE(fs::exists(path(c.name + ".pdf")));
+  }
+  // A 100 KB font name (within the limit): a short message quoting its start.
+  write_file(path("font.xml"), template_with(font, "file=\"" + std::string(100000, 'f') + "\""));
+  const auto result = run_dyncomic(
+      {"comic", kExample, "--template", path("font.xml"), "-o", path("font.pdf")}, "", kSeconds);
   EXPECT_EQ(result.exit_code, 1);
   EXPECT_EQ(result.err.rfind(path("font.xml") + ":18:", 0), 0u) << result.err.substr(0, 200);
   EXPECT_LT(result.err.size(), 400u);

@@ -13,6 +13,7 @@
 #include "support/pdf_inspect.h"
 #include "support/run_command.h"
 #include "support/shared_data.h"
+#include "support/temp_folder_test.h"
 
 namespace dyncomic {
 namespace {
@@ -20,28 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::run_dyncomic;
 
-class RenderCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("dyncomic-render-cli-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-    return path(name);
-  }
-  static std::string read(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-  fs::path dir_;
-};
+class RenderCli : public testing::TempFolderTest {};
 
 TEST_F(RenderCli, DemoWritesAComic) {
   const auto result = run_dyncomic({"demo", "-o", path("demo.pdf")});

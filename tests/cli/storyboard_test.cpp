@@ -16,6 +16,7 @@
 #include "support/pdf_inspect.h"
 #include "support/run_command.h"
 #include "support/shared_data.h"
+#include "support/temp_folder_test.h"
 
 namespace dyncomic {
 namespace {
@@ -30,26 +31,8 @@ struct PageBoxes {
   Box media, crop, bleed, trim, art;
 };
 
-class StoryboardCli : public ::testing::Test {
+class StoryboardCli : public testing::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("dyncomic-storyboard-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(dir_ / name, std::ios::binary) << text;
-    return path(name);
-  }
-  static std::string read(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
   // Every page's boxes, by pdfinfo -box.
   static std::vector<PageBoxes> boxes_of(const std::string& pdf) {
     const auto info = testing::run_tool("pdfinfo -box -f 1 -l 9999 '" + pdf + "'");
@@ -82,7 +65,6 @@ class StoryboardCli : public ::testing::Test {
     EXPECT_NE(check.output.find("No syntax or stream encoding errors"), std::string::npos)
         << check.output;
   }
-  fs::path dir_;
 };
 
 const std::string kExample = testing::example_motion().string();
