@@ -223,9 +223,8 @@ TEST_F(StoryboardCli, NotesShowUnderThePanelsTheirCuesOverlapAndNowhereElse) {
         // The caption band under the panel: pdftotext's crop at 72 dpi is in points.
         const double x = placed["x"], w = placed["w"];
         const double y = placed["y"].get<double>() + placed["h"].get<double>();
-        const double h = plan["page"]["caption_height"].is_number()
-                             ? plan["page"]["caption_height"].get<double>()
-                             : 7.5 * 72 / 25.4;
+        // The plan names no caption height: the a4-storyboard layout's 7.5 mm.
+        const double h = plan["page"].value("caption_height", 7.5 * 72 / 25.4);
         char crop[160];
         std::snprintf(crop, sizeof crop, "-x %d -y %d -W %d -H %d", static_cast<int>(x),
                       static_cast<int>(y), static_cast<int>(std::ceil(w)),
