@@ -18,6 +18,7 @@
 #include "support/pdf_inspect.h"
 #include "support/run_command.h"
 #include "support/shared_data.h"
+#include "support/temp_folder_test.h"
 
 namespace dyncomic {
 namespace {
@@ -41,19 +42,8 @@ void write_file(const fs::path& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
 
-class Hardening : public ::testing::Test {
+class Hardening : public testing::TempFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("dyncomic-test-hardening-" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
-            std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return (dir_ / name).string(); }
-
   // The shipped a4-storyboard layout with `from` replaced by `to`.
   std::string layout_with(const std::string& from, const std::string& to) const {
     std::string text = read_file(fs::path(DYNCOMIC_SOURCE_DIR) / "layouts" / "a4-storyboard.xml");
@@ -69,8 +59,6 @@ class Hardening : public ::testing::Test {
     if (at != std::string::npos) text.replace(at, from.size(), to);
     return text;
   }
-
-  fs::path dir_;
 };
 
 // A BVH of `subjects` ROOTs, each a chain of `joints` joints (and an end
