@@ -17,6 +17,7 @@
 // those parts: the heap, the Eq. 9 terms besides C_pose, the entire view.
 // Publishing: plan_pages (layout), make_comic_document (the pages' content)
 // and render_document (drawing and PDF writing, which Cairo does as one).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -47,6 +48,11 @@ namespace {
 double cpu_seconds() {
   timespec t{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 double wall_seconds() {
@@ -190,6 +196,71 @@ int main(int argc, char** argv) {
       },
       1);
   rows.push_back({"merging, the rest", tree_cpu - parts, 0, 1});
+
+  // Two threads, by CPU accounting: the builder's parallel steps replayed on
+  // one thread, each task timed on its own, then scheduled as WorkerPool
+  // schedules them (in index order, each to the first free thread): every
+  // leaf's snapshot; the C_pose halves of adjacent leaves; then, merge by
+  // merge, the merged node's snapshot and the four halves of its two new
+  // candidates, which must all end before the next merge. What is left of
+  // the 1-thread CPU time (segmentation, the entire view, the heap) is serial.
+  {
+    std::vector<double> durations;
+    auto makespan = [&](int workers) {
+      std::vector<double> free_at(static_cast<std::size_t>(workers), 0.0);
+      for (const double d : durations) *std::min_element(free_at.begin(), free_at.end()) += d;
+      return *std::max_element(free_at.begin(), free_at.end());
+    };
+    auto task = [&](const std::function<void()>& work) {
+      const double c = thread_cpu_seconds();
+      work();
+      durations.push_back(thread_cpu_seconds() - c);
+    };
+    double parallel_cpu = 0, two_threads = 0;
+    auto step = [&] {
+      for (const double d : durations) parallel_cpu += d;
+      two_threads += makespan(2);
+      durations.clear();
+    };
+    auto snapshot_task = [&](int i) {
+      task([&] {
+        const Snapshot s = make_snapshot(poses, tree.nodes[i].snapshot.range, context);
+        scene_aspect(poses, body.body, s);
+      });
+    };
+    auto halves_task = [&](int a, int b) {
+      const FrameRange ra = tree.nodes[a].snapshot.range, rb = tree.nodes[b].snapshot.range;
+      task([&] { directed_pose_complexity(body.clouds, ra, rb); });
+      task([&] { directed_pose_complexity(body.clouds, rb, ra); });
+    };
+    for (int i = 0; i < leaf_count; ++i) snapshot_task(i);
+    step();
+    for (int i = 0; i + 1 < leaf_count; ++i) halves_task(i, i + 1);
+    step();
+    std::vector<int> prev(tree.nodes.size(), -1), next(tree.nodes.size(), -1);
+    for (int i = 0; i < leaf_count; ++i) {
+      prev[i] = i - 1;
+      next[i] = i + 1 < leaf_count ? i + 1 : -1;
+    }
+    for (int m = leaf_count; m < static_cast<int>(tree.nodes.size()); ++m) {
+      const auto [l, r] = tree.nodes[m].children;
+      prev[m] = prev[l];
+      next[m] = next[r];
+      if (prev[m] >= 0) next[prev[m]] = m;
+      if (next[m] >= 0) prev[next[m]] = m;
+      snapshot_task(m);
+      if (prev[m] >= 0) halves_task(prev[m], m);
+      if (next[m] >= 0) halves_task(m, next[m]);
+      step();
+    }
+    const double serial = tree_cpu - parallel_cpu;
+    std::printf(
+        "tree on 2 threads by CPU accounting: parallel steps %.3f s CPU in %.3f s on 2 "
+        "threads, serial %.3f s: %.3f s, %.2fx less than 1 thread; %.0f%% of the tree's "
+        "wall on 2 threads is serial\n",
+        parallel_cpu, two_threads, serial, serial + two_threads, tree_cpu / (serial + two_threads),
+        100 * serial / (serial + two_threads));
+  }
 
   const DataDirs dirs{DYNCOMIC_SOURCE_DIR};
   const Layout layout = load_layout(layout_name, dirs);

@@ -55,8 +55,41 @@ double projected_length(const Segments& segments, const Eigen::Vector3d& n) {
   return sum;
 }
 
-double projected_area(const ViewContent& content, const Eigen::Vector3d& n,
-                      std::vector<Eigen::Vector2d>& scratch) {
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+// Buffers of the hull, kept across the view search's ~1,300 directions and
+// their figures so that the search allocates nothing per picture.
+struct HullScratch {
+  std::vector<Eigen::Vector2d> points, hull;
+};
+
+// convex_hull_area of scratch.points (which it sorts).
+double hull_area_in_place(HullScratch& scratch) {
+  std::vector<Eigen::Vector2d>& points = scratch.points;
+  if (points.size() < 3) return 0;
+  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  std::vector<Eigen::Vector2d>& hull = scratch.hull;
+  hull.resize(2 * points.size());
+  std::size_t k = 0;
+  for (const auto& p : points) {  // lower hull
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0) --k;
+    hull[k++] = p;
+  }
+  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {  // upper hull
+    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  double twice = 0;
+  for (std::size_t i = 0; i + 1 < k; ++i)
+    twice += hull[i].x() * hull[i + 1].y() - hull[i + 1].x() * hull[i].y();
+  return 0.5 * std::abs(twice);
+}
+
+double projected_area(const ViewContent& content, const Eigen::Vector3d& n, HullScratch& scratch) {
   // Any orthonormal basis of the picture plane gives the same areas.
   const Eigen::Vector3d helper =
       std::abs(n.y()) < 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
@@ -64,15 +97,11 @@ double projected_area(const ViewContent& content, const Eigen::Vector3d& n,
   const Eigen::Vector3d e2 = n.cross(e1);
   double sum = 0;
   for (const auto& figure : content.figures) {
-    scratch.clear();
-    for (const auto& p : figure) scratch.emplace_back(p.dot(e1), p.dot(e2));
-    sum += convex_hull_area(scratch);
+    scratch.points.clear();
+    for (const auto& p : figure) scratch.points.emplace_back(p.dot(e1), p.dot(e2));
+    sum += hull_area_in_place(scratch);
   }
   return sum;
-}
-
-double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
 }  // namespace
@@ -96,7 +125,7 @@ std::vector<Eigen::Vector3d> view_grid() {
 
 double view_score(const ViewContent& content, const Eigen::Vector3d& direction,
                   double body_height) {
-  std::vector<Eigen::Vector2d> scratch;
+  HullScratch scratch;
   return projected_length(segments_of(content), direction) / body_height +
          projected_area(content, direction, scratch) / (body_height * body_height);
 }
@@ -105,7 +134,7 @@ ViewChoice choose_view(const ViewContent& content, double body_height,
                        const std::optional<Eigen::Vector3d>& cone_axis,
                        const Eigen::Vector3d& top_view_up) {
   const Segments segments = segments_of(content);
-  std::vector<Eigen::Vector2d> scratch;
+  HullScratch scratch;
   const auto score_of = [&](const Eigen::Vector3d& n) {
     return projected_length(segments, n) / body_height +
            projected_area(content, n, scratch) / (body_height * body_height);
@@ -201,25 +230,9 @@ Eigen::Vector3d top_view_screen_up(const Eigen::Vector3d& entire_view,
 }
 
 double convex_hull_area(std::span<const Eigen::Vector2d> input) {
-  if (input.size() < 3) return 0;
-  std::vector<Eigen::Vector2d> points(input.begin(), input.end());
-  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  std::vector<Eigen::Vector2d> hull(2 * points.size());
-  std::size_t k = 0;
-  for (const auto& p : points) {  // lower hull
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0) --k;
-    hull[k++] = p;
-  }
-  for (std::size_t i = points.size() - 1, lower = k + 1; i-- > 0;) {  // upper hull
-    while (k >= lower && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
-    hull[k++] = points[i];
-  }
-  double twice = 0;
-  for (std::size_t i = 0; i + 1 < k; ++i)
-    twice += hull[i].x() * hull[i + 1].y() - hull[i + 1].x() * hull[i].y();
-  return 0.5 * std::abs(twice);
+  HullScratch scratch;
+  scratch.points.assign(input.begin(), input.end());
+  return hull_area_in_place(scratch);
 }
 
 }  // namespace dyncomic
