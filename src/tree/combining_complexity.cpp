@@ -301,21 +301,27 @@ std::vector<NearestSamples> nearest_samples_bounded(const PoseClouds& clouds,
       for (int t = 0; t < previous.count; ++t) compute_one(previous.index[t]);
       if (best.count == wanted) limit = std::sqrt(best.squared[best.count - 1]) + kBoundSlack;
     }
+    // In order, four at a time, the limit lowered as nearer samples turn up.
     running.clear();
+    std::array<int, 4> frames{};
+    const auto flush = [&] {
+      const int count = static_cast<int>(running.size());
+      for (int l = 0; l < count; ++l) frames[l] = samples[static_cast<std::size_t>(running[l])];
+      running_squared(clouds, query, frames.data(), count, four.data());
+      for (int l = 0; l < count; ++l) record(running[l], four[l]);
+      running.clear();
+      if (best.count == wanted) limit = std::sqrt(best.squared[best.count - 1]) + kBoundSlack;
+    };
     for (int j = 0; j < m; ++j) {
       if (done[j] == i || bound[j] > limit) continue;
-      if (i < full_rows && j >= full_columns && j < paired_end)
+      if (i < full_rows && j >= full_columns && j < paired_end) {
         compute_one(j);
-      else
+      } else {
         running.push_back(j);
+        if (running.size() == 4) flush();
+      }
     }
-    std::array<int, 4> frames{};
-    for (std::size_t t = 0; t < running.size(); t += 4) {
-      const int count = static_cast<int>(std::min<std::size_t>(4, running.size() - t));
-      for (int l = 0; l < count; ++l) frames[l] = samples[static_cast<std::size_t>(running[t + l])];
-      running_squared(clouds, query, frames.data(), count, four.data());
-      for (int l = 0; l < count; ++l) record(running[t + l], four[l]);
-    }
+    if (!running.empty()) flush();
   }
   return result;
 }

@@ -69,7 +69,10 @@ enum class PoseComplexityMethod {
   // the nearest frame (poses change smoothly from frame to frame, so it lies
   // next to a near sample). Exact for durations of up to 128 frames against
   // durations of up to 256; a bounded cost per pair, so near-linear in the
-  // length of the motion overall.
+  // length of the motion overall. Only the query × sample distances that
+  // can be among the nearest are computed (a triangle-inequality bound from
+  // the previous query prunes the rest), with the bits of the whole matrix
+  // (docs/method.md, "C_pose: sampled").
   kSampled,
 };
 // See kSampled. The error against kExact is measured by
