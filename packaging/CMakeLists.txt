@@ -48,9 +48,12 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dyncomicConfig.cmake
 # pkg-config: the static libraries in link order, their dependencies public
 # (a static library's users link them).
 set(pc_libs "")
-foreach(stage render document layout compose tree snapshot motion page common)
+foreach(stage render catalog document layout compose tree snapshot motion page common)
   string(APPEND pc_libs " -ldyncomic_${stage}")
 endforeach()
+# The catalog's libraries without a pkg-config module of their own (libcsv)
+# or whose module Debian's -dev package may lack.
+string(APPEND pc_libs " -lxxhash -lcsv -pthread")
 # Relocatable: the prefix is found from the file's own place.
 file(RELATIVE_PATH pc_to_prefix ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 string(REGEX REPLACE "/$" "" pc_to_prefix "${pc_to_prefix}")
@@ -77,9 +80,9 @@ set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME dyncomic-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 # The headers use Eigen, pugixml, Cairo, HarfBuzz, FreeType (and one motion
 # reader header nlohmann-json); the static libraries link Assimp, libzip,
-# Poppler and fontconfig.
+# Poppler, fontconfig, libxxhash and libcsv.
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-    "dyncomic (= ${PROJECT_VERSION}), libeigen3-dev, libpugixml-dev, libcairo2-dev, libharfbuzz-dev, libfreetype-dev, libfontconfig-dev, libpoppler-glib-dev, libassimp-dev, libzip-dev, nlohmann-json3-dev, pkg-config")
+    "dyncomic (= ${PROJECT_VERSION}), libeigen3-dev, libpugixml-dev, libcairo2-dev, libharfbuzz-dev, libfreetype-dev, libfontconfig-dev, libpoppler-glib-dev, libassimp-dev, libzip-dev, nlohmann-json3-dev, libxxhash-dev, libcsv-dev, pkg-config")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "${PROJECT_DESCRIPTION}: the dyncomic command")
 set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
     "${PROJECT_DESCRIPTION}: the pipeline as a C++ library (static, headers, CMake package)")

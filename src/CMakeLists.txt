@@ -2,6 +2,7 @@
 # dependency direction is enforced by the build:
 #   common ← motion ← snapshot ← tree ← compose ← layout ← render ← cli
 #   common ← page (lengths, page geometry) ← compose, layout
+#   document ← catalog (a library as one book) ← cli
 # `dyncomic::pipeline` is all of them together.
 
 # Every header is included under the project's prefix, as an installed copy
@@ -48,6 +49,7 @@ add_subdirectory(tree)
 add_subdirectory(compose)
 add_subdirectory(layout)
 add_subdirectory(document)
+add_subdirectory(catalog)
 add_subdirectory(render)
 
 add_library(dyncomic_pipeline INTERFACE)
@@ -56,6 +58,6 @@ set_target_properties(dyncomic_pipeline PROPERTIES EXPORT_NAME pipeline)
 install(TARGETS dyncomic_pipeline EXPORT dyncomicTargets COMPONENT development)
 target_link_libraries(dyncomic_pipeline INTERFACE
   dyncomic::common dyncomic::page dyncomic::motion dyncomic::snapshot dyncomic::tree
-  dyncomic::compose dyncomic::layout dyncomic::document dyncomic::render)
+  dyncomic::compose dyncomic::layout dyncomic::document dyncomic::catalog dyncomic::render)
 
 add_subdirectory(cli)

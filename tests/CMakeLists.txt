@@ -47,6 +47,7 @@ add_subdirectory(tree)
 add_subdirectory(compose)
 add_subdirectory(layout)
 add_subdirectory(document)
+add_subdirectory(catalog)
 add_subdirectory(render)
 add_subdirectory(cli)
 

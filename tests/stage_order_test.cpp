@@ -31,9 +31,12 @@ const std::map<std::string, std::set<std::string>>& stage_order() {
       {"tree", {"common", "motion", "snapshot"}},
       {"compose", {"common", "page", "motion", "snapshot", "tree"}},
       {"document", {"common", "page", "layout", "motion", "snapshot", "tree", "compose"}},
+      {"catalog",
+       {"common", "page", "layout", "motion", "snapshot", "tree", "compose", "document"}},
       {"render", {"common", "page", "layout", "snapshot", "document"}},
       {"cli",
-       {"common", "page", "layout", "motion", "snapshot", "tree", "compose", "document", "render"}},
+       {"common", "page", "layout", "motion", "snapshot", "tree", "compose", "document", "catalog",
+        "render"}},
   };
   return order;
 }

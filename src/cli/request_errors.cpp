@@ -42,6 +42,8 @@ std::string describe_request_error(const RequestError& error) {
       {"dpi", "--dpi"},
       {"title", "--title"},
       {"floor_map", "--floor-map"},
+      {"sort", "--sort"},
+      {"group_by", "--group-by"},
   };
   std::string option = error.field();
   for (const auto& [field, name] : kOptions)

@@ -10,10 +10,12 @@
 #include <sstream>
 #include <string>
 
+#include "dyncomic/catalog/tree_cache.h"
 #include "dyncomic/cli/commands.h"
 #include "dyncomic/cli/motion_input.h"
 #include "dyncomic/cli/number_text.h"
 #include "dyncomic/cli/output.h"
+#include "dyncomic/document/captions.h"
 #include "dyncomic/tree/tree_builder.h"
 #include "dyncomic/tree/tree_json.h"
 
@@ -24,6 +26,7 @@ struct TreeOptions {
   MotionInput input;
   std::string json;     // --json FILE; "-" for standard output; "" for none
   bool scenes = false;  // --scenes: every node's picture in the JSON
+  std::string cache;    // --cache DIR: keep the tree in the catalog's tree cache
 };
 
 std::string summary(const SnapshotTree& tree, const Poses& poses, double seconds) {
@@ -93,19 +96,43 @@ void add_tree_command(CLI::App& app) {
                  "With --json: add each node's picture (key poses, trajectories, floor; picture "
                  "units, docs/scene-format.md)")
       ->needs("--json");
+  command
+      ->add_option("--cache", options->cache,
+                   "Keep the tree (with its scenes) in the tree cache DIR that `dyncomic catalog "
+                   "--cache DIR` reads; a file already there is not built again")
+      ->type_name("DIR");
   command->callback([options] {
     const std::string inputs[] = {options->input.path};
     check_output_path("--json", options->json, inputs);
+    std::string key;
+    if (!options->cache.empty()) {
+      if (options->input.path == "-")
+        throw UsageError("--cache: a motion from standard input has no file to key it by");
+      key = tree_cache_key(read_file_bytes(options->input.path), load_options(options->input));
+      if (options->json.empty() && read_tree_cache(options->cache, key)) {
+        std::cout << options->input.path << ": already in the cache ("
+                  << tree_cache_path(options->cache, key).string() << ")\n";
+        return;
+      }
+    }
     const auto start = std::chrono::steady_clock::now();
     const Poses poses = load_poses(options->input);
     const BodyAnalysis body = analyze_body(poses);
     const SnapshotTree tree = build_snapshot_tree(poses, body);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const bool with_scenes = options->scenes || !options->cache.empty();
+    const std::vector<Scene2D> scenes =
+        with_scenes ? make_tree_scenes(tree, poses, body.body) : std::vector<Scene2D>{};
+    if (!options->cache.empty()) {
+      const std::string json = snapshot_tree_json(tree, poses, scenes);
+      if (!write_tree_cache(options->cache, key,
+                            tree_cache_entry(key, motion_file_name(poses), json)))
+        throw InputError({options->cache, 0, 0}, "cannot write the tree cache folder");
+    }
     if (!options->json.empty()) {
-      const std::vector<Scene2D> scenes =
-          options->scenes ? make_tree_scenes(tree, poses, body.body) : std::vector<Scene2D>{};
-      write_output(options->json, snapshot_tree_json(tree, poses, scenes));
+      const std::vector<Scene2D> shown = options->scenes ? scenes : std::vector<Scene2D>{};
+      write_output(options->json, snapshot_tree_json(tree, poses, shown));
     }
     (options->json == "-" ? std::cerr : std::cout) << summary(tree, poses, seconds);
   });

@@ -20,7 +20,9 @@
 namespace dyncomic {
 
 // Which of the template's fonts a text is set in.
-enum class FontRole : std::uint8_t { kCaption, kHeader, kFooter };
+// kHeading: a heading inside the page (a catalog's section and motion
+// headings, its index lines' section names).
+enum class FontRole : std::uint8_t { kCaption, kHeader, kFooter, kHeading };
 
 enum class VerticalAlign : std::uint8_t { kTop, kMiddle };
 
@@ -93,6 +95,9 @@ struct DocumentPage {
   std::optional<PlacedText> title;  // a figure's own title line (the time-bar figure)
   std::vector<PanelContent> panels;
   std::optional<TimeAxis> axis;  // drawn with its links under the panels
+  // Further texts on the page, drawn after the panels: a catalog's
+  // headings, description bands, index and "not included" lines.
+  std::vector<PlacedText> texts;
 };
 
 // An entry of the PDF outline (bookmarks).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 
 #include "dyncomic/common/str_cat.h"
 #include "dyncomic/layout/resources.h"
@@ -148,19 +149,32 @@ void read_font(const ElementReader& e, FontStyle& f, const DataDirs& dirs) {
     f.align = *v;
 }
 
-void read_fonts(const ElementReader& e, ComicTemplate& t, const DataDirs& dirs) {
+// Returns whether <heading> was given.
+bool read_fonts(const ElementReader& e, ComicTemplate& t, const DataDirs& dirs) {
   if (const auto file = e.string("file")) {
     const std::string path = resolve(e, "file", *file, "fonts", dirs);
     t.caption_font.file = t.header_font.file = t.footer_font.file = path;
   }
-  for (const pugi::xml_node child : e.children({"caption", "header", "footer"})) {
+  std::optional<pugi::xml_node> heading;
+  for (const pugi::xml_node child : e.children({"caption", "header", "footer", "heading"})) {
     const std::string_view role = child.name();
+    if (role == "heading") {
+      heading = child;  // read below, from the header's font
+      continue;
+    }
     FontStyle& font = role == "caption"  ? t.caption_font
                       : role == "header" ? t.header_font
                                          : t.footer_font;
     read_font(ElementReader(e.file(), child, {"file", "face", "size", "color", "align"}), font,
               dirs);
   }
+  if (!heading) return false;
+  // A heading names only what differs from the header.
+  t.heading_font = t.header_font;
+  t.heading_font.align = TextAlign::kLeft;
+  read_font(ElementReader(e.file(), *heading, {"file", "face", "size", "color", "align"}),
+            t.heading_font, dirs);
+  return true;
 }
 
 void read_timebar(const ElementReader& e, ComicTemplate::Timebar& b) {
@@ -198,6 +212,7 @@ ComicTemplate parse_template(std::string_view text, const std::string& file_name
   t.name = root.string("name").value_or(fs::path(file_name).stem().string());
   t.description = root.string("description").value_or("");
   std::vector<std::string> seen;
+  bool heading = false;
   for (const pugi::xml_node child : root.children({"page", "background", "panel", "figure",
                                                    "trajectories", "ground", "fonts", "timebar"})) {
     const std::string name = child.name();
@@ -223,11 +238,16 @@ ComicTemplate parse_template(std::string_view text, const std::string& file_name
     } else if (name == "ground") {
       read_ground(ElementReader(file, child, {"style", "color", "width"}), t.ground);
     } else if (name == "fonts") {
-      read_fonts(ElementReader(file, child, {"file"}), t, dirs);
+      heading = read_fonts(ElementReader(file, child, {"file"}), t, dirs);
     } else {
       read_timebar(ElementReader(file, child, {"axis-color", "link-color", "axis-width"}),
                    t.timebar);
     }
+  }
+  if (!heading) {
+    t.heading_font = t.header_font;
+    t.heading_font.size = t.header_font.size * kHeadingSizeOfHeader;
+    t.heading_font.align = TextAlign::kLeft;
   }
   for (const FontStyle* font : {&t.caption_font, &t.header_font, &t.footer_font}) {
     if (font->file.empty()) {

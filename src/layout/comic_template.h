@@ -101,6 +101,10 @@ struct ComicTemplate {
   } ground;
 
   FontStyle caption_font, header_font, footer_font;
+  // Headings inside the page: a catalog's section and motion headings
+  // (<fonts><heading>); where a template names none, the header's font,
+  // left-aligned, at kHeadingSizeOfHeader of its size.
+  FontStyle heading_font;
 
   struct Timebar {
     Color axis{0.2, 0.2, 0.2, 1};
@@ -112,6 +116,10 @@ struct ComicTemplate {
 // How much lighter (towards the panel fill) left limbs are drawn than right
 // ones where a template names no left colour.
 inline constexpr double kLeftToneDefault = 0.45;
+
+// A heading's size, where the template names none, as a share of its
+// header's: a line under the page's header, a step below it.
+inline constexpr double kHeadingSizeOfHeader = 0.9;
 
 // The colours subject `subject` (0-based) is drawn in: its trunk and head,
 // its left limbs, its right limbs.

@@ -54,6 +54,8 @@ const FontStyle& font_of(const ComicTemplate& look, FontRole role) {
       return look.header_font;
     case FontRole::kFooter:
       return look.footer_font;
+    case FontRole::kHeading:
+      return look.heading_font;
     case FontRole::kCaption:
       break;
   }
@@ -232,6 +234,7 @@ void paint_page(cairo_t* cr, const ComicDocument& document, const DocumentPage& 
     if (panel.caption) draw_placed(cr, *panel.caption, look);
   }
   if (page.axis) paint_axis(cr, *page.axis, look);
+  for (const PlacedText& text : page.texts) draw_placed(cr, text, look);
 }
 
 }  // namespace

@@ -10,4 +10,5 @@ dyncomic_test_suite(cli
     comic_command_test.cpp
     render_commands_test.cpp
     packaging_test.cpp
+    catalog_command_test.cpp
   LIBS dyncomic_test_cli dyncomic_test_pdf dyncomic::document PkgConfig::LIBZIP)

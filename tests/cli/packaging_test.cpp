@@ -57,7 +57,7 @@ TEST(Packaging, BashCompletionNamesEveryOptionOfEveryCommand) {
     ASSERT_TRUE(std::regex_search(script, match, definition)) << group;
     groups["$" + std::string(group)] = match[1];
   }
-  for (const char* command : {"info", "poses", "tree", "comic", "timebar", "demo"}) {
+  for (const char* command : {"info", "poses", "tree", "comic", "timebar", "demo", "catalog"}) {
     SCOPED_TRACE(command);
     std::smatch match;
     ASSERT_TRUE(std::regex_search(

@@ -17,8 +17,8 @@ namespace fs = std::filesystem;
 
 TEST(Resources, ShippedNames) {
   EXPECT_EQ(shipped_names(testing::project_data_dirs(), "layouts"),
-            (std::vector<std::string>{"a4-storyboard", "comic-book", "figure-strip",
-                                      "letter-landscape"}));
+            (std::vector<std::string>{"a4-catalog", "a4-storyboard", "comic-book", "figure-strip",
+                                      "letter-catalog", "letter-landscape"}));
   const auto templates = shipped_names(testing::project_data_dirs(), "templates");
   for (const char* name : {"blueprint", "classic", "paper"})
     EXPECT_NE(std::find(templates.begin(), templates.end(), name), templates.end()) << name;
@@ -30,8 +30,9 @@ TEST(Resources, UnknownNameListsShipped) {
     FAIL() << "no error";
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
-                 "a5-booklet: no such layout (shipped: a4-storyboard, comic-book, figure-strip, "
-                 "letter-landscape; or give the path of an XML file)");
+                 "a5-booklet: no such layout (shipped: a4-catalog, a4-storyboard, comic-book, "
+                 "figure-strip, letter-catalog, letter-landscape; or give the path of an XML "
+                 "file)");
   }
   EXPECT_THROW(load_template("nope", testing::project_data_dirs()), InputError);
 }
@@ -63,7 +64,7 @@ TEST(Resources, DataFoldersInOrder) {
   EXPECT_EQ(load_layout("studio", dirs).name, "studio");
   EXPECT_EQ(load_layout("a4-storyboard", dirs).name, "studio-a4");  // the first folder wins
   EXPECT_EQ(load_layout("letter-landscape", dirs).name, "letter-landscape");  // the next one
-  EXPECT_EQ(shipped_names(dirs, "layouts").front(), "a4-storyboard");
+  EXPECT_EQ(shipped_names(dirs, "layouts").front(), "a4-catalog");
   ::setenv("DYNCOMIC_DATA_DIR", dir.c_str(), 1);
   EXPECT_THROW(load_layout("studio", testing::project_data_dirs()), InputError);
   ::unsetenv("DYNCOMIC_DATA_DIR");

@@ -1,0 +1,103 @@
+// The motions of a catalog, each reduced to what its rows show: the
+// full-frame comic that best fills K rows of the content width (§6.3's
+// window, §6.1's motion database browser), built on a pool of threads.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "dyncomic/catalog/library.h"
+#include "dyncomic/compose/page_layout.h"
+#include "dyncomic/motion/load.h"
+#include "dyncomic/page/page_geometry.h"
+#include "dyncomic/snapshot/scene2d.h"
+#include "dyncomic/tree/snapshot_tree.h"
+
+namespace dyncomic {
+
+// A motion as its catalog rows show it. The plan is that of
+// plan_pages(tree, motion_rows_geometry(...), kFit): one page of K rows,
+// rows at y from the geometry's top margin; scenes[i] is the picture of the
+// i-th panel in reading order.
+struct CatalogMotion {
+  CatalogEntry entry;
+  int frame_count = 0;
+  double frame_time = 0;
+  PageLayout plan;
+  std::vector<Scene2D> scenes;
+  bool from_cache = false;
+
+  double duration() const { return frame_count * frame_time; }
+};
+
+// A motion left out, and why: the one-line message of its error
+// ("file:line: message").
+struct CatalogFailure {
+  CatalogEntry entry;
+  std::string message;
+};
+
+// The window of a motion's rows on a page of `page`: its content width,
+// `rows` rows (rows_per_page) of the page's panel height and no header or
+// footer, so that §6.3 (kFit) chooses the comic that fills them.
+PageGeometry motion_rows_geometry(const PageGeometry& page, int rows);
+
+// The tree of a tree JSON object (tree/tree_json.h, with scenes) and the
+// picture of every node, trajectories' joints numbered in the order their
+// names first appear. Throws RequestError ("tree") when it does not follow
+// the schema: nodes out of order, children that are no nodes, frames outside
+// the motion, a node without its scene.
+struct TreeWithScenes {
+  SnapshotTree tree;
+  std::vector<Scene2D> scenes;
+};
+TreeWithScenes tree_from_json(const nlohmann::json& json);
+
+// Reads the motion at `path` (motion/load.h), builds its tree on this thread
+// and every node's picture, as `dyncomic tree --json --scenes` writes them.
+std::string build_tree_json(const std::string& path, const LoadOptions& options);
+
+// What the catalog keeps of a motion: its kFit plan on `rows_geometry` and
+// the pictures of the plan's panels only.
+CatalogMotion catalog_motion(CatalogEntry entry, const nlohmann::json& tree_json,
+                             const PageGeometry& rows_geometry);
+
+struct CatalogBuildOptions {
+  LoadOptions load;
+  PageGeometry rows_geometry;  // motion_rows_geometry of the catalog's layout
+  // The tree cache (tree_cache.h); nullopt: every tree is built, none is kept.
+  std::optional<std::filesystem::path> cache;
+  int threads = 1;      // workers; at least 1
+  bool strict = false;  // stop at the first motion that cannot be read
+};
+
+// How far the build is, for a progress display. Called on the thread that
+// called build_catalog_motions, once a motion is done (and once at the start).
+struct CatalogProgress {
+  int done = 0, total = 0, failed = 0, cached = 0;
+  std::string current;  // the file just finished
+};
+
+struct CatalogBuild {
+  std::vector<CatalogMotion> motions;    // in the order of the entries
+  std::vector<CatalogFailure> failures;  // in the order of the entries
+};
+
+// Every entry's CatalogMotion: `threads` workers take the entries in order,
+// each reads its motion and builds its tree single-threaded (or takes it from
+// the cache, writing what it built), keeping only its CatalogMotion. A motion
+// that throws InputError or RequestError is a failure (with `strict`, no
+// further motion is started and the failures hold only the first in entry
+// order); std::bad_alloc is passed on. The result does not depend on the
+// number of threads or the cache.
+CatalogBuild build_catalog_motions(
+    std::span<const CatalogEntry> entries, const CatalogBuildOptions& options,
+    const std::function<void(const CatalogProgress&)>& progress = {});
+
+}  // namespace dyncomic

@@ -1,0 +1,128 @@
+#include "dyncomic/catalog/tree_cache.h"
+
+#include <array>
+#include <atomic>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+#include <xxhash.h>
+
+#include <nlohmann/json.hpp>
+
+#include "dyncomic/common/error.h"
+#include "dyncomic/common/str_cat.h"
+#include "dyncomic/common/version.h"
+
+namespace dyncomic {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::string_view kCacheFormat = "dyncomic-tree-cache";
+
+// The options that change the poses a load gives, as text: part of the key.
+std::string options_text(const LoadOptions& o) {
+  std::ostringstream out;
+  out << "up=" << (o.up ? static_cast<int>(*o.up) : -1)
+      << ";first=" << (o.first_frame ? *o.first_frame : -1)
+      << ";last=" << (o.last_frame ? *o.last_frame : -1) << ";space=" << static_cast<int>(o.space)
+      << ";format=" << static_cast<int>(o.format) << ";fps=";
+  if (o.fps) {
+    char text[40];
+    std::snprintf(text, sizeof text, "%.17g", *o.fps);
+    out << text;
+  }
+  out << ";animation=" << o.animation.size() << ':' << o.animation
+      << ";skeleton=" << o.skeleton.size() << ':' << o.skeleton << ";array=" << o.array.size()
+      << ':' << o.array;
+  return out.str();
+}
+
+}  // namespace
+
+std::string tree_cache_key(std::string_view file_bytes, const LoadOptions& options) {
+  XXH3_state_t* state = XXH3_createState();
+  if (state == nullptr) throw std::bad_alloc();
+  XXH3_128bits_reset(state);
+  const std::string head =
+      str_cat(kCacheFormat, "\n", version(), "\n", options_text(options), "\n");
+  XXH3_128bits_update(state, head.data(), head.size());
+  XXH3_128bits_update(state, file_bytes.data(), file_bytes.size());
+  const XXH128_hash_t hash = XXH3_128bits_digest(state);
+  XXH3_freeState(state);
+  char hex[33];
+  std::snprintf(hex, sizeof hex, "%016llx%016llx", static_cast<unsigned long long>(hash.high64),
+                static_cast<unsigned long long>(hash.low64));
+  return hex;
+}
+
+std::string read_file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError({path, 0, 0}, "cannot open the file");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (in.bad()) throw InputError({path, 0, 0}, "cannot read the file");
+  return std::move(bytes).str();
+}
+
+fs::path tree_cache_path(const fs::path& dir, const std::string& key) {
+  return dir / (key + ".json");
+}
+
+std::string tree_cache_entry(const std::string& key, const std::string& file_name,
+                             const std::string& tree_json) {
+  using Json = nlohmann::ordered_json;
+  return str_cat("{\n\"format\": ", Json(kCacheFormat).dump(),
+                 ",\n\"version\": ", Json(version()).dump(), ",\n\"key\": ", Json(key).dump(),
+                 ",\n\"file\": ", Json(file_name).dump(), ",\n\"tree\": ", tree_json, "}\n");
+}
+
+std::optional<nlohmann::json> read_tree_cache(const fs::path& dir, const std::string& key) {
+  std::ifstream in(tree_cache_path(dir, key), std::ios::binary);
+  if (!in) return std::nullopt;
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) return std::nullopt;
+  nlohmann::json entry = nlohmann::json::parse(text.str(), nullptr, false);
+  if (entry.is_discarded() || !entry.is_object()) return std::nullopt;
+  const auto is = [&](const char* field, std::string_view value) {
+    const auto it = entry.find(field);
+    return it != entry.end() && it->is_string() && it->get<std::string>() == value;
+  };
+  if (!is("format", kCacheFormat) || !is("version", version()) || !is("key", key))
+    return std::nullopt;
+  const auto tree = entry.find("tree");
+  if (tree == entry.end() || !tree->is_object()) return std::nullopt;
+  return std::move(*tree);
+}
+
+bool write_tree_cache(const fs::path& dir, const std::string& key, const std::string& entry) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) return false;
+  // A name no other writer uses: this process and thread, and a counter.
+  static std::atomic<unsigned> counter{0};
+  const fs::path temporary =
+      dir / str_cat(".", key, ".", std::to_string(::getpid()), ".",
+                    std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())), ".",
+                    std::to_string(counter.fetch_add(1)), ".tmp");
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out.write(entry.data(), static_cast<std::streamsize>(entry.size()));
+    out.close();
+    if (!out) {
+      fs::remove(temporary, error);
+      return false;
+    }
+  }
+  fs::rename(temporary, tree_cache_path(dir, key), error);
+  if (error) {
+    fs::remove(temporary, error);
+    return false;
+  }
+  return true;
+}
+
+}  // namespace dyncomic
