@@ -14,6 +14,7 @@ option(DYNCOMIC_BUILD_TESTS "Build the test suite" ON)
 option(DYNCOMIC_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark)" ON)
 option(DYNCOMIC_WERROR "Treat warnings as errors" OFF)
 option(DYNCOMIC_SANITIZERS "Instrument with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DYNCOMIC_TSAN "Instrument with ThreadSanitizer (.ci/check-tsan)" OFF)
 
 # Warnings on everywhere, none left (see docs/conventions.md).
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
@@ -36,6 +37,17 @@ if(DYNCOMIC_SANITIZERS)
     add_compile_options(-Wno-maybe-uninitialized)
   endif()
   add_link_options(-fsanitize=address,undefined)
+endif()
+# Data races in the stages that run on several threads (.ci/check-tsan).
+if(DYNCOMIC_TSAN)
+  if(DYNCOMIC_SANITIZERS)
+    message(FATAL_ERROR "DYNCOMIC_TSAN and DYNCOMIC_SANITIZERS exclude each other")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized -Wno-tsan)
+  endif()
+  add_link_options(-fsanitize=thread)
 endif()
 
 # Dependencies: Debian 12 packages (.ci/debian-packages; docs/dependencies.md

@@ -48,7 +48,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dyncomicConfig.cmake
 # pkg-config: the static libraries in link order, their dependencies public
 # (a static library's users link them).
 set(pc_libs "")
-foreach(stage render catalog document layout compose tree snapshot motion page common)
+foreach(stage explore render catalog document layout compose tree snapshot motion page common)
   string(APPEND pc_libs " -ldyncomic_${stage}")
 endforeach()
 # The catalog's libraries without a pkg-config module of their own (libcsv)

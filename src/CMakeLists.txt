@@ -51,6 +51,7 @@ add_subdirectory(layout)
 add_subdirectory(document)
 add_subdirectory(catalog)
 add_subdirectory(render)
+add_subdirectory(explore)
 
 add_library(dyncomic_pipeline INTERFACE)
 add_library(dyncomic::pipeline ALIAS dyncomic_pipeline)
@@ -58,6 +59,7 @@ set_target_properties(dyncomic_pipeline PROPERTIES EXPORT_NAME pipeline)
 install(TARGETS dyncomic_pipeline EXPORT dyncomicTargets COMPONENT development)
 target_link_libraries(dyncomic_pipeline INTERFACE
   dyncomic::common dyncomic::page dyncomic::motion dyncomic::snapshot dyncomic::tree
-  dyncomic::compose dyncomic::layout dyncomic::document dyncomic::catalog dyncomic::render)
+  dyncomic::compose dyncomic::layout dyncomic::document dyncomic::catalog dyncomic::render
+  dyncomic::explore)
 
 add_subdirectory(cli)

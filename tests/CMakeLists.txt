@@ -49,7 +49,9 @@ add_subdirectory(layout)
 add_subdirectory(document)
 add_subdirectory(catalog)
 add_subdirectory(render)
+add_subdirectory(explore)
 add_subdirectory(cli)
+add_subdirectory(browser)
 
 # The one test of src/ as a whole: the order of its stages.
 add_executable(stage_order_tests stage_order_test.cpp)

@@ -34,9 +34,10 @@ const std::map<std::string, std::set<std::string>>& stage_order() {
       {"catalog",
        {"common", "page", "layout", "motion", "snapshot", "tree", "compose", "document"}},
       {"render", {"common", "page", "layout", "snapshot", "document"}},
+      {"explore", {"common", "page", "layout", "motion", "snapshot", "tree", "compose"}},
       {"cli",
        {"common", "page", "layout", "motion", "snapshot", "tree", "compose", "document", "catalog",
-        "render"}},
+        "render", "explore"}},
   };
   return order;
 }

@@ -162,7 +162,10 @@ TreeWithScenes tree_from_json(const nlohmann::json& json) {
 std::string build_tree_json(const std::string& path, const LoadOptions& options) {
   const Poses poses = load_motion(path, options).poses;
   const BodyAnalysis body = analyze_body(poses);
-  const SnapshotTree tree = build_snapshot_tree(poses, body);
+  // On this thread alone: the catalog's pool is the parallelism.
+  TreeOptions single;
+  single.threads = 1;
+  const SnapshotTree tree = build_snapshot_tree(poses, body, single);
   return snapshot_tree_json(tree, poses, make_tree_scenes(tree, poses, body.body));
 }
 

@@ -14,7 +14,8 @@ add_executable(dyncomic
   comic_command.cpp
   timebar_command.cpp
   demo_command.cpp
-  catalog_command.cpp)
+  catalog_command.cpp
+  explore_command.cpp)
 target_link_libraries(dyncomic PRIVATE dyncomic::pipeline CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Every command file includes CLI11, whose inline code each compiles again:
 # option parsing needs no -O3, and at -O1 the command's own files build in

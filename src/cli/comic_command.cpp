@@ -34,6 +34,7 @@ struct ComicOptions {
   std::optional<double> threshold;                   // --threshold T
   bool fit = false;                                  // --fit
   std::string timebar;                               // --timebar WIDTH (a length), "" = none
+  std::string cut;                                   // --cut SPEC|@FILE, "" = none
   std::string page;                                  // --page WxH or a name, "" = the layout's page
   std::string layout = std::string(kDefaultLayout);  // --layout NAME|FILE
   std::string floor_map = "auto";                    // --floor-map on|off|auto
@@ -52,6 +53,9 @@ std::string footer() {
          "  --fit          the comic that best fills one page (§6.3)\n"
          "  --timebar W    a comic-guided time bar W long: one row, panels over their frames "
          "(§6.2)\n"
+         "  --cut SPEC     the panels of these frame ranges, each a node of the tree, as\n"
+         "                 0-120,121-300,301-779 (or @FILE holding them: what `dyncomic\n"
+         "                 explore`'s page shows and saves)\n"
          "Comics longer than a page continue over as many pages as they need, rows spread\n"
          "evenly. Margins, panel height, caption band, gutters, header and footer come from\n"
          "the layout. Lengths take a unit: mm, cm, in, pt (1/72 in) or px (1/96 in), as in\n"
@@ -102,6 +106,8 @@ CheckedOptions check_options(const ComicOptions& options, const PageGeometry& la
     checked.request = {.mode = Mode::kFit};
   } else if (timebar_width) {
     checked.request = {.mode = Mode::kTimebar, .timebar_width = *timebar_width};
+  } else if (!options.cut.empty()) {
+    checked.request = {.mode = Mode::kCut, .cut = cut_option(options.cut)};
   }
   checked.geometry = page_geometry(options, layout_page, timebar_width);
   // The planner's own checks, before the motion is read.
@@ -110,7 +116,8 @@ CheckedOptions check_options(const ComicOptions& options, const PageGeometry& la
 }
 
 void run_comic(const ComicOptions& options) {
-  name_option_values({{"timebar_width", options.timebar}, {"page", options.page}});
+  name_option_values(
+      {{"timebar_width", options.timebar}, {"page", options.page}, {"cut", options.cut}});
   // Everything the command line names is checked before the motion is read.
   const Layout layout = load_layout(options.layout, data_dirs());
   const CheckedOptions checked = check_options(options, layout.geometry);
@@ -121,14 +128,16 @@ void run_comic(const ComicOptions& options) {
     look = load_template(options.render.look, data_dirs());
   }
 
-  const std::string inputs[] = {options.input.path, layout.source, look ? look->source : ""};
+  const std::string cut_file = options.cut.starts_with('@') ? options.cut.substr(1) : "";
+  const std::string inputs[] = {options.input.path, layout.source, look ? look->source : "",
+                                cut_file};
   check_output_path("-o", options.render.output, inputs);
   check_output_path("--plan", options.plan_path, inputs);
   check_distinct_outputs("-o", options.render.output, "--plan", options.plan_path);
 
   const Poses poses = load_poses(options.input);
   const BodyAnalysis body = analyze_body(poses);
-  const SnapshotTree tree = build_snapshot_tree(poses, body);
+  const SnapshotTree tree = build_snapshot_tree(poses, body, {.threads = options.input.jobs});
   // A floor map on every page where asked (or, by default, where the body
   // travels), above the rows in the header band.
   const bool floor_map = checked.request.mode != PlanRequest::Mode::kTimebar &&
@@ -166,6 +175,7 @@ void add_comic_command(CLI::App& app) {
       "comic",
       "Draw a full-frame comic of a motion on pages: PDF, SVG or PNG (-o), plan as JSON (--plan)");
   add_motion_input(*command, options->input);
+  add_jobs_option(*command, options->input.jobs);
   command
       ->add_option("--plan", options->plan_path,
                    "Write the page plan as JSON to FILE ('-': standard output): pages, rows "
@@ -189,6 +199,13 @@ void add_comic_command(CLI::App& app) {
                                    "A comic-guided time bar WIDTH long (a length: 180mm): one "
                                    "row whose panels sit over their frames (§6.2)")
                       ->type_name("WIDTH");
+  auto* cut = command
+                  ->add_option("--cut", options->cut,
+                               "Exactly the panels of these frame ranges, each a node of the "
+                               "snapshot tree, covering the frames in order: "
+                               "0-120,121-300,301-779, or @FILE holding them (a plan file of "
+                               "dyncomic explore's page; # starts a comment)")
+                  ->type_name("SPEC|@FILE");
   command
       ->add_option("--page", options->page,
                    "Page size WIDTHxHEIGHT with units (210mmx297mm) or a name (A4, Letter, "
@@ -212,6 +229,7 @@ void add_comic_command(CLI::App& app) {
   panels->excludes(threshold)->excludes(fit)->excludes(timebar);
   threshold->excludes(fit)->excludes(timebar);
   fit->excludes(timebar);
+  for (auto* mode : {panels, threshold, fit, timebar}) cut->excludes(mode);
   command->footer(footer());
   command->callback([options] { run_comic(*options); });
 }

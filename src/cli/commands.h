@@ -48,5 +48,6 @@ void add_comic_command(CLI::App& app);
 void add_timebar_command(CLI::App& app);
 void add_demo_command(CLI::App& app);
 void add_catalog_command(CLI::App& app);
+void add_explore_command(CLI::App& app);
 
 }  // namespace dyncomic::cli

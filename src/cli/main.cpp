@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   dyncomic::cli::add_timebar_command(app);
   dyncomic::cli::add_demo_command(app);
   dyncomic::cli::add_catalog_command(app);
+  dyncomic::cli::add_explore_command(app);
 
   // CLI11 would answer a mistyped command with "A subcommand is required";
   // name it instead.

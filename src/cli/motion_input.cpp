@@ -11,6 +11,15 @@
 
 namespace dyncomic::cli {
 
+void add_jobs_option(CLI::App& command, int& jobs) {
+  command
+      .add_option("-j,--jobs", jobs,
+                  "Threads that build the snapshot tree (default 0: one per core); the tree is "
+                  "the same for every count")
+      ->check(CLI::NonNegativeNumber)
+      ->type_name("N");
+}
+
 void add_motion_input(CLI::App& command, MotionInput& input, bool with_up, bool with_frames) {
   command
       .add_option("MOTION", input.path,

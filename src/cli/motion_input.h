@@ -16,6 +16,7 @@ struct MotionInput {
   std::string format;                      // --input-format: "" = from the extension
   double fps = 0;                          // --fps: 0 = the file's own rate
   std::string animation, skeleton, array;  // --animation, --skeleton, --array
+  int jobs = 0;  // -j: tree-building threads (add_jobs_option); 0 = one per core
 };
 
 // Adds the positional MOTION argument and the options of every format
@@ -23,6 +24,11 @@ struct MotionInput {
 // with_frames add --up and --frames.
 void add_motion_input(CLI::App& command, MotionInput& input, bool with_up = true,
                       bool with_frames = true);
+
+// Adds -j/--jobs N to a command that builds a snapshot tree: the threads
+// that build it (0, the default, for one per core; the tree is the same for
+// every count).
+void add_jobs_option(CLI::App& command, int& jobs);
 
 // The library's options for `input` in `space`. Throws UsageError for an
 // --up, --frames or --input-format that does not parse.

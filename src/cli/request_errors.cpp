@@ -44,6 +44,7 @@ std::string option_for_field(const std::string& field) {
       {"floor_map", "--floor-map"},
       {"sort", "--sort"},
       {"group_by", "--group-by"},
+      {"cut", "--cut"},
   };
   for (const auto& [known, option] : kOptions)
     if (known == field) return std::string(option);

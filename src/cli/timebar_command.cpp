@@ -40,7 +40,7 @@ void run(const TimebarOptions& options) {
 
   const Poses poses = load_poses(options.input);
   const BodyAnalysis body = analyze_body(poses);
-  const SnapshotTree tree = build_snapshot_tree(poses, body);
+  const SnapshotTree tree = build_snapshot_tree(poses, body, {.threads = options.input.jobs});
   // The figure's page is planned as `comic --timebar` plans a layout's (§6.2).
   PlanRequest request;
   request.mode = PlanRequest::Mode::kTimebar;
@@ -69,6 +69,7 @@ void add_timebar_command(CLI::App& app) {
       "with ticks at panel boundaries (above) and at round times (below). A long trajectory\n"
       "over a short stretch of the axis is a fast motion.");
   add_motion_input(*command, options->input);
+  add_jobs_option(*command, options->input.jobs);
   command
       ->add_option("--width", options->width,
                    "Width of the whole figure, with a unit (default 180mm)")

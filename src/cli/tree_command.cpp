@@ -86,6 +86,7 @@ void add_tree_command(CLI::App& app) {
       "the picture itself in picture units (docs/scene-format.md). The same input always gives\n"
       "the same JSON, byte for byte.");
   add_motion_input(*command, options->input);
+  add_jobs_option(*command, options->input.jobs);
   command
       ->add_option("--json", options->json,
                    "Write the tree as JSON to FILE ('-' for standard output; the summary then "
@@ -118,7 +119,7 @@ void add_tree_command(CLI::App& app) {
     const auto start = std::chrono::steady_clock::now();
     const Poses poses = load_poses(options->input);
     const BodyAnalysis body = analyze_body(poses);
-    const SnapshotTree tree = build_snapshot_tree(poses, body);
+    const SnapshotTree tree = build_snapshot_tree(poses, body, {.threads = options->input.jobs});
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const bool with_scenes = options->scenes || !options->cache.empty();

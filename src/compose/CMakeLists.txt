@@ -3,6 +3,7 @@
 dyncomic_stage(compose
   SOURCES
     complexity_cuts.cpp
+    cut_ranges.cpp
     page_planner.cpp
     panel_width.cpp
     row_wrapping.cpp

@@ -12,6 +12,7 @@
 
 #include "dyncomic/common/error.h"
 #include "dyncomic/compose/complexity_cuts.h"
+#include "dyncomic/compose/cut_ranges.h"
 #include "dyncomic/compose/panel_width.h"
 #include "dyncomic/compose/row_wrapping.h"
 #include "dyncomic/compose/timebar.h"
@@ -205,6 +206,8 @@ std::string plan_mode_name(PlanRequest::Mode mode) {
       return "fit";
     case PlanRequest::Mode::kTimebar:
       return "timebar";
+    case PlanRequest::Mode::kCut:
+      return "cut";
   }
   return "default";
 }
@@ -213,6 +216,8 @@ void check_plan_request(const PageGeometry& geometry, const PlanRequest& request
   using Mode = PlanRequest::Mode;
   if (request.mode == Mode::kPanels && request.panels < 1)
     throw RequestError("panels", std::to_string(request.panels), "a comic has 1 panel or more");
+  if (request.mode == Mode::kCut && request.cut.empty())
+    throw RequestError("cut", "a comic has 1 panel or more: give its frame ranges");
   if (request.mode == Mode::kThreshold && !std::isfinite(request.threshold)) {
     throw RequestError("threshold", number_text(request.threshold),
                        "the complexity threshold must be a finite number");
@@ -338,6 +343,9 @@ PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
       break;
     case Mode::kDefault:
       cut = cut_by_threshold(tree, kDefaultComplexityThreshold);
+      break;
+    case Mode::kCut:
+      cut = cut_of_ranges(tree, request.cut);
       break;
     case Mode::kFit:
     case Mode::kTimebar:

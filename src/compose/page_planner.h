@@ -1,7 +1,8 @@
 // Planning pages: from a tree and page geometry to a PageLayout (§6.3).
 //
 // How the modes fill pages (docs/composition.md says more):
-// - kPanels, kThreshold, kDefault: the cut is given (cut_with_panels,
+// - kPanels, kThreshold, kDefault, kCut: the cut is given (kCut: by its
+//   frame ranges, cut_of_ranges) (cut_with_panels,
 //   cut_by_threshold); its panels are wrapped into the number of rows of least
 //   §6.3 cost (wrap_rows_any_count) among rows that justification need not
 //   shrink below kMinRowScale, and the rows are spread as evenly as
@@ -30,18 +31,23 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "dyncomic/common/frame_range.h"
 #include "dyncomic/compose/page_layout.h"
 #include "dyncomic/tree/snapshot_tree.h"
 
 namespace dyncomic {
 
 struct PlanRequest {
-  enum class Mode { kDefault, kPanels, kThreshold, kFit, kTimebar };
+  enum class Mode { kDefault, kPanels, kThreshold, kFit, kTimebar, kCut };
   Mode mode = Mode::kDefault;
   int panels = 0;            // kPanels
   double threshold = 0;      // kThreshold
   double timebar_width = 0;  // kTimebar: bar width in points
+  // kCut: the panels' frame ranges, each a node of the tree (cut_of_ranges),
+  // tiling the frames in order: a comic picked by hand.
+  std::vector<FrameRange> cut = {};
 };
 
 // The combining complexity below which kDefault collapses a node (§6.1's
@@ -83,16 +89,18 @@ int rows_per_page(const PageGeometry& geometry);
 // RequestError naming the field when the geometry has a problem ("page",
 // page_geometry_problem), kPanels asks for fewer than 1 panel ("panels"),
 // the threshold is not a finite number ("threshold"), or the time bar is not
-// positive or longer than the page's content width ("timebar_width").
+// positive or longer than the page's content width ("timebar_width"), or
+// kCut gives no ranges ("cut").
 void check_plan_request(const PageGeometry& geometry, const PlanRequest& request);
 
 // Lays the requested comic out on pages of `geometry`. Throws RequestError
-// as check_plan_request does, and ("panels") when kPanels asks for more
-// panels than the tree has leaves.
+// as check_plan_request does, ("panels") when kPanels asks for more
+// panels than the tree has leaves, and ("cut") when kCut's ranges are not
+// nodes of the tree tiling its frames (cut_of_ranges).
 PageLayout plan_pages(const SnapshotTree& tree, const PageGeometry& geometry,
                       const PlanRequest& request);
 
-// The mode's name in the plan: "default", "panels", "threshold", "fit", "timebar".
+// The mode's name in the plan: "default", "panels", "threshold", "fit", "timebar", "cut".
 std::string plan_mode_name(PlanRequest::Mode mode);
 
 // The plan as JSON (schema in docs/composition.md): page (width, height,

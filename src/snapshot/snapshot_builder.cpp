@@ -315,6 +315,21 @@ double polyline_length(const std::vector<Eigen::Vector2d>& points) {
 
 }  // namespace
 
+PictureProjection picture_projection(const Poses& poses, const BodyModel& body,
+                                     const Snapshot& snapshot) {
+  require_range(poses, snapshot.range);
+  const Framing framing = frame_scene(poses, body, snapshot);
+  const ScreenBasis& basis = framing.basis;
+  // Framing::to_picture of ScreenBasis::project, written out: x = (p − c)·right
+  // − min.x, y = max.y − (p − c)·up, both × scale.
+  PictureProjection projection;
+  projection.linear.row(0) = framing.scale * basis.right.transpose();
+  projection.linear.row(1) = -framing.scale * basis.up.transpose();
+  projection.offset = {-framing.scale * (basis.centre.dot(basis.right) + framing.bounds.min.x()),
+                       framing.scale * (framing.bounds.max.y() + basis.centre.dot(basis.up))};
+  return projection;
+}
+
 Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& snapshot) {
   require_range(poses, snapshot.range);
   const FrameRange range = snapshot.range;

@@ -67,6 +67,17 @@ Snapshot make_snapshot(const Poses& poses, FrameRange range, const SnapshotConte
 // (BodyAnalysis::body).
 Scene2D make_scene(const Poses& poses, const BodyModel& body, const Snapshot& snapshot);
 
+// The map make_scene takes a world point of the snapshot to its picture with,
+// before rounding: picture = linear × world + offset (picture units, y down).
+// A page that animates the figure in the snapshot's own view (the explorer,
+// docs/explorer.md) projects every frame's joints with it.
+struct PictureProjection {
+  Eigen::Matrix<double, 2, 3> linear = Eigen::Matrix<double, 2, 3>::Zero();
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();
+};
+PictureProjection picture_projection(const Poses& poses, const BodyModel& body,
+                                     const Snapshot& snapshot);
+
 // make_scene(...).aspect(), without building the picture: one pass over the
 // frames instead of simplifying trajectories (the tree needs it for every node).
 double scene_aspect(const Poses& poses, const BodyModel& body, const Snapshot& snapshot);

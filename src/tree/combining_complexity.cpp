@@ -219,9 +219,15 @@ CombiningComplexity combining_complexity(const Eigen::Vector3d& view_a, FrameRan
                                          const Eigen::Vector3d& view_b, FrameRange b,
                                          const PoseClouds& clouds, double frame_time,
                                          PoseComplexityMethod method) {
+  return combine_terms(view_a, a, view_b, b, pose_complexity(clouds, a, b, method), frame_time);
+}
+
+CombiningComplexity combine_terms(const Eigen::Vector3d& view_a, FrameRange a,
+                                  const Eigen::Vector3d& view_b, FrameRange b,
+                                  double raw_pose_complexity, double frame_time) {
   CombiningComplexity c;
   c.plane = plane_term(view_a, view_b);
-  c.raw_pose = pose_complexity(clouds, a, b, method);
+  c.raw_pose = raw_pose_complexity;
   c.pose = pose_term(c.raw_pose);
   c.length = length_term(a, b, frame_time);
   c.total = kPlaneWeight * c.plane + kPoseWeight * c.pose + kLengthWeight * c.length;

@@ -106,5 +106,12 @@ CombiningComplexity combining_complexity(
     const Eigen::Vector3d& view_a, FrameRange a, const Eigen::Vector3d& view_b, FrameRange b,
     const PoseClouds& clouds, double frame_time,
     PoseComplexityMethod method = PoseComplexityMethod::kSampled);
+// Eq. 9 from a C_pose computed apart (the tree builder computes C_pose and
+// the views on several threads): combining_complexity(...) is
+// combine_terms(view_a, a, view_b, b, pose_complexity(clouds, a, b, method),
+// frame_time), bit for bit.
+CombiningComplexity combine_terms(const Eigen::Vector3d& view_a, FrameRange a,
+                                  const Eigen::Vector3d& view_b, FrameRange b,
+                                  double raw_pose_complexity, double frame_time);
 
 }  // namespace dyncomic

@@ -1,5 +1,6 @@
 #include "dyncomic/tree/tree_builder.h"
 
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "dyncomic/common/error.h"
+#include "dyncomic/common/worker_pool.h"
 #include "dyncomic/motion/normalize.h"
 #include "dyncomic/snapshot/segmentation.h"
 #include "dyncomic/snapshot/snapshot_builder.h"
@@ -38,6 +40,7 @@ SnapshotTree build_snapshot_tree(const Poses& poses, const BodyAnalysis& analysi
   if (analysis.clouds.size() != poses.frame_count ||
       analysis.clouds.point_count != analysis.body.point_count())
     throw RequestError("body", "the body analysis is not of these poses (analyze_body(poses))");
+  const int threads = resolve_thread_count(options.threads, "threads");
   SnapshotTree tree;
   tree.frame_count = poses.frame_count;
   tree.frame_time = poses.frame_time;
@@ -59,15 +62,43 @@ SnapshotTree build_snapshot_tree(const Poses& poses, const BodyAnalysis& analysi
 
   const int leaf_count = static_cast<int>(leaves.size());
   const int node_count = 2 * leaf_count - 1;
-  tree.nodes.reserve(static_cast<std::size_t>(node_count));
-  auto add_node = [&](FrameRange range) {
-    SnapshotNode node;
+  // Every node's slot exists before any thread writes one.
+  tree.nodes.resize(static_cast<std::size_t>(node_count));
+  auto make_node = [&](int index, FrameRange range) {
+    SnapshotNode& node = tree.nodes[index];
     node.snapshot = make_snapshot(poses, range, context);
     node.aspect = scene_aspect(poses, body, node.snapshot);
-    tree.nodes.push_back(std::move(node));
-    return static_cast<int>(tree.nodes.size()) - 1;
   };
-  for (const FrameRange& leaf : leaves) add_node(leaf);
+  WorkerPool pool(threads);
+  pool.run(leaf_count, [&](int i) { make_node(i, leaves[i]); });
+
+  // C_pose (Eq. 4) in halves, so that two threads share one candidate:
+  // half 0 is the sum from `a` to `b`, half 1 from `b` to `a`, and
+  // pose_complexity adds them in that order. The exact method computes both
+  // in one pass, as half 0.
+  const bool sampled = options.pose_complexity == PoseComplexityMethod::kSampled;
+  auto pose_half = [&](FrameRange a, FrameRange b, int half) {
+    if (sampled)
+      return half == 0 ? directed_pose_complexity(clouds, a, b)
+                       : directed_pose_complexity(clouds, b, a);
+    return half == 0 ? pose_complexity(clouds, a, b, options.pose_complexity) : 0.0;
+  };
+  auto range_of = [&](int index) { return tree.nodes[index].snapshot.range; };
+
+  std::priority_queue<Candidate, std::vector<Candidate>, LaterOrMoreComplex> queue;
+  auto consider = [&](int left, int right, double raw_pose) {
+    const Snapshot& a = tree.nodes[left].snapshot;
+    const Snapshot& b = tree.nodes[right].snapshot;
+    queue.push({combine_terms(a.view_direction, a.range, b.view_direction, b.range, raw_pose,
+                              poses.frame_time),
+                a.range.first, left, right});
+  };
+  {
+    std::vector<double> halves(static_cast<std::size_t>(2 * std::max(leaf_count - 1, 0)));
+    pool.run(static_cast<int>(halves.size()),
+             [&](int t) { halves[t] = pose_half(leaves[t / 2], leaves[t / 2 + 1], t % 2); });
+    for (int i = 0; i + 1 < leaf_count; ++i) consider(i, i + 1, halves[2 * i] + halves[2 * i + 1]);
+  }
 
   // The live nodes, left to right, as a doubly linked list over node indices.
   std::vector<int> prev(static_cast<std::size_t>(node_count), -1);
@@ -79,44 +110,45 @@ SnapshotTree build_snapshot_tree(const Poses& poses, const BodyAnalysis& analysi
     live[i] = 1;
   }
 
-  std::priority_queue<Candidate, std::vector<Candidate>, LaterOrMoreComplex> queue;
-  auto consider = [&](int left, int right) {
-    if (left < 0 || right < 0) return;
-    const Snapshot& a = tree.nodes[left].snapshot;
-    const Snapshot& b = tree.nodes[right].snapshot;
-    queue.push({combining_complexity(a.view_direction, a.range, b.view_direction, b.range, clouds,
-                                     poses.frame_time, options.pose_complexity),
-                a.range.first, left, right});
-  };
-  for (int i = 0; i + 1 < leaf_count; ++i) consider(i, i + 1);
-
+  int merged = leaf_count;  // the next node's index
   while (!queue.empty()) {
     const Candidate best = queue.top();
     queue.pop();
     // Stale: one side has merged since (its neighbour changed).
     if (!live[best.left] || !live[best.right] || next[best.left] != best.right) continue;
 
-    const FrameRange range{tree.nodes[best.left].snapshot.range.first,
-                           tree.nodes[best.right].snapshot.range.last};
-    const int merged = add_node(range);
-    SnapshotNode& node = tree.nodes[merged];
+    const int node_index = merged++;
+    const FrameRange range{range_of(best.left).first, range_of(best.right).last};
+    const int before = prev[best.left], after = next[best.right];
+    // The merged node's snapshot and the C_pose halves of its candidates
+    // with its neighbours (before, node) and (node, after): independent.
+    std::array<double, 4> halves{};
+    pool.run(5, [&](int t) {
+      if (t == 0) return make_node(node_index, range);
+      const int half = (t - 1) % 2;
+      if (t <= 2 && before >= 0) halves[t - 1] = pose_half(range_of(before), range, half);
+      if (t >= 3 && after >= 0) halves[t - 1] = pose_half(range, range_of(after), half);
+    });
+
+    SnapshotNode& node = tree.nodes[node_index];
     node.children = {best.left, best.right};
     node.complexity = best.complexity.total;
     node.plane_term = best.complexity.plane;
     node.pose_term = best.complexity.pose;
     node.length_term = best.complexity.length;
     node.raw_pose_complexity = best.complexity.raw_pose;
-    tree.nodes[best.left].parent = tree.nodes[best.right].parent = merged;
+    tree.nodes[best.left].parent = tree.nodes[best.right].parent = node_index;
 
     live[best.left] = live[best.right] = 0;
-    live[merged] = 1;
-    prev[merged] = prev[best.left];
-    next[merged] = next[best.right];
-    if (prev[merged] >= 0) next[prev[merged]] = merged;
-    if (next[merged] >= 0) prev[next[merged]] = merged;
-    consider(prev[merged], merged);
-    consider(merged, next[merged]);
+    live[node_index] = 1;
+    prev[node_index] = before;
+    next[node_index] = after;
+    if (before >= 0) next[before] = node_index;
+    if (after >= 0) prev[after] = node_index;
+    if (before >= 0) consider(before, node_index, halves[0] + halves[1]);
+    if (after >= 0) consider(node_index, after, halves[2] + halves[3]);
   }
+  assert(merged == node_count);
   tree.root = static_cast<int>(tree.nodes.size()) - 1;
   assert(static_cast<int>(tree.nodes.size()) == node_count);
   return tree;

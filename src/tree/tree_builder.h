@@ -12,14 +12,22 @@ namespace dyncomic {
 // calibration and for measuring the sampled one).
 struct TreeOptions {
   PoseComplexityMethod pose_complexity = PoseComplexityMethod::kSampled;
+  // Threads that build the tree (the calling one included): 0 for one per
+  // core (default_thread_count), 1 to build it on the calling thread alone
+  // (for callers that build many trees in a pool of their own). The leaf
+  // snapshots, the first candidate merges and, at every merge, the merged
+  // node's snapshot and the two new candidates' C_pose halves are
+  // independent; each lands in its own slot, and the tree is the same, bit
+  // for bit, for every count.
+  int threads = 0;
 };
 
 // Segments the motion (§5.1), makes a snapshot per leaf, then repeatedly
 // merges the adjacent pair of least combining complexity (Eq. 9) until one
 // root remains. `body` is analyze_body(poses), which the caller keeps for
 // drawing the tree's snapshots. Deterministic. Throws RequestError for
-// poses that are not normalised (require_normalized) or a body analysis
-// ("body") of other poses.
+// poses that are not normalised (require_normalized), a body analysis
+// ("body") of other poses or a negative thread count ("threads").
 SnapshotTree build_snapshot_tree(const Poses& poses, const BodyAnalysis& body,
                                  const TreeOptions& options = {});
 

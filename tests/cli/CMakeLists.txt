@@ -8,6 +8,7 @@ dyncomic_test_suite(cli
     format_input_test.cpp
     tree_command_test.cpp
     comic_command_test.cpp
+    explore_command_test.cpp
     render_commands_test.cpp
     packaging_test.cpp
     catalog_command_test.cpp

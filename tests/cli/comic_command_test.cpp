@@ -353,3 +353,64 @@ TEST(ComicCommand, BadInputExitsOneAndWritesNothing) {
 
 }  // namespace
 }  // namespace dyncomic
+
+namespace dyncomic {
+namespace {
+
+// The frame ranges of a plan's panels, in reading order, as --cut reads them.
+std::string plan_cut(const json& plan) {
+  std::string cut;
+  for (const json& page : plan["pages"])
+    for (const json& row : page["rows"])
+      for (const json& panel : row["panels"])
+        cut += (cut.empty() ? "" : ",") + std::to_string(panel["first"].get<int>()) + "-" +
+               std::to_string(panel["last"].get<int>());
+  return cut;
+}
+
+TEST(ComicCommand, CutPrintsThePanelsOfItsFrameRanges) {
+  const int leaves = leaf_count(kExample);
+  for (int k = 1; k <= leaves; ++k) {
+    SCOPED_TRACE(k);
+    json by_count = plan_of(kExample, {"--panels", std::to_string(k)});
+    json by_cut = plan_of(kExample, {"--cut", plan_cut(by_count)});
+    EXPECT_EQ(by_cut["mode"], "cut");
+    by_cut["mode"] = by_count["mode"];
+    EXPECT_EQ(by_cut, by_count);
+  }
+  // The same from a plan file, comments and line breaks allowed.
+  const std::filesystem::path file =
+      std::filesystem::temp_directory_path() / "dyncomic_cut_test_plan.txt";
+  const json two = plan_of(kExample, {"--panels", "2"});
+  std::ofstream(file) << "# walk_and_wave.bvh\n" << plan_cut(two) << "\n";
+  json from_file = plan_of(kExample, {"--cut", "@" + file.string()});
+  from_file["mode"] = two["mode"];
+  EXPECT_EQ(from_file, two);
+  // A mistake in the file is bad input at its line.
+  std::ofstream(file) << "# walk_and_wave.bvh\n0-x\n";
+  const auto bad_file =
+      run_dyncomic({"comic", kExample, "--plan", "-", "--cut", "@" + file.string()});
+  EXPECT_EQ(bad_file.exit_code, 1);
+  EXPECT_NE(bad_file.err.find(file.string() + ":2:3: expected a frame number"), std::string::npos)
+      << bad_file.err;
+  std::filesystem::remove(file);
+}
+
+TEST(ComicCommand, CutOfRangesThatAreNoNodesIsBadUsageNamingTheNearest) {
+  const auto result = run_dyncomic({"comic", kExample, "--plan", "-", "--cut", "0-100,101-779"});
+  EXPECT_EQ(result.exit_code, 2);
+  EXPECT_NE(result.err.find("dyncomic: --cut 0-100,101-779: frames 0-100 are not a node of the "
+                            "motion's snapshot tree; the nearest nodes are "),
+            std::string::npos)
+      << result.err;
+  EXPECT_EQ(result.out, "");
+  const auto malformed = run_dyncomic({"comic", kExample, "--plan", "-", "--cut", "0-100;"});
+  EXPECT_EQ(malformed.exit_code, 2);
+  EXPECT_NE(malformed.err.find("--cut 0-100;: expected ','"), std::string::npos) << malformed.err;
+  EXPECT_EQ(
+      run_dyncomic({"comic", kExample, "--plan", "-", "--cut", "0-779", "--panels", "2"}).exit_code,
+      2);
+}
+
+}  // namespace
+}  // namespace dyncomic

@@ -117,6 +117,23 @@ TEST_F(TreeCommand, SameInputSameBytes) {
   EXPECT_EQ(first, read_file(b));
 }
 
+TEST_F(TreeCommand, EveryThreadCountGivesTheSameBytes) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
+  std::string serial;
+  for (const char* jobs : {"1", "2", "5", "0"}) {
+    SCOPED_TRACE(jobs);
+    const auto result =
+        run_dyncomic({"tree", motion("cmu-cc/005_02.bvh"), "--json", "-", "-j", jobs});
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    if (serial.empty()) serial = result.out;
+    EXPECT_EQ(result.out, serial);
+  }
+  EXPECT_GT(serial.size(), 1000u);
+  const auto negative = run_dyncomic({"tree", motion("cmu-cc/005_02.bvh"), "--jobs", "-1"});
+  EXPECT_EQ(negative.exit_code, 2);
+  EXPECT_NE(negative.err.find("--jobs"), std::string::npos) << negative.err;
+}
+
 TEST_F(TreeCommand, JsonToStandardOutputMovesTheSummaryToStandardError) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   const auto result =

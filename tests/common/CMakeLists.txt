@@ -1,1 +1,1 @@
-dyncomic_test_suite(common SOURCES text_location_test.cpp LIBS dyncomic::common)
+dyncomic_test_suite(common SOURCES text_location_test.cpp worker_pool_test.cpp LIBS dyncomic::common)

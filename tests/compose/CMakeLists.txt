@@ -8,6 +8,7 @@ target_link_libraries(dyncomic_compose_test_support PUBLIC dyncomic::compose GTe
 dyncomic_test_suite(compose
   SOURCES
     complexity_cuts_test.cpp
+    cut_ranges_test.cpp
     page_planner_test.cpp
     row_wrapping_test.cpp
     timebar_test.cpp
