@@ -46,9 +46,13 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dyncomicConfig.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/dyncomic COMPONENT development)
 
 # pkg-config: the static libraries in link order, their dependencies public
-# (a static library's users link them).
+# (a static library's users link them). The stages are declared in the
+# pipeline's order (src/CMakeLists.txt), each after what it uses, so the link
+# order is that list reversed: every library before the ones it needs.
+set(pc_stages ${DYNCOMIC_STAGES})
+list(REVERSE pc_stages)
 set(pc_libs "")
-foreach(stage explore render catalog document layout compose tree snapshot motion page common)
+foreach(stage IN LISTS pc_stages)
   string(APPEND pc_libs " -ldyncomic_${stage}")
 endforeach()
 # The catalog's libraries without a pkg-config module of their own (libcsv)
@@ -80,9 +84,9 @@ set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME dyncomic-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 # The headers use Eigen, pugixml, Cairo, HarfBuzz, FreeType (and one motion
 # reader header nlohmann-json); the static libraries link Assimp, libzip,
-# Poppler, fontconfig, libxxhash and libcsv.
+# Poppler, qpdf, fontconfig, libxxhash and libcsv.
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-    "dyncomic (= ${PROJECT_VERSION}), libeigen3-dev, libpugixml-dev, libcairo2-dev, libharfbuzz-dev, libfreetype-dev, libfontconfig-dev, libpoppler-glib-dev, libassimp-dev, libzip-dev, nlohmann-json3-dev, libxxhash-dev, libcsv-dev, pkg-config")
+    "dyncomic (= ${PROJECT_VERSION}), libeigen3-dev, libpugixml-dev, libcairo2-dev, libharfbuzz-dev, libfreetype-dev, libfontconfig-dev, libpoppler-glib-dev, libassimp-dev, libzip-dev, libqpdf-dev, nlohmann-json3-dev, libxxhash-dev, libcsv-dev, pkg-config")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "${PROJECT_DESCRIPTION}: the dyncomic command")
 set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
     "${PROJECT_DESCRIPTION}: the pipeline as a C++ library (static, headers, CMake package)")

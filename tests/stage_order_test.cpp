@@ -30,14 +30,15 @@ const std::map<std::string, std::set<std::string>>& stage_order() {
       {"snapshot", {"common", "motion"}},
       {"tree", {"common", "motion", "snapshot"}},
       {"compose", {"common", "page", "motion", "snapshot", "tree"}},
-      {"document", {"common", "page", "layout", "motion", "snapshot", "tree", "compose"}},
+      {"notes", {"common"}},
+      {"document", {"common", "page", "layout", "notes", "motion", "snapshot", "tree", "compose"}},
       {"catalog",
-       {"common", "page", "layout", "motion", "snapshot", "tree", "compose", "document"}},
+       {"common", "page", "layout", "notes", "motion", "snapshot", "tree", "compose", "document"}},
       {"render", {"common", "page", "layout", "snapshot", "document"}},
       {"explore", {"common", "page", "layout", "motion", "snapshot", "tree", "compose"}},
       {"cli",
-       {"common", "page", "layout", "motion", "snapshot", "tree", "compose", "document", "catalog",
-        "render", "explore"}},
+       {"common", "page", "layout", "notes", "motion", "snapshot", "tree", "compose", "document",
+        "catalog", "render", "explore"}},
   };
   return order;
 }

@@ -45,6 +45,10 @@ std::string option_for_field(const std::string& field) {
       {"sort", "--sort"},
       {"group_by", "--group-by"},
       {"cut", "--cut"},
+      {"timecode_fps", "--timecode-fps"},
+      {"timecode_start", "--timecode-start"},
+      {"panels_only", "--panels-only"},
+      {"preferred_frames", "--notes-cut"},
   };
   for (const auto& [known, option] : kOptions)
     if (known == field) return std::string(option);

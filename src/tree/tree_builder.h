@@ -20,6 +20,9 @@ struct TreeOptions {
   // independent; each lands in its own slot, and the tree is the same, bit
   // for bit, for every count.
   int threads = 0;
+  // Pages that read right to left: snapshots show travel right to left
+  // (SnapshotContext::right_to_left).
+  bool right_to_left = false;
 };
 
 // Segments the motion (§5.1), makes a snapshot per leaf, then repeatedly

@@ -5,6 +5,8 @@ dyncomic_test_suite(cli
     motion_commands_test.cpp
     malformed_input_test.cpp
     output_test.cpp
+    interruption_test.cpp
+    hardening_test.cpp
     format_input_test.cpp
     tree_command_test.cpp
     comic_command_test.cpp
@@ -12,4 +14,5 @@ dyncomic_test_suite(cli
     render_commands_test.cpp
     packaging_test.cpp
     catalog_command_test.cpp
-  LIBS dyncomic_test_cli dyncomic_test_pdf dyncomic::document PkgConfig::LIBZIP)
+    storyboard_test.cpp
+  LIBS dyncomic_test_cli dyncomic_test_pdf dyncomic::document PkgConfig::LIBZIP pugixml::pugixml)

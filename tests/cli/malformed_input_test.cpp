@@ -144,7 +144,10 @@ TEST(MalformedInput, DeepNestingAndLyingCountsNeitherCrashNorAllocate) {
   deep += "MOTION\nFrames: 1\nFrame Time: 1\n1 2 3\n";
   write_file(dir / "deep.bvh", deep);
   const auto nested = testing::run_dyncomic({"info", (dir / "deep.bvh").string()}, "", 120);
-  EXPECT_EQ(nested.exit_code, 0) << nested.err;
+  // Refused at the joint past the limit (docs/limits.md), located.
+  EXPECT_EQ(nested.exit_code, 1) << nested.err;
+  EXPECT_NE(nested.err.find("deep.bvh:3075:6: more than 1024 joints"), std::string::npos)
+      << nested.err;
 
   // Twenty million declared frames of a skeleton without channels.
   std::string empty_frames =

@@ -9,6 +9,7 @@ dyncomic_test_suite(compose
   SOURCES
     complexity_cuts_test.cpp
     cut_ranges_test.cpp
+    cut_selection_test.cpp
     page_planner_test.cpp
     row_wrapping_test.cpp
     timebar_test.cpp

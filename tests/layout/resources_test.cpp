@@ -18,7 +18,7 @@ namespace fs = std::filesystem;
 TEST(Resources, ShippedNames) {
   EXPECT_EQ(shipped_names(testing::project_data_dirs(), "layouts"),
             (std::vector<std::string>{"a4-catalog", "a4-storyboard", "comic-book", "figure-strip",
-                                      "letter-catalog", "letter-landscape"}));
+                                      "letter-catalog", "letter-landscape", "manga"}));
   const auto templates = shipped_names(testing::project_data_dirs(), "templates");
   for (const char* name : {"blueprint", "classic", "paper"})
     EXPECT_NE(std::find(templates.begin(), templates.end(), name), templates.end()) << name;
@@ -29,10 +29,11 @@ TEST(Resources, UnknownNameListsShipped) {
     load_layout("a5-booklet", testing::project_data_dirs());
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "a5-booklet: no such layout (shipped: a4-catalog, a4-storyboard, comic-book, "
-                 "figure-strip, letter-catalog, letter-landscape; or give the path of an XML "
-                 "file)");
+    EXPECT_STREQ(
+        e.what(),
+        "a5-booklet: no such layout (shipped: a4-catalog, a4-storyboard, comic-book, "
+        "figure-strip, letter-catalog, letter-landscape, manga; or give the path of an XML "
+        "file)");
   }
   EXPECT_THROW(load_template("nope", testing::project_data_dirs()), InputError);
 }

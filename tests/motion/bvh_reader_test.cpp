@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "dyncomic/common/error.h"
+#include "dyncomic/motion/limits.h"
 
 #include "motion/malformed_cases.h"
 
@@ -148,8 +149,9 @@ TEST(BvhReader, AHugeDeclaredFrameCountAllocatesOnlyWhatIsPresent) {
 }
 
 TEST(BvhReader, ReadsDeeplyNestedJointsWithoutRecursion) {
-  // 200,000 nested joints: a stack overflow for a recursive reader.
-  constexpr int kDepth = 200000;
+  // As deep as a motion may be (kMaxJoints, end sites included): a chain of
+  // joints, each inside the one before.
+  constexpr int kDepth = kMaxJoints;
   std::string text =
       "HIERARCHY\nROOT J0\n{\nOFFSET 0 0 0\nCHANNELS 3 Xposition Yposition Zposition\n";
   text.reserve(static_cast<std::size_t>(kDepth) * 40);
@@ -159,6 +161,18 @@ TEST(BvhReader, ReadsDeeplyNestedJointsWithoutRecursion) {
   const Motion motion = read_bvh(text, "deep.bvh");
   ASSERT_EQ(motion.skeleton.joint_count(), kDepth);
   EXPECT_EQ(motion.skeleton.joints.back().parent, kDepth - 2);
+  // 200,000 nested joints (a stack overflow for a recursive reader) are
+  // refused at the joint past the limit.
+  std::string deeper = text.substr(0, text.find("}\n"));
+  for (int i = kDepth; i < 200000; ++i)
+    deeper += "JOINT J" + std::to_string(i) + "\n{\nOFFSET 0 1 0\n";
+  try {
+    read_bvh(deeper, "deeper.bvh");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.where().line, 3 * kDepth + 3);  // JOINT J1024
+    EXPECT_TRUE(error.message().starts_with("more than 1024 joints")) << error.message();
+  }
 }
 
 TEST(BvhReader, ReportsEveryMalformedCaseWithItsLineAndColumn) {
