@@ -244,7 +244,7 @@ CatalogBuild build_catalog_motions(std::span<const CatalogEntry> entries,
       try {
         motion = make_motion(entry, options);
       } catch (const InputError& error) {
-        failure = error.what();
+        failure = options.describe_input_error ? options.describe_input_error(error) : error.what();
       } catch (const RequestError& error) {
         failure = str_cat(entry.path, ": ", error.what());
       } catch (...) {

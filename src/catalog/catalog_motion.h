@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dyncomic/catalog/library.h"
+#include "dyncomic/common/error.h"
 #include "dyncomic/compose/page_layout.h"
 #include "dyncomic/motion/load.h"
 #include "dyncomic/page/page_geometry.h"
@@ -75,6 +76,10 @@ struct CatalogBuildOptions {
   std::optional<std::filesystem::path> cache;
   int threads = 1;      // workers; at least 1
   bool strict = false;  // stop at the first motion that cannot be read
+  // The one line a failure's InputError becomes (CatalogFailure::message);
+  // empty: its what(). A front end that names its own options for an
+  // error's remedy_field() gives its wording here. Called on the workers.
+  std::function<std::string(const InputError&)> describe_input_error{};
 };
 
 // How far the build is, for a progress display. Called on the thread that

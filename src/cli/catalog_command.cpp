@@ -164,6 +164,7 @@ void run_catalog(const CatalogOptions& options) {
   build_options.load = load_options(input);
   build_options.rows_geometry = motion_rows_geometry(layout.geometry, options.rows_per_motion);
   build_options.strict = options.strict;
+  build_options.describe_input_error = describe_input_error;
   build_options.threads = options.jobs > 0
                               ? options.jobs
                               : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));

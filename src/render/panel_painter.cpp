@@ -372,13 +372,12 @@ void panel_path(cairo_t* cr, const Rect& panel, const ComicTemplate& look) {
   rounded_rect(cr, panel, look.panel.frame == FrameStyle::kRounded ? look.panel.corner_radius : 0);
 }
 
-void paint_panel(cairo_t* cr, const Scene2D& scene, const Rect& panel, const ComicTemplate& look) {
-  cairo_save(cr);
-  panel_path(cr, panel, look);
-  set_color(cr, look.panel.fill);
-  cairo_fill_preserve(cr);
-  cairo_clip(cr);
+namespace {
 
+// What paint_panel draws inside the panel's clip: ground, key poses,
+// trajectories, in the current clip and transformation of `cr`.
+void paint_panel_content(cairo_t* cr, const Scene2D& scene, const Rect& panel,
+                         const ComicTemplate& look) {
   const Rect inner = inset(panel, look.panel.padding + look.panel.frame_width / 2);
   const SceneTransform to_page = fit_scene(scene, inner);
   // Every subject's key poses, oldest ghosts first, so the latest poses of
@@ -424,6 +423,60 @@ void paint_panel(cairo_t* cr, const Scene2D& scene, const Rect& panel, const Com
       ++k;
     }
   }
+}
+
+// Whether `p` lies in the rectangle `r` with corners rounded to `radius`.
+bool in_rounded_rect(const Eigen::Vector2d& p, const Rect& r, double radius) {
+  const Eigen::Vector2d nearest_centre{std::clamp(p.x(), r.x + radius, r.x + r.w - radius),
+                                       std::clamp(p.y(), r.y + radius, r.y + r.h - radius)};
+  return (p - nearest_centre).norm() <= radius;
+}
+
+// Whether all the ink paint_panel_content puts down (Cairo's own extents
+// of it, strokes' widths included) lies inside the rounded outline
+// `panel` with corners of `radius`: then the panel's rectangle clips it
+// exactly as the outline would.
+bool content_within_rounded_outline(const Scene2D& scene, const Rect& panel,
+                                    const ComicTemplate& look, double radius) {
+  cairo_surface_t* recording = cairo_recording_surface_create(CAIRO_CONTENT_COLOR_ALPHA, nullptr);
+  cairo_t* cr = cairo_create(recording);
+  paint_panel_content(cr, scene, panel, look);
+  cairo_destroy(cr);
+  double x = 0, y = 0, w = 0, h = 0;
+  cairo_recording_surface_ink_extents(recording, &x, &y, &w, &h);
+  const bool ok = cairo_surface_status(recording) == CAIRO_STATUS_SUCCESS;
+  cairo_surface_destroy(recording);
+  if (!ok) return false;
+  if (w <= 0 || h <= 0) return true;
+  const Rect r{panel.x, panel.y, panel.w, panel.h};
+  return in_rounded_rect({x, y}, r, radius) && in_rounded_rect({x + w, y}, r, radius) &&
+         in_rounded_rect({x, y + h}, r, radius) && in_rounded_rect({x + w, y + h}, r, radius);
+}
+
+}  // namespace
+
+void paint_panel(cairo_t* cr, const Scene2D& scene, const Rect& panel, const ComicTemplate& look) {
+  cairo_save(cr);
+  panel_path(cr, panel, look);
+  set_color(cr, look.panel.fill);
+  cairo_fill(cr);
+  // The content is clipped to the panel. A curved clip costs dearly in
+  // vector output: Cairo narrows the clip to each drawing operation's
+  // extents, so the PDF and SVG writers repeat the whole outline with every
+  // stroke and fill (two thirds of a page's content with rounded corners).
+  // A rectangle that holds an operation is dropped instead, so where the
+  // ink stays inside the rounded outline anyway (the usual case: the
+  // padding keeps it off the corners) the rectangle clips alike, for free.
+  const double radius =
+      std::min({look.panel.frame == FrameStyle::kRounded ? look.panel.corner_radius : 0.0,
+                panel.w / 2, panel.h / 2});
+  if (radius > 0 && content_within_rounded_outline(scene, panel, look, radius)) {
+    cairo_rectangle(cr, panel.x, panel.y, panel.w, panel.h);
+  } else {
+    panel_path(cr, panel, look);
+  }
+  cairo_clip(cr);
+  paint_panel_content(cr, scene, panel, look);
   cairo_restore(cr);
 
   if (look.panel.frame != FrameStyle::kNone && look.panel.frame_width > 0) {

@@ -199,8 +199,10 @@ TEST(CatalogCommand, AManifestGivesTitlesTagsAndSections) {
   fs::remove_all(dir);
 }
 
-// Three malformed files among good ones: the book is written without them,
-// they are listed (stderr, the last page, the plan) and the exit status is 1.
+// Three malformed files among good ones, and one whose frame rate is
+// unusable: the book is written without them, they are listed (stderr, the
+// last page, the plan) and the exit status is 1; stderr names the option
+// that would read the last one (as the other commands do).
 TEST(CatalogCommand, BadFilesAreLeftOutAndListed) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   const fs::path dir = temp_dir("bad");
@@ -214,24 +216,30 @@ TEST(CatalogCommand, BadFilesAreLeftOutAndListed) {
     std::string text = read_file(testing::shared_data_dir() / "cmu-cc/002_05.bvh");
     text.replace(text.find("Frame Time:"), 11, "Frame Tme:");
     std::ofstream(dir / "lib/sub/bad_motion.bvh") << text;
+    text = read_file(testing::shared_data_dir() / "cmu-cc/002_05.bvh");
+    const std::size_t rate = text.find("Frame Time:");
+    text.replace(rate, text.find('\n', rate) - rate, "Frame Time: 0");
+    std::ofstream(dir / "lib/bad_rate.bvh") << text;
   }
   const std::string pdf = (dir / "book.pdf").string();
   const testing::CommandResult run =
       run_dyncomic({"catalog", (dir / "lib").string(), "--no-cache", "-o", pdf, "--plan",
                     (dir / "plan.json").string()});
   EXPECT_EQ(run.exit_code, 1) << run.err;
-  for (const char* bad : {"bad_empty.bvh", "bad_header.bvh", "bad_motion.bvh"})
+  for (const char* bad : {"bad_empty.bvh", "bad_header.bvh", "bad_motion.bvh", "bad_rate.bvh"})
     EXPECT_TRUE(std::regex_search(run.err, std::regex(std::string(bad) + R"(:\d+(:\d+)?: )")))
         << bad << " not reported with its line:\n"
         << run.err;
+  EXPECT_TRUE(std::regex_search(run.err, std::regex(R"(bad_rate\.bvh:\d+:[^\n]*\(--fps\)\n)")))
+      << run.err;
   const nlohmann::json plan = nlohmann::json::parse(read_file(dir / "plan.json"));
   EXPECT_EQ(plan["motions"].size(), 3u);
-  EXPECT_EQ(plan["not_included"].size(), 3u);
+  EXPECT_EQ(plan["not_included"].size(), 4u);
   const testing::PdfInfo book = testing::read_pdf(read_file(pdf));
   ASSERT_FALSE(book.pages.empty());
   const std::string last = book.pages.back().text;
   EXPECT_NE(last.find("Not included"), std::string::npos);
-  for (const char* bad : {"bad_empty.bvh", "bad_header.bvh", "bad_motion.bvh"})
+  for (const char* bad : {"bad_empty.bvh", "bad_header.bvh", "bad_motion.bvh", "bad_rate.bvh"})
     EXPECT_NE(testing::squeeze(last).find(bad), std::string::npos) << bad;
   for (const char* good : {"a_good", "b_good", "c_good"})
     EXPECT_EQ(last.find(good), std::string::npos) << good;
