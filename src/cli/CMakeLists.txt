@@ -14,6 +14,7 @@ add_executable(dyncomic
   comic_command.cpp
   timebar_command.cpp
   demo_command.cpp
+  catalog_command.cpp
   explore_command.cpp)
 target_link_libraries(dyncomic PRIVATE dyncomic::pipeline CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Every command file includes CLI11, whose inline code each compiles again:

@@ -13,5 +13,6 @@ dyncomic_test_suite(cli
     explore_command_test.cpp
     render_commands_test.cpp
     packaging_test.cpp
+    catalog_command_test.cpp
     storyboard_test.cpp
   LIBS dyncomic_test_cli dyncomic_test_pdf dyncomic::document PkgConfig::LIBZIP pugixml::pugixml)
