@@ -102,3 +102,22 @@ dae = """<?xml version="1.0" encoding="utf-8"?>
 <scene><instance_visual_scene url="#s"/></scene></COLLADA>
 """
 put("assimp", "chain.dae", b"\x03" + dae.encode())
+
+# Caption tracks: the notes target's first byte picks the format (even
+# WebVTT, odd SubRip).
+vtt = ("WEBVTT\n\nNOTE a comment\n\n1\n00:00:00.000 --> 00:00:01.500 align:start\n"
+       "Hips forward <b>fast</b>\n\n00:01.500 --> 00:03.000\nturn &amp; wave\nsecond line\n")
+srt = ("1\n00:00:00,000 --> 00:00:01,500\nHips forward\n\n2\n00:00:01,500 --> 00:00:03,000\n"
+       "<i>turn</i> and wave\n")
+put("notes", "track.vtt", b"\x00" + vtt.encode())
+put("notes", "track.srt", b"\x01" + srt.encode())
+
+# Catalog manifests.
+put("manifest", "library.csv", 'path,title,description,tags,performer\n'
+    'walk.bvh,Walk,"A walk, then a wave",walk;wave,A\n'
+    '"sub/kick ""fast"".bvh",Kick,,kick,B\n')
+put("manifest", "path_only.csv", "path\r\na.bvh\r\nb.npy\r\n")
+
+# --cut specifications and plan files.
+put("cut", "spec.txt", "0-120,121-300,301-779")
+put("cut", "plan.txt", "# dyncomic plan\n0-120 # first\n121-300\n\n301-779\n")

@@ -15,7 +15,7 @@ seconds=${1:?usage: fuzz/run.sh SECONDS [TARGET...]}
 shift
 build=${FUZZ_BUILD:-build-fuzz}
 timeout=${FUZZ_TIMEOUT:-5}
-all="bvh npy npz poses_json skeleton_json assimp layout template length comic"
+all="bvh npy npz poses_json skeleton_json assimp layout template length notes manifest cut comic"
 targets=${*:-$all}
 
 CC=clang CXX=clang++ cmake -S . -B "$build" -DDYNCOMIC_FUZZ=ON -DDYNCOMIC_WERROR=ON \

@@ -223,6 +223,8 @@ CatalogMotion make_motion(const CatalogEntry& entry, const CatalogBuildOptions& 
 CatalogBuild build_catalog_motions(std::span<const CatalogEntry> entries,
                                    const CatalogBuildOptions& options,
                                    const std::function<void(const CatalogProgress&)>& progress) {
+  // What an interrupted or killed run left half-written is swept first.
+  if (options.cache) remove_stale_cache_temporaries(*options.cache);
   const int total = static_cast<int>(entries.size());
   std::vector<std::optional<CatalogMotion>> motions(entries.size());
   std::vector<std::optional<std::string>> failures(entries.size());

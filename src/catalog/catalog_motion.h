@@ -100,7 +100,8 @@ struct CatalogBuild {
 // that throws InputError or RequestError is a failure (with `strict`, no
 // further motion is started and the failures hold only the first in entry
 // order); std::bad_alloc is passed on. The result does not depend on the
-// number of threads or the cache.
+// number of threads or the cache. The cache's stale temporaries
+// (remove_stale_cache_temporaries) are removed before any motion is read.
 CatalogBuild build_catalog_motions(
     std::span<const CatalogEntry> entries, const CatalogBuildOptions& options,
     const std::function<void(const CatalogProgress&)>& progress = {});

@@ -125,4 +125,19 @@ bool write_tree_cache(const fs::path& dir, const std::string& key, const std::st
   return true;
 }
 
+int remove_stale_cache_temporaries(const fs::path& dir, fs::file_time_type now) {
+  int removed = 0;
+  std::error_code error;
+  for (fs::directory_iterator it(dir, error), end; !error && it != end; it.increment(error)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() < 5 || name.front() != '.' || !name.ends_with(".tmp")) continue;
+    std::error_code status;
+    if (!it->is_regular_file(status)) continue;
+    const fs::file_time_type written = it->last_write_time(status);
+    if (status || now - written < kStaleCacheTemporaryAge) continue;
+    if (fs::remove(it->path(), status)) ++removed;
+  }
+  return removed;
+}
+
 }  // namespace dyncomic

@@ -12,6 +12,7 @@
 // is not this one's, is rebuilt, never trusted.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -51,5 +52,19 @@ std::optional<nlohmann::json> read_tree_cache(const std::filesystem::path& dir,
 // an aid: the caller goes on without it).
 bool write_tree_cache(const std::filesystem::path& dir, const std::string& key,
                       const std::string& entry);
+
+// Temporaries of entries older than this were left by a writer that died
+// (killed, or interrupted while writing one): a writer needs well under a
+// second for an entry, so an hour leaves every live writer alone, on this
+// machine or on another sharing the folder.
+inline constexpr std::chrono::minutes kStaleCacheTemporaryAge{60};
+
+// Removes the temporaries in `dir` (write_tree_cache's `.KEY....tmp` files)
+// last written more than kStaleCacheTemporaryAge before `now`; returns how
+// many. Nothing else in the folder is touched, and a folder that cannot be
+// read is left alone.
+int remove_stale_cache_temporaries(
+    const std::filesystem::path& dir,
+    std::filesystem::file_time_type now = std::filesystem::file_time_type::clock::now());
 
 }  // namespace dyncomic

@@ -126,6 +126,7 @@ void add_tree_command(CLI::App& app) {
     const std::vector<Scene2D> scenes =
         with_scenes ? make_tree_scenes(tree, poses, body.body) : std::vector<Scene2D>{};
     if (!options->cache.empty()) {
+      remove_stale_cache_temporaries(options->cache);
       const std::string json = snapshot_tree_json(tree, poses, scenes);
       if (!write_tree_cache(options->cache, key,
                             tree_cache_entry(key, motion_file_name(poses), json)))

@@ -18,3 +18,9 @@ dyncomic_stage(render
   # (render/panel_painter.h, render/shaped_text.h).
   DEPENDS dyncomic::document PkgConfig::CAIRO PkgConfig::HARFBUZZ PkgConfig::FREETYPE
   PRIVATE_LIBS PkgConfig::POPPLER_GLIB PkgConfig::FONTCONFIG PkgConfig::QPDF)
+# qpdf 11.3's JSON.hh holds std::vector<JSON> inside JSON itself, which
+# Clang 14 refuses in C++20 mode (the vector's constexpr destructor is
+# instantiated on an incomplete type); the file needs nothing of C++20.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set_source_files_properties(pdf_boxes.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
+endif()

@@ -91,6 +91,25 @@ TEST(TreeCache, KeyedByContentOptionsAndNeverTrustedWhenDamaged) {
   fs::remove_all(dir);
 }
 
+// Temporaries older than the limit are swept; younger ones (a live writer,
+// maybe on another machine) and everything else stay.
+TEST(TreeCache, SweepsOnlyStaleTemporaries) {
+  const fs::path dir = temp_dir("sweep");
+  const auto now = fs::file_time_type::clock::now();
+  for (const char* name : {".a.1.2.0.tmp", ".b.1.2.1.tmp", "c.json", "d.tmp", ".e.json"})
+    std::ofstream(dir / name) << "x";
+  fs::last_write_time(dir / ".a.1.2.0.tmp",
+                      now - kStaleCacheTemporaryAge - std::chrono::minutes(1));
+  fs::last_write_time(dir / "d.tmp", now - std::chrono::hours(5));
+  fs::last_write_time(dir / ".e.json", now - std::chrono::hours(5));
+  EXPECT_EQ(remove_stale_cache_temporaries(dir, now), 1);
+  EXPECT_FALSE(fs::exists(dir / ".a.1.2.0.tmp"));
+  for (const char* name : {".b.1.2.1.tmp", "c.json", "d.tmp", ".e.json"})
+    EXPECT_TRUE(fs::exists(dir / name)) << name;
+  EXPECT_EQ(remove_stale_cache_temporaries(dir / "no-such-folder", now), 0);
+  fs::remove_all(dir);
+}
+
 TEST(BuildCatalogMotions, AnyWorkersAndTheCacheGiveTheSameMotions) {
   DYNCOMIC_REQUIRE_SHARED_DATA();
   std::vector<CatalogEntry> entries;

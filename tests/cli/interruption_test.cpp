@@ -22,6 +22,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "support/run_command.h"
 #include "support/shared_data.h"
@@ -40,6 +41,31 @@ constexpr int kRepeats = 40;
 std::string read_file(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Starts `dyncomic ARGS...`, its output streams closed.
+pid_t spawn_quietly(const std::vector<std::string>& dyncomic_args) {
+  std::vector<std::string> args{DYNCOMIC_EXE};
+  args.insert(args.end(), dyncomic_args.begin(), dyncomic_args.end());
+  std::vector<char*> argv;
+  for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid = -1;
+  const int spawned = posix_spawn(&pid, DYNCOMIC_EXE, &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  EXPECT_EQ(spawned, 0);
+  return pid;
+}
+
+int wait_for(pid_t pid) {
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return status;
 }
 
 class Interruption : public ::testing::Test {
@@ -65,29 +91,9 @@ class Interruption : public ::testing::Test {
 
   static fs::path output() { return dir_ / "out" / "comic.pdf"; }
 
-  // Starts `dyncomic comic LONG -o OUTPUT`, its output streams closed.
+  // Starts `dyncomic comic LONG -o OUTPUT`.
   static pid_t start_comic() {
-    const std::vector<std::string> args{DYNCOMIC_EXE, "comic", motion_.string(), "-o",
-                                        output().string()};
-    std::vector<char*> argv;
-    for (const std::string& arg : args) argv.push_back(const_cast<char*>(arg.c_str()));
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-    pid_t pid = -1;
-    const int spawned = posix_spawn(&pid, DYNCOMIC_EXE, &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    EXPECT_EQ(spawned, 0);
-    return pid;
-  }
-
-  static int wait_for(pid_t pid) {
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    return status;
+    return spawn_quietly({"comic", motion_.string(), "-o", output().string()});
   }
 
   // The names in the output folder.
@@ -159,6 +165,78 @@ TEST_F(Interruption, WhileWritingRemovesTheTemporaryFile) {
     EXPECT_EQ(WEXITSTATUS(status), 0);
     EXPECT_EQ(read_file(output()).rfind("%PDF-", 0), 0u);
   }
+}
+
+// A catalog interrupted while it builds trees into its cache: no book is
+// written, every entry in the cache is whole, and a rerun takes those
+// entries instead of building them again, sweeps what the interrupted run
+// left half-written, and writes the same bytes as a run without the cache.
+TEST(CatalogInterruption, LeavesWholeCacheEntriesThatARerunGoesOnFrom) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
+  const fs::path dir =
+      fs::temp_directory_path() / ("dyncomic-test-catalog-interrupt-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "lib");
+  fs::create_directories(dir / "out");
+  // 60 real clips: long enough to be caught in the middle at any build speed.
+  constexpr std::size_t kClips = 60;
+  std::vector<fs::path> clips;
+  for (const auto& entry :
+       fs::recursive_directory_iterator(testing::shared_data_dir() / "bandai-1" / "data"))
+    if (entry.path().extension() == ".bvh") clips.push_back(entry.path());
+  std::sort(clips.begin(), clips.end());
+  ASSERT_GE(clips.size(), kClips);
+  clips.resize(kClips);
+  for (const fs::path& clip : clips) fs::copy_file(clip, dir / "lib" / clip.filename());
+  const std::string lib = (dir / "lib").string(), cache = (dir / "cache").string();
+  const fs::path book = dir / "out" / "book.pdf";
+  const testing::CommandResult reference = testing::run_dyncomic(
+      {"catalog", lib, "--no-cache", "--quiet", "-o", (dir / "ref.pdf").string()});
+  ASSERT_EQ(reference.exit_code, 0) << reference.err;
+
+  const auto entries = [&] {
+    std::vector<fs::path> json, temporaries;
+    if (fs::exists(cache))
+      for (const auto& entry : fs::directory_iterator(cache))
+        (entry.path().extension() == ".json" ? json : temporaries).push_back(entry.path());
+    return std::pair{json, temporaries};
+  };
+  const pid_t pid =
+      spawn_quietly({"catalog", lib, "--cache", cache, "-j", "2", "-o", book.string()});
+  // Interrupted once a few trees are in the cache.
+  for (int waited = 0; entries().first.size() < 5 && waited < 6000; ++waited)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  const int status = wait_for(pid);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the catalog finished before the signal; status " << status;
+  EXPECT_EQ(WTERMSIG(status), SIGINT);
+  EXPECT_TRUE(fs::is_empty(dir / "out"));
+
+  const auto [whole, temporaries] = entries();
+  ASSERT_GE(whole.size(), 5u);
+  EXPECT_LT(whole.size(), kClips);
+  for (const fs::path& entry : whole) {
+    const nlohmann::json json = nlohmann::json::parse(read_file(entry));  // whole, or this throws
+    EXPECT_EQ(json.at("format"), "dyncomic-tree-cache") << entry;
+    EXPECT_EQ(json.at("key"), entry.stem().string()) << entry;
+  }
+  // What was being written when the signal came is an hour old by the
+  // rerun (as if left by a run long gone), so the rerun sweeps it.
+  for (const fs::path& temporary : temporaries) {
+    EXPECT_EQ(temporary.filename().string().front(), '.') << temporary;
+    fs::last_write_time(temporary, fs::file_time_type::clock::now() - std::chrono::hours(2));
+  }
+
+  const testing::CommandResult rerun =
+      testing::run_dyncomic({"catalog", lib, "--cache", cache, "-j", "2", "-o", book.string()});
+  ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
+  EXPECT_NE(rerun.err.find("(" + std::to_string(whole.size()) + " trees from the cache)"),
+            std::string::npos)
+      << rerun.err;
+  EXPECT_EQ(read_file(book), read_file(dir / "ref.pdf"));
+  EXPECT_EQ(entries().first.size(), kClips);
+  EXPECT_TRUE(entries().second.empty());
+  fs::remove_all(dir);
 }
 
 }  // namespace

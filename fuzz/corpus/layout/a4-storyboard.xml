@@ -5,7 +5,7 @@
   <margins top="12mm" right="12mm" bottom="11mm" left="12mm"/>
   <panels height="40mm" max-height="120mm" gutter="3.5mm" row-gutter="4mm" rows="auto"/>
   <floor-map position="header" width="48mm" height="30mm"/>
-  <caption height="7.5mm" text="frames {first}–{last}&#10;{time}"/>
+  <caption height="7.5mm" text="#{panel}  frames {first}–{last}&#10;{timecode}  {time}&#10;{note}"/>
   <header height="9mm">
     <left>{title}</left>
     <right>{file}</right>

@@ -4,7 +4,7 @@
   <page size="Letter" orientation="landscape"/>
   <margins all="0.5in"/>
   <panels height="1.65in" max-height="5in" gutter="0.14in" row-gutter="0.16in" rows="auto"/>
-  <caption height="0.3in" text="frames {first}–{last}&#10;{time}"/>
+  <caption height="0.3in" text="#{panel}  frames {first}–{last}&#10;{timecode}  {time}&#10;{note}"/>
   <floor-map position="header" width="2in" height="1in"/>
   <header height="0.35in">
     <left>{title}</left>
