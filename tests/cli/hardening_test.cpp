@@ -283,6 +283,40 @@ TEST_F(Hardening, HostileTitlesAndFileNamesKeepThePdfReadable) {
   EXPECT_NE(pdf.pages[0].text.find("T<script>&]]>"), std::string::npos) << pdf.pages[0].text;
 }
 
+// A catalog manifest whose every field is hostile: the SVG book stays
+// well-formed, the PDF book's outline and text keep the title, what is not
+// UTF-8 is replaced visibly.
+TEST_F(Hardening, HostileManifestFieldsKeepTheCatalogWellFormed) {
+  fs::copy_file(kExample, path("walk.bvh"));
+  std::string quoted = "T" + kHostile;
+  for (std::size_t at = quoted.find('"'); at != std::string::npos; at = quoted.find('"', at + 2))
+    quoted.insert(at, 1, '"');
+  write_file(path("library.csv"), "path,title,description,tags,\"notes" + quoted + "\"\n" +
+                                      "walk.bvh,\"" + quoted + "\",\"" + quoted + "\",\"" + quoted +
+                                      "\",\"" + quoted + std::string(10000, 'w') + "\"\n");
+  for (const char* book : {"book.svg", "book.pdf"}) {
+    const auto result =
+        run_dyncomic({"catalog", "--manifest", path("library.csv"), "--no-cache", "-o", path(book)},
+                     "", kSeconds);
+    ASSERT_EQ(result.exit_code, 0) << book << ": " << result.err;
+  }
+  const std::string svg = read_file(path("book.svg"));
+  pugi::xml_document document;
+  const pugi::xml_parse_result parsed = document.load_string(svg.c_str());
+  ASSERT_TRUE(parsed) << parsed.description() << " at " << parsed.offset;
+  EXPECT_EQ(svg.find('\xFF'), std::string::npos);
+  const testing::PdfInfo pdf = testing::read_pdf(read_file(path("book.pdf")));
+  ASSERT_FALSE(pdf.pages.empty());
+  bool in_outline = false;
+  for (const std::string& entry : pdf.outline)
+    in_outline = in_outline || (entry.rfind("T<script>&]]>\"'", 0) == 0 &&
+                                entry.find(kReplacement) != std::string::npos);
+  EXPECT_TRUE(in_outline);
+  std::string text;
+  for (const auto& page : pdf.pages) text += page.text;
+  EXPECT_NE(text.find("T<script>&]]>"), std::string::npos);
+}
+
 TEST_F(Hardening, JointNamesThatAreNotUtf8AreReplacedInJson) {
   std::string bvh = read_file(kExample);
   bvh.replace(bvh.find("JOINT Spine"), 11, "JOINT Sp\xFFine" + kHostile);
