@@ -61,6 +61,7 @@ for t in $targets; do
   [ -n "${FUZZ_NICE:-}" ] && nice_cmd="nice -n 19"
   result=ok
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 \
+  LSAN_OPTIONS=suppressions=fuzz/lsan.supp \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     $nice_cmd "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout="$timeout" \
       -rss_limit_mb=2560 -print_final_stats=1 -report_slow_units=1 \

@@ -44,6 +44,24 @@ std::string shape_text(const std::vector<std::size_t>& shape) {
   return text + (shape.size() == 1 ? ",)" : ")");
 }
 
+// Whether the header text has what xnpy's parse_header takes for granted: a
+// `{...}` dictionary once the trailing newline and the spaces are gone, and
+// a value after 'shape':. That parser reads the last character of those
+// strings without looking whether there is one (undefined behaviour on a
+// header of only spaces, or `{'descr':'<f4','fortran_order':False,'shape':}`).
+bool has_dictionary_and_shape(std::string_view header) {
+  std::string text;
+  for (const char c : header.substr(0, header.empty() ? 0 : header.size() - 1))
+    if (c != ' ') text += c;
+  if (text.size() < 2 || text.front() != '{' || text.back() != '}') return false;
+  const std::size_t shape = text.find("'shape'");
+  if (shape == std::string::npos) return false;
+  std::string_view value = std::string_view(text).substr(shape, text.size() - 1 - shape);
+  if (value.ends_with(',')) value.remove_suffix(1);
+  const std::size_t colon = value.find(':');
+  return colon != std::string_view::npos && colon + 1 < value.size();
+}
+
 // What the header of an .npy says, checked against the bytes present.
 struct NpyLayout {
   std::size_t data_offset = 0;
@@ -89,6 +107,8 @@ NpyLayout read_layout(std::string_view bytes, std::size_t available, const std::
   layout.data_offset = data_offset;
   std::string descr;
   bool fortran_order = false;
+  if (!has_dictionary_and_shape(header))
+    fail(file, "the .npy header is not a dictionary with a shape");
   try {
     xt::detail::parse_header(header, descr, &fortran_order, layout.shape);
   } catch (const std::exception& e) {

@@ -88,7 +88,11 @@ std::optional<double> parse_length(std::string_view text) {
     if (number.empty() || error != std::errc() || end != number.data() + number.size() ||
         !std::isfinite(value) || value < 0)
       return std::nullopt;
-    return value * unit.points;
+    // A finite number of a large unit may still overflow in points
+    // ("1e308mm"): no length either.
+    const double points = value * unit.points;
+    if (!std::isfinite(points)) return std::nullopt;
+    return points;
   }
   return std::nullopt;
 }

@@ -261,7 +261,7 @@ inline std::vector<FormatCase> format_malformed_cases(const std::filesystem::pat
     std::string bad = good;
     bad.replace(bad.find("'shape'"), 7, "'shapes'");
     add("npy_header_garbled", "garbled.npy", bad, three,
-        "the .npy header cannot be read: invalid header");
+        "the .npy header is not a dictionary with a shape");
     std::string version = good;
     version[6] = '\x09';
     add("npy_unknown_version", "v9.npy", version, three,
@@ -339,7 +339,13 @@ inline std::vector<FormatCase> format_malformed_cases(const std::filesystem::pat
       "not a glTF 2.0 file Assimp can read (none of its readers accepts it)");
   add("glb_garbage", "garbage.glb",
       std::string("glTF\x02\x00\x00\x00\xff\xff\xff\x7f", 12) + std::string(64, 'x'), {},
-      "not a glTF 2.0 file Assimp can read (none of its readers accepts it)");
+      "a binary glTF (GLB) whose header says 2147483647 bytes, but the file holds 76");
+  add("glb_cut_short", "short.glb", std::string("glTF\x02\x00\x00\x00", 8), {},
+      "a binary glTF (GLB) cut short: its header needs 20 bytes");
+  // Found by fuzzing: text that starts "glTF" went to Assimp's glTF 1.0
+  // container reader, which read past its end.
+  add("glb_version_1", "old.gltf", "glTFs\": {\"reavertexarray (attrib5AAAAAhannels\"", {},
+      "a binary glTF (GLB) of version 540680819; this reader takes glTF 2.0");
   // FBX
   add("fbx_without_nodes", "empty.fbx",
       "; FBX 7.4.0 project file\nFBXHeaderExtension:  {\n\tFBXHeaderVersion: 1003\n}\n", {},
@@ -367,6 +373,14 @@ inline std::vector<FormatCase> format_malformed_cases(const std::filesystem::pat
   cases.back().message =
       "not valid JSON: syntax error while parsing value - invalid literal; last read: "
       "'\"positions\": [[[N'";
+  // Found by fuzzing: a number beyond a double's range escaped as
+  // nlohmann's out_of_range.
+  add("poses_json_number_overflow", "huge.json",
+      "{\"frame_time\": 0.1,\n \"joints\": [\"a\"], \"parents\": [-1], \"positions\": [[[1e3084, "
+      "0, 0]]]}",
+      {}, "");
+  cases.back().where = ":2:52";
+  cases.back().message = "not valid JSON: number out of range: 1e3084";
   return cases;
 }
 

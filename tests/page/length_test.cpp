@@ -33,8 +33,8 @@ TEST(Length, UnitsConvertToPoints) {
 }
 
 TEST(Length, RefusesWhatIsNoLength) {
-  for (const char* text :
-       {"", "mm", "210", "12qq", "-3mm", "1.2.3mm", "nanmm", "infpt", "3 m m", "3mmm", "x3mm"}) {
+  for (const char* text : {"", "mm", "210", "12qq", "-3mm", "1.2.3mm", "nanmm", "infpt", "3 m m",
+                           "3mmm", "x3mm", "1e308mm" /* finite, but not in points */}) {
     SCOPED_TRACE(text);
     EXPECT_FALSE(parse_length(text).has_value());
   }
