@@ -48,6 +48,10 @@ constexpr double kMaxAbsPosition = 1e9;
 // Poses beyond this many joint positions are refused rather than allocated
 // (as forward_kinematics.h refuses them for BVH).
 constexpr std::size_t kMaxPositions = std::size_t{64} << 20;
+// At the keys' own rate, at most this many frames per key of the longest
+// key array (keys of a still joint or an eased curve may be sparse, but an
+// animation keyed a thousand times more sparsely than its own rate is none).
+constexpr double kMaxFramesPerKey = 1000;
 // Assimp's messages are cut to this many characters in ours.
 constexpr std::size_t kMaxMessage = 200;
 // Frames per thread below which threads cost more than they save.
@@ -206,7 +210,8 @@ double median_interval(const Key* keys, unsigned count, std::vector<double>& buf
 struct KeyTiming {
   double first = std::numeric_limits<double>::infinity();
   double last = -std::numeric_limits<double>::infinity();
-  double interval = 0;  // the key rate's period, in ticks; 0: a single key time
+  double interval = 0;        // the key rate's period, in ticks; 0: a single key time
+  std::size_t most_keys = 0;  // the longest key array's length
 };
 
 KeyTiming key_timing(const aiAnimation& animation) {
@@ -217,6 +222,7 @@ KeyTiming key_timing(const aiAnimation& animation) {
   std::vector<std::pair<double, std::size_t>> medians;
   auto take = [&](const auto* keys, unsigned count) {
     if (!keys || count == 0) return;
+    timing.most_keys = std::max<std::size_t>(timing.most_keys, count);
     for (unsigned k = 0; k < count; ++k) {
       if (!std::isfinite(keys[k].mTime)) continue;
       timing.first = std::min(timing.first, keys[k].mTime);
@@ -551,6 +557,22 @@ SceneMotion read_scene_file(const std::string& path, const SceneReadOptions& opt
     }
   }
   const double span_frames = (timing.last - timing.first) / interval;
+  // Keys evenly spaced give a frame per key; a few keys spread over a long
+  // span with a short interval somewhere give frames by the million out of
+  // nothing (found by fuzzing: the garbage key times Assimp reads from a
+  // glTF accessor without its componentType). Sampled at the keys' own
+  // rate, no animation has more than kMaxFramesPerKey frames per key of
+  // its longest key array.
+  if (!options.fps && result.has_animation &&
+      !(span_frames + 1 <=
+        kMaxFramesPerKey * static_cast<double>(std::max<std::size_t>(1, timing.most_keys)))) {
+    fail(path,
+         "the key times are no rate: sampling at the keys' interval gives " +
+             std::to_string(static_cast<long long>(std::min(span_frames, 1e18))) +
+             " frames, but the longest key array holds " + std::to_string(timing.most_keys) +
+             " keys; give the frame rate to sample it at",
+         "fps");
+  }
   const std::size_t joint_count = joints.size();
   const double max_frames =
       static_cast<double>(kMaxPositions / std::max<std::size_t>(1, joint_count));
