@@ -134,6 +134,7 @@ def tree():
 
 # Publishing.
 def publishing():
+    ten = motion("cmu131_10min.bvh", 22)
     pdf = os.path.join(work, "comic.pdf")
     comic = measure([dyncomic, "comic", ten, "-o", pdf, "--layout", "a4-storyboard"])
     every = measure([dyncomic, "comic", ten, "-o", pdf, "--layout", "a4-storyboard", "--panels", "990"])
