@@ -22,10 +22,12 @@
 #include <unordered_map>
 
 #include <Eigen/Geometry>
+#include <assimp/BaseImporter.h>
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/ProgressHandler.hpp>
 #include <assimp/config.h>
+#include <assimp/importerdesc.h>
 #include <assimp/scene.h>
 #include <assimp/version.h>
 
@@ -135,6 +137,40 @@ const char* format_hint(MotionFormat format) {
     default:
       return "glb";
   }
+}
+
+// Leaves `importer` only the readers of `format` (by the extensions Assimp
+// lists for them) and hands back the others, which the caller deletes once
+// the import is done (Assimp's UnregisterLoader lets go of a reader without
+// deleting it). Otherwise Assimp passes a file that its own format's reader
+// refuses to any other reader whose signature test it passes: found by
+// fuzzing, a damaged .gltf went to the OpenGEX reader, which read past the
+// end of the file's buffer.
+std::vector<std::unique_ptr<Assimp::BaseImporter>> keep_only_readers_of(Assimp::Importer& importer,
+                                                                        MotionFormat format) {
+  const std::vector<std::string_view> extensions =
+      format == MotionFormat::kFbx       ? std::vector<std::string_view>{"fbx"}
+      : format == MotionFormat::kCollada ? std::vector<std::string_view>{"dae"}
+                                         : std::vector<std::string_view>{"gltf", "glb"};
+  std::vector<Assimp::BaseImporter*> others;
+  for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+    const aiImporterDesc* description = importer.GetImporterInfo(i);
+    bool takes = false;
+    if (description && description->mFileExtensions) {
+      std::string_view listed = description->mFileExtensions;
+      while (!listed.empty() && !takes) {
+        const std::size_t space = listed.find(' ');
+        const std::string_view extension = listed.substr(0, space);
+        takes = std::find(extensions.begin(), extensions.end(), extension) != extensions.end();
+        listed.remove_prefix(space == std::string_view::npos ? listed.size() : space + 1);
+      }
+    }
+    if (!takes) others.push_back(importer.GetImporter(i));
+  }
+  std::vector<std::unique_ptr<Assimp::BaseImporter>> removed;
+  for (Assimp::BaseImporter* reader : others)
+    if (importer.UnregisterLoader(reader) == aiReturn_SUCCESS) removed.emplace_back(reader);
+  return removed;
 }
 
 struct SceneNode {
@@ -366,6 +402,8 @@ SceneMotion read_scene_file(const std::string& path, const SceneReadOptions& opt
     throw RequestError("fps", std::to_string(*options.fps), "a frame rate must be positive");
 
   Assimp::Importer importer;
+  const std::vector<std::unique_ptr<Assimp::BaseImporter>> other_readers =
+      keep_only_readers_of(importer, options.format);
   auto* io = new LimitedIOSystem(options.max_file_bytes);
   importer.SetIOHandler(io);  // the importer owns it
   DeadlineHandler* deadline = nullptr;
