@@ -33,6 +33,7 @@
 
 #include "dyncomic/common/error.h"
 #include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/gltf_check.h"
 #include "dyncomic/motion/input_file.h"
 
 namespace dyncomic {
@@ -364,36 +365,6 @@ Eigen::Matrix4d local_transform(const JointSampler& joint, double time,
   return m;
 }
 
-// A file that starts as a binary glTF container ("glTF", GLB) must have
-// glTF 2.0's header whole before Assimp sees it: Assimp 5.2 takes other
-// versions for glTF 1.0's container and reads past the end of a short or
-// lying one (found by fuzzing: a 46-byte text file beginning "glTF").
-// glTF 2.0 §4.4: magic, version 2, the total length, then the first
-// chunk's length and type, JSON.
-void check_binary_gltf_header(const std::string& path, std::string_view head,
-                              std::uintmax_t file_size) {
-  constexpr std::string_view kMagic = "glTF";
-  constexpr std::size_t kHeaderBytes = 12, kChunkHeaderBytes = 8;
-  constexpr std::uint32_t kJsonChunk = 0x4E4F534A;  // "JSON", little-endian
-  if (!head.starts_with(kMagic)) return;
-  const auto word = [&](std::size_t at) {
-    std::uint32_t value = 0;
-    for (std::size_t i = 0; i < 4; ++i)
-      value |= std::uint32_t{static_cast<unsigned char>(head[at + i])} << (8 * i);
-    return value;
-  };
-  if (head.size() < kHeaderBytes + kChunkHeaderBytes)
-    fail(path, "a binary glTF (GLB) cut short: its header needs 20 bytes");
-  if (word(4) != 2)
-    fail(path, "a binary glTF (GLB) of version " + std::to_string(word(4)) +
-                   "; this reader takes glTF 2.0");
-  if (word(8) != file_size)
-    fail(path, "a binary glTF (GLB) whose header says " + std::to_string(word(8)) +
-                   " bytes, but the file holds " + std::to_string(file_size));
-  if (word(16) != kJsonChunk || word(12) > file_size - kHeaderBytes - kChunkHeaderBytes)
-    fail(path, "a binary glTF (GLB) whose first chunk is not a whole JSON chunk");
-}
-
 }  // namespace
 
 SceneMotion read_scene_file(const std::string& path, const SceneReadOptions& options,
@@ -420,21 +391,18 @@ SceneMotion read_scene_file(const std::string& path, const SceneReadOptions& opt
   try {
     if (path == "-") {
       input = std::make_unique<InputFile>(path, options.max_file_bytes);
-      check_binary_gltf_header(path, input->bytes().substr(0, 20), input->bytes().size());
+      if (options.format == MotionFormat::kGltf) check_gltf_document(input->bytes(), path);
       scene = importer.ReadFileFromMemory(input->bytes().data(), input->bytes().size(), 0,
                                           format_hint(options.format));
     } else {
       std::error_code error;
       if (std::filesystem::is_directory(path, error)) fail(path, "is a folder, not a motion file");
       if (!std::filesystem::exists(path, error)) fail(path, "cannot open the motion file");
-      {
-        std::ifstream file(path, std::ios::binary);
-        char head[20];
-        file.read(head, sizeof head);
-        check_binary_gltf_header(path,
-                                 std::string_view(head, static_cast<std::size_t>(file.gcount())),
-                                 std::filesystem::file_size(path, error));
-      }
+      // (A file over the byte budget is left to the import, which refuses
+      // it as it refuses buffers over the budget.)
+      if (options.format == MotionFormat::kGltf &&
+          std::filesystem::file_size(path, error) <= options.max_file_bytes && !error)
+        check_gltf_document(InputFile(path, options.max_file_bytes).bytes(), path);
       scene = importer.ReadFile(path, 0);
     }
   } catch (const InputError&) {

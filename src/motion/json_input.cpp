@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "dyncomic/common/error.h"
+#include "dyncomic/common/utf8.h"
 
 namespace dyncomic {
 
@@ -54,7 +55,8 @@ nlohmann::json parse_json(std::string_view text, const std::string& file) {
       message = message.substr(colon + 2);
     for (char& c : message)
       if (static_cast<unsigned char>(c) < 0x20) c = ' ';
-    throw InputError({file, line, column}, "not valid JSON: " + message);
+    // nlohmann quotes what it last read: bytes that may not be UTF-8.
+    throw InputError({file, line, column}, "not valid JSON: " + printable_utf8(message));
   }
 }
 

@@ -10,7 +10,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -20,6 +22,11 @@ namespace dyncomic::testing {
 
 inline void write_bytes(const std::filesystem::path& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;
+}
+
+inline std::string read_bytes(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // An .npy file (format 1.0): header for `shape` and `descr`, then `values`
@@ -335,8 +342,35 @@ inline std::vector<FormatCase> format_malformed_cases(const std::filesystem::pat
                    "",
                    "",
                    "Assimp cannot read it: GLTF: could not open referenced file \"nobuffer.bin\""});
-  add("gltf_not_json", "broken.gltf", "{\"asset\": {\"version\": \"2.0\"", {},
-      "not a glTF 2.0 file Assimp can read (none of its readers accepts it)");
+  // Found by fuzzing: properties the specification requires, missing or
+  // out of range, made Assimp dereference null or read uninitialised memory.
+  {
+    const std::string valid = read_bytes(write_gltf(dir, "mutable"));
+    const auto mutated = [&](std::string_view from, std::string_view to) {
+      std::string text = valid;
+      text.replace(text.find(from), from.size(), to);
+      return text;
+    };
+    add("gltf_channel_without_target", "no_target.gltf",
+        mutated(R"({"sampler": 1, "target": {"node": 1, "path": "rotation"}})",
+                R"({"sampler": 1})"),
+        {}, "not a valid glTF 2.0 document: animations[0].channels[1]: 'target' is missing");
+    add("gltf_accessor_without_component_type", "no_type.gltf",
+        mutated(R"("componentType": 5126, )", ""), {},
+        "not a valid glTF 2.0 document: accessors[0]: 'componentType' is missing");
+    add("gltf_child_out_of_range", "child.gltf",
+        mutated(R"("children": [2])", R"("children": [7])"), {},
+        "not a valid glTF 2.0 document: nodes[1].children[0]: is not the index of one of the "
+        "nodes");
+    add("gltf_sampler_output_out_of_range", "output.gltf",
+        mutated(R"("input": 0, "output": 2)", R"("input": 0, "output": 9)"), {},
+        "not a valid glTF 2.0 document: animations[0].samplers[1].output: is not the index of one "
+        "of the accessors");
+  }
+  add("gltf_not_json", "broken.gltf", "{\"asset\": {\"version\": \"2.0\"", {}, "");
+  cases.back().where = ":1:28";
+  cases.back().message =
+      "not valid JSON: syntax error while parsing object - unexpected end of input; expected '}'";
   add("glb_garbage", "garbage.glb",
       std::string("glTF\x02\x00\x00\x00\xff\xff\xff\x7f", 12) + std::string(64, 'x'), {},
       "a binary glTF (GLB) whose header says 2147483647 bytes, but the file holds 76");
