@@ -11,23 +11,29 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <set>
+#include <string_view>
 #include <thread>
 #include <unordered_map>
 
 #include <Eigen/Geometry>
+#include <assimp/BaseImporter.h>
 #include <assimp/DefaultIOSystem.h>
 #include <assimp/Importer.hpp>
 #include <assimp/ProgressHandler.hpp>
 #include <assimp/config.h>
+#include <assimp/importerdesc.h>
 #include <assimp/scene.h>
 #include <assimp/version.h>
 
 #include "dyncomic/common/error.h"
 #include "dyncomic/motion/forward_kinematics.h"
+#include "dyncomic/motion/gltf_check.h"
 #include "dyncomic/motion/input_file.h"
 
 namespace dyncomic {
@@ -45,6 +51,10 @@ constexpr double kMaxAbsPosition = 1e9;
 // Poses beyond this many joint positions are refused rather than allocated
 // (as forward_kinematics.h refuses them for BVH).
 constexpr std::size_t kMaxPositions = std::size_t{64} << 20;
+// At the keys' own rate, at most this many frames per key of the longest
+// key array (keys of a still joint or an eased curve may be sparse, but an
+// animation keyed a thousand times more sparsely than its own rate is none).
+constexpr double kMaxFramesPerKey = 1000;
 // Assimp's messages are cut to this many characters in ours.
 constexpr std::size_t kMaxMessage = 200;
 // Frames per thread below which threads cost more than they save.
@@ -130,6 +140,40 @@ const char* format_hint(MotionFormat format) {
   }
 }
 
+// Leaves `importer` only the readers of `format` (by the extensions Assimp
+// lists for them) and hands back the others, which the caller deletes once
+// the import is done (Assimp's UnregisterLoader lets go of a reader without
+// deleting it). Otherwise Assimp passes a file that its own format's reader
+// refuses to any other reader whose signature test it passes: found by
+// fuzzing, a damaged .gltf went to the OpenGEX reader, which read past the
+// end of the file's buffer.
+std::vector<std::unique_ptr<Assimp::BaseImporter>> keep_only_readers_of(Assimp::Importer& importer,
+                                                                        MotionFormat format) {
+  const std::vector<std::string_view> extensions =
+      format == MotionFormat::kFbx       ? std::vector<std::string_view>{"fbx"}
+      : format == MotionFormat::kCollada ? std::vector<std::string_view>{"dae"}
+                                         : std::vector<std::string_view>{"gltf", "glb"};
+  std::vector<Assimp::BaseImporter*> others;
+  for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+    const aiImporterDesc* description = importer.GetImporterInfo(i);
+    bool takes = false;
+    if (description && description->mFileExtensions) {
+      std::string_view listed = description->mFileExtensions;
+      while (!listed.empty() && !takes) {
+        const std::size_t space = listed.find(' ');
+        const std::string_view extension = listed.substr(0, space);
+        takes = std::find(extensions.begin(), extensions.end(), extension) != extensions.end();
+        listed.remove_prefix(space == std::string_view::npos ? listed.size() : space + 1);
+      }
+    }
+    if (!takes) others.push_back(importer.GetImporter(i));
+  }
+  std::vector<std::unique_ptr<Assimp::BaseImporter>> removed;
+  for (Assimp::BaseImporter* reader : others)
+    if (importer.UnregisterLoader(reader) == aiReturn_SUCCESS) removed.emplace_back(reader);
+  return removed;
+}
+
 struct SceneNode {
   const aiNode* node = nullptr;
   int parent = -1;  // index into the preorder list
@@ -203,7 +247,8 @@ double median_interval(const Key* keys, unsigned count, std::vector<double>& buf
 struct KeyTiming {
   double first = std::numeric_limits<double>::infinity();
   double last = -std::numeric_limits<double>::infinity();
-  double interval = 0;  // the key rate's period, in ticks; 0: a single key time
+  double interval = 0;        // the key rate's period, in ticks; 0: a single key time
+  std::size_t most_keys = 0;  // the longest key array's length
 };
 
 KeyTiming key_timing(const aiAnimation& animation) {
@@ -214,6 +259,7 @@ KeyTiming key_timing(const aiAnimation& animation) {
   std::vector<std::pair<double, std::size_t>> medians;
   auto take = [&](const auto* keys, unsigned count) {
     if (!keys || count == 0) return;
+    timing.most_keys = std::max<std::size_t>(timing.most_keys, count);
     for (unsigned k = 0; k < count; ++k) {
       if (!std::isfinite(keys[k].mTime)) continue;
       timing.first = std::min(timing.first, keys[k].mTime);
@@ -327,6 +373,8 @@ SceneMotion read_scene_file(const std::string& path, const SceneReadOptions& opt
     throw RequestError("fps", std::to_string(*options.fps), "a frame rate must be positive");
 
   Assimp::Importer importer;
+  const std::vector<std::unique_ptr<Assimp::BaseImporter>> other_readers =
+      keep_only_readers_of(importer, options.format);
   auto* io = new LimitedIOSystem(options.max_file_bytes);
   importer.SetIOHandler(io);  // the importer owns it
   DeadlineHandler* deadline = nullptr;
@@ -343,12 +391,18 @@ SceneMotion read_scene_file(const std::string& path, const SceneReadOptions& opt
   try {
     if (path == "-") {
       input = std::make_unique<InputFile>(path, options.max_file_bytes);
+      if (options.format == MotionFormat::kGltf) check_gltf_document(input->bytes(), path);
       scene = importer.ReadFileFromMemory(input->bytes().data(), input->bytes().size(), 0,
                                           format_hint(options.format));
     } else {
       std::error_code error;
       if (std::filesystem::is_directory(path, error)) fail(path, "is a folder, not a motion file");
       if (!std::filesystem::exists(path, error)) fail(path, "cannot open the motion file");
+      // (A file over the byte budget is left to the import, which refuses
+      // it as it refuses buffers over the budget.)
+      if (options.format == MotionFormat::kGltf &&
+          std::filesystem::file_size(path, error) <= options.max_file_bytes && !error)
+        check_gltf_document(InputFile(path, options.max_file_bytes).bytes(), path);
       scene = importer.ReadFile(path, 0);
     }
   } catch (const InputError&) {
@@ -509,6 +563,22 @@ SceneMotion read_scene_file(const std::string& path, const SceneReadOptions& opt
     }
   }
   const double span_frames = (timing.last - timing.first) / interval;
+  // Keys evenly spaced give a frame per key; a few keys spread over a long
+  // span with a short interval somewhere give frames by the million out of
+  // nothing (found by fuzzing: the garbage key times Assimp reads from a
+  // glTF accessor without its componentType). Sampled at the keys' own
+  // rate, no animation has more than kMaxFramesPerKey frames per key of
+  // its longest key array.
+  if (!options.fps && result.has_animation &&
+      !(span_frames + 1 <=
+        kMaxFramesPerKey * static_cast<double>(std::max<std::size_t>(1, timing.most_keys)))) {
+    fail(path,
+         "the key times are no rate: sampling at the keys' interval gives " +
+             std::to_string(static_cast<long long>(std::min(span_frames, 1e18))) +
+             " frames, but the longest key array holds " + std::to_string(timing.most_keys) +
+             " keys; give the frame rate to sample it at",
+         "fps");
+  }
   const std::size_t joint_count = joints.size();
   const double max_frames =
       static_cast<double>(kMaxPositions / std::max<std::size_t>(1, joint_count));

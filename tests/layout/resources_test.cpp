@@ -17,8 +17,8 @@ namespace fs = std::filesystem;
 
 TEST(Resources, ShippedNames) {
   EXPECT_EQ(shipped_names(testing::project_data_dirs(), "layouts"),
-            (std::vector<std::string>{"a4-storyboard", "comic-book", "figure-strip",
-                                      "letter-landscape", "manga"}));
+            (std::vector<std::string>{"a4-catalog", "a4-storyboard", "comic-book", "figure-strip",
+                                      "letter-catalog", "letter-landscape", "manga"}));
   const auto templates = shipped_names(testing::project_data_dirs(), "templates");
   for (const char* name : {"blueprint", "classic", "paper"})
     EXPECT_NE(std::find(templates.begin(), templates.end(), name), templates.end()) << name;
@@ -29,9 +29,11 @@ TEST(Resources, UnknownNameListsShipped) {
     load_layout("a5-booklet", testing::project_data_dirs());
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "a5-booklet: no such layout (shipped: a4-storyboard, comic-book, figure-strip, "
-                 "letter-landscape, manga; or give the path of an XML file)");
+    EXPECT_STREQ(
+        e.what(),
+        "a5-booklet: no such layout (shipped: a4-catalog, a4-storyboard, comic-book, "
+        "figure-strip, letter-catalog, letter-landscape, manga; or give the path of an XML "
+        "file)");
   }
   EXPECT_THROW(load_template("nope", testing::project_data_dirs()), InputError);
 }
@@ -63,7 +65,7 @@ TEST(Resources, DataFoldersInOrder) {
   EXPECT_EQ(load_layout("studio", dirs).name, "studio");
   EXPECT_EQ(load_layout("a4-storyboard", dirs).name, "studio-a4");  // the first folder wins
   EXPECT_EQ(load_layout("letter-landscape", dirs).name, "letter-landscape");  // the next one
-  EXPECT_EQ(shipped_names(dirs, "layouts").front(), "a4-storyboard");
+  EXPECT_EQ(shipped_names(dirs, "layouts").front(), "a4-catalog");
   ::setenv("DYNCOMIC_DATA_DIR", dir.c_str(), 1);
   EXPECT_THROW(load_layout("studio", testing::project_data_dirs()), InputError);
   ::unsetenv("DYNCOMIC_DATA_DIR");
