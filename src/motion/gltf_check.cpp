@@ -93,6 +93,10 @@ class Checker {
         const json& sampler = (*samplers)[s];
         if (!sampler.is_object()) fail(here, "is not an object");
         index(sampler, "input", "accessors", here, true);
+        // Key times: a scalar accessor of floats (§5.6 animation.sampler).
+        const json& input = root_.at("accessors").at(sampler.at("input").get<std::size_t>());
+        if (input.at("componentType") != 5126 || input.at("type") != "SCALAR")
+          fail(here + ".input", "is not an accessor of float scalars (the key times)");
         index(sampler, "output", "accessors", here, true);
         word(sampler, "interpolation", here, {"LINEAR", "STEP", "CUBICSPLINE"}, false);
       }
@@ -110,7 +114,9 @@ class Checker {
           fail(here, "'sampler' is not the index of one of the animation's samplers");
         const json* target = member("target", channel);
         if (!target || !target->is_object()) fail(here, "'target' is missing");
-        index(*target, "node", "nodes", here + ".target", false);
+        // Optional in the specification (an extension may aim elsewhere),
+        // but Assimp 5.2 reads it unconditionally.
+        index(*target, "node", "nodes", here + ".target", true);
         word(*target, "path", here + ".target", {"translation", "rotation", "scale", "weights"},
              true);
       }

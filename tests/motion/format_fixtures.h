@@ -355,6 +355,16 @@ inline std::vector<FormatCase> format_malformed_cases(const std::filesystem::pat
         mutated(R"({"sampler": 1, "target": {"node": 1, "path": "rotation"}})",
                 R"({"sampler": 1})"),
         {}, "not a valid glTF 2.0 document: animations[0].channels[1]: 'target' is missing");
+    add("gltf_target_without_node", "no_node.gltf",
+        mutated(R"("target": {"node": 1, "path": "rotation"})",
+                R"("target": {"path": "rotation"})"),
+        {}, "not a valid glTF 2.0 document: animations[0].channels[1].target: 'node' is missing");
+    add("gltf_key_times_not_float", "int_times.gltf",
+        mutated(R"("componentType": 5126, "count": 3, "type": "SCALAR")",
+                R"("componentType": 5125, "count": 3, "type": "SCALAR")"),
+        {},
+        "not a valid glTF 2.0 document: animations[0].samplers[0].input: is not an accessor of "
+        "float scalars (the key times)");
     add("gltf_accessor_without_component_type", "no_type.gltf",
         mutated(R"("componentType": 5126, )", ""), {},
         "not a valid glTF 2.0 document: accessors[0]: 'componentType' is missing");
