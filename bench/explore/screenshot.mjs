@@ -1,4 +1,5 @@
-// A screenshot of an explorer page (docs/explorer.png):
+// A screenshot of an explorer page (docs/explorer.png) or of a catalog page
+// (docs/catalog.png; PANELS and PLAYHEAD are for the explorer):
 //   node bench/explore/screenshot.mjs PAGE.html OUT.png [PANELS] [PLAYHEAD]
 // Uses tests/browser's puppeteer-core and the system Chromium.
 import { createRequire } from 'node:module';
@@ -14,6 +15,8 @@ const page = await browser.newPage();
 await page.setViewport({ width: 1100, height: 760 });
 await page.goto(pathToFileURL(path.resolve(html)).href, { waitUntil: 'load' });
 await page.evaluate((k, f) => {
+  // A catalog page (docs/catalog.md) has rows, each its own length: shown as written.
+  if (window.dyncomic.count) return;
   if (k) window.dyncomic.setLength(Number(k));
   if (f) window.dyncomic.setPlayhead(Number(f));
 }, panels, playhead);

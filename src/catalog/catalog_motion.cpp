@@ -170,13 +170,14 @@ std::string build_tree_json(const std::string& path, const LoadOptions& options)
 }
 
 CatalogMotion catalog_motion(CatalogEntry entry, const nlohmann::json& tree_json,
-                             const PageGeometry& rows_geometry) {
+                             const PageGeometry& rows_geometry, const CatalogPageData& page_data) {
   TreeWithScenes read = tree_from_json(tree_json);
   CatalogMotion motion;
   motion.entry = std::move(entry);
   motion.frame_count = read.tree.frame_count;
   motion.frame_time = read.tree.frame_time;
   motion.plan = plan_pages(read.tree, rows_geometry, PlanRequest{.mode = PlanRequest::Mode::kFit});
+  if (page_data) motion.page_data = page_data(read, motion.plan);
   for (const PageLayoutPage& page : motion.plan.pages)
     for (const RowLayout& row : page.rows)
       for (const PanelPlacement& panel : row.panels)
@@ -191,7 +192,7 @@ namespace {
 CatalogMotion make_motion(const CatalogEntry& entry, const CatalogBuildOptions& options) {
   if (!options.cache) {
     return catalog_motion(entry, nlohmann::json::parse(build_tree_json(entry.path, options.load)),
-                          options.rows_geometry);
+                          options.rows_geometry, options.page_data);
   }
   std::string bytes;
   try {
@@ -205,7 +206,8 @@ CatalogMotion make_motion(const CatalogEntry& entry, const CatalogBuildOptions& 
   bytes = std::string();
   if (std::optional<nlohmann::json> cached = read_tree_cache(*options.cache, key)) {
     try {
-      CatalogMotion motion = catalog_motion(entry, *cached, options.rows_geometry);
+      CatalogMotion motion =
+          catalog_motion(entry, *cached, options.rows_geometry, options.page_data);
       motion.from_cache = true;
       return motion;
     } catch (const RequestError&) {
@@ -215,7 +217,8 @@ CatalogMotion make_motion(const CatalogEntry& entry, const CatalogBuildOptions& 
   const std::string tree_json = build_tree_json(entry.path, options.load);
   write_tree_cache(*options.cache, key,
                    tree_cache_entry(key, fs::path(entry.path).filename().string(), tree_json));
-  return catalog_motion(entry, nlohmann::json::parse(tree_json), options.rows_geometry);
+  return catalog_motion(entry, nlohmann::json::parse(tree_json), options.rows_geometry,
+                        options.page_data);
 }
 
 }  // namespace

@@ -33,6 +33,9 @@ struct CatalogMotion {
   PageLayout plan;
   std::vector<Scene2D> scenes;
   bool from_cache = false;
+  // What CatalogBuildOptions::page_data made of the whole tree (the catalog
+  // page's row, e.g.); empty without it.
+  std::string page_data;
 
   double duration() const { return frame_count * frame_time; }
 };
@@ -60,14 +63,20 @@ struct TreeWithScenes {
 };
 TreeWithScenes tree_from_json(const nlohmann::json& json);
 
+// Made of a motion's whole tree and pictures and its kFit plan, on the
+// worker, before all but the plan's pictures are freed: a front end's text
+// of the tree (the catalog page's row data), kept as CatalogMotion::page_data.
+using CatalogPageData = std::function<std::string(const TreeWithScenes&, const PageLayout& plan)>;
+
 // Reads the motion at `path` (motion/load.h), builds its tree on this thread
 // and every node's picture, as `dyncomic tree --json --scenes` writes them.
 std::string build_tree_json(const std::string& path, const LoadOptions& options);
 
 // What the catalog keeps of a motion: its kFit plan on `rows_geometry` and
-// the pictures of the plan's panels only.
+// the pictures of the plan's panels only (and `page_data`'s text, when given).
 CatalogMotion catalog_motion(CatalogEntry entry, const nlohmann::json& tree_json,
-                             const PageGeometry& rows_geometry);
+                             const PageGeometry& rows_geometry,
+                             const CatalogPageData& page_data = {});
 
 struct CatalogBuildOptions {
   LoadOptions load;
@@ -80,6 +89,8 @@ struct CatalogBuildOptions {
   // empty: its what(). A front end that names its own options for an
   // error's remedy_field() gives its wording here. Called on the workers.
   std::function<std::string(const InputError&)> describe_input_error{};
+  // Each motion's CatalogMotion::page_data; none without it. Called on the workers.
+  CatalogPageData page_data{};
 };
 
 // How far the build is, for a progress display. Called on the thread that

@@ -28,7 +28,9 @@
 #include "dyncomic/cli/option_values.h"
 #include "dyncomic/cli/output.h"
 #include "dyncomic/cli/render_output.h"
+#include "dyncomic/common/ascii.h"
 #include "dyncomic/compose/page_planner.h"
+#include "dyncomic/explore/catalog_page.h"
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/render/document_renderer.h"
 
@@ -104,6 +106,36 @@ class Progress {
   std::chrono::steady_clock::time_point start_;
 };
 
+// Whether -o asks for the catalog page (docs/catalog.md): --format html, or
+// no --format and an .html or .htm output.
+bool wants_page(const RenderOutput& output) {
+  if (!output.format.empty()) return ascii_lower(output.format) == "html";
+  const std::string extension = ascii_lower(fs::path(output.output).extension().string());
+  return extension == ".html" || extension == ".htm";
+}
+
+// The catalog page's rows, in the book's order (its sections and sorting).
+std::vector<CatalogPageRow> page_rows(const CatalogBook& book,
+                                      std::vector<CatalogMotion>& motions) {
+  std::vector<CatalogPageRow> rows;
+  rows.reserve(book.placements.size());
+  for (const CatalogPlacement& placed : book.placements) {
+    CatalogMotion& motion = motions[static_cast<std::size_t>(placed.motion)];
+    CatalogPageRow row;
+    row.path = motion.entry.path;
+    row.title = motion.entry.display_title();
+    row.description = motion.entry.description;
+    row.tags = motion.entry.tags;
+    row.columns = motion.entry.columns;
+    if (placed.section >= 0) row.section = book.sections[static_cast<std::size_t>(placed.section)];
+    row.frame_count = motion.frame_count;
+    row.frame_time = motion.frame_time;
+    row.tree_data = std::move(motion.page_data);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 std::string footer() {
   return "Inputs: files (any motion format, whatever the extension) and folders (every file\n"
          "below them with a motion extension: .bvh .fbx .gltf .glb .dae .npy .npz .json; a\n"
@@ -115,7 +147,9 @@ std::string footer() {
          "chosen to fill --rows-per-motion rows of the content width (§6.3), the caption band.\n"
          "The PDF is a book: an index at the front with every motion's page, an outline entry\n"
          "per section and motion, page numbers, the titles as text. SVG and PNG: every page\n"
-         "stacked on one canvas, one under another, as `comic` writes them.\n"
+         "stacked on one canvas, one under another, as `comic` writes them. HTML (-o PAGE.html):\n"
+         "one self-contained page, a row per motion, each row's comic lengthened and shortened\n"
+         "by dragging its edge (§6.1), a filter over titles, descriptions and tags.\n"
          "Motions that cannot be read are left out, their errors on stderr and on a last page\n"
          "'Not included'; the book is written and the exit status is 1 (--strict: nothing is\n"
          "written at the first one).\n"
@@ -147,8 +181,9 @@ void run_catalog(const CatalogOptions& options) {
   std::optional<ComicTemplate> look;
   const std::string first_input =
       options.manifest.empty() ? options.paths.front() : options.manifest;
+  const bool page = !options.render.output.empty() && wants_page(options.render);
   if (!options.render.output.empty()) {
-    render = render_options(options.render, first_input);
+    if (!page) render = render_options(options.render, first_input);
     look = load_template(options.render.look, data_dirs());
   }
   std::vector<std::string> inputs = options.paths;
@@ -168,6 +203,16 @@ void run_catalog(const CatalogOptions& options) {
   build_options.threads = options.jobs > 0
                               ? options.jobs
                               : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  if (page) {
+    // Each motion's whole tree as the page's row, made on the workers.
+    build_options.page_data = [](const TreeWithScenes& read, const PageLayout& plan) {
+      Cut first_view;
+      for (const PageLayoutPage& p : plan.pages)
+        for (const RowLayout& row : p.rows)
+          for (const PanelPlacement& panel : row.panels) first_view.nodes.push_back(panel.node);
+      return catalog_tree_data(read.tree, read.scenes, first_view);
+    };
+  }
   if (!options.no_cache)
     build_options.cache = options.cache.empty() ? default_cache_dir() : fs::path(options.cache);
   // The planner's checks of the rows' window, before any motion is read.
@@ -188,8 +233,8 @@ void run_catalog(const CatalogOptions& options) {
   check_catalog_book_options(entries, book_options);
 
   Progress progress(!options.quiet && ::isatty(STDERR_FILENO) != 0);
-  const CatalogBuild build = build_catalog_motions(
-      entries, build_options, [&](const CatalogProgress& p) { progress.update(p); });
+  CatalogBuild build = build_catalog_motions(entries, build_options,
+                                             [&](const CatalogProgress& p) { progress.update(p); });
   progress.finish();
   for (const CatalogFailure& failure : build.failures) std::cerr << failure.message << "\n";
   if (options.strict && !build.failures.empty())
@@ -203,6 +248,17 @@ void run_catalog(const CatalogOptions& options) {
     write_output(options.plan_path, catalog_plan_json(book, build.motions, build.failures));
   int cached = 0;
   for (const CatalogMotion& motion : build.motions) cached += motion.from_cache ? 1 : 0;
+  if (page) {
+    CatalogPageRequest request;
+    request.title =
+        options.render.title.empty() ? std::string(kDefaultCatalogTitle) : options.render.title;
+    for (const CatalogFailure& failure : build.failures)
+      request.not_included.push_back(failure.message);
+    const std::vector<CatalogPageRow> rows = page_rows(book, build.motions);
+    write_output(options.render.output, catalog_html(rows, *look, request));
+    if (!options.quiet)
+      report_written(options.render.output, std::to_string(rows.size()) + " motions on one page");
+  }
   if (render) {
     write_output(options.render.output, drawing);
     if (!options.quiet)

@@ -1,10 +1,17 @@
 # cmake -DOUTPUT=FILE.cpp -DPAGE_DIR=DIR -P embed_page.cmake: writes the
-# page's files (explorer.html, .css, .js) as byte arrays behind the
-# functions of page_assets.h. Bytes, not string literals: any content
-# (quotes, backslashes, long lines) compiles as it is.
+# pages' files (page/) as byte arrays behind the functions of
+# page_assets.h. Bytes, not string literals: any content (quotes,
+# backslashes, long lines) compiles as it is.
+# FUNCTION=FILE, one per file of page/.
+set(assets
+  explorer_page_template=explorer.html explorer_page_style=explorer.css
+  explorer_page_script=explorer.js page_draw_script=draw.js
+  catalog_page_template=catalog.html catalog_page_style=catalog.css
+  catalog_page_script=catalog.js)
 set(text "// Generated from src/explore/page/ by embed_page.cmake; do not edit.\n")
 string(APPEND text "#include \"dyncomic/explore/page_assets.h\"\n\nnamespace dyncomic {\nnamespace {\n")
-foreach(pair "template;explorer.html" "style;explorer.css" "script;explorer.js")
+foreach(asset ${assets})
+  string(REPLACE "=" ";" pair "${asset}")
   list(GET pair 0 name)
   list(GET pair 1 file)
   file(READ ${PAGE_DIR}/${file} hex HEX)
@@ -15,8 +22,9 @@ foreach(pair "template;explorer.html" "style;explorer.css" "script;explorer.js")
   string(APPEND text "constexpr std::size_t k_${name}_size = ${size};\n")
 endforeach()
 string(APPEND text "}  // namespace\n\n")
-foreach(name template style script)
-  string(APPEND text "std::string_view explorer_page_${name}() { return {k_${name}, k_${name}_size}; }\n")
+foreach(asset ${assets})
+  string(REGEX REPLACE "=.*" "" name "${asset}")
+  string(APPEND text "std::string_view ${name}() { return {k_${name}, k_${name}_size}; }\n")
 endforeach()
 string(APPEND text "\n}  // namespace dyncomic\n")
 file(WRITE ${OUTPUT}.tmp "${text}")

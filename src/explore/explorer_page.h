@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dyncomic/compose/cut.h"
+#include "dyncomic/explore/page_data.h"
 #include "dyncomic/layout/comic_template.h"
 #include "dyncomic/motion/poses.h"
 #include "dyncomic/snapshot/body_model.h"
@@ -49,16 +50,9 @@ nlohmann::ordered_json explorer_data(const SnapshotTree& tree, const Poses& pose
                                      const BodyModel& body, const ComicTemplate& look,
                                      const ExplorerRequest& request);
 
-// JSON text made safe inside <script type="application/json">: '<', '>' and
-// '&' (and U+2028, U+2029, which some parsers take for line ends) as \u
-// escapes, so no text of the data can end the script element.
-std::string script_safe_json(std::string_view json);
-
-// Text made safe as HTML character data and attribute values.
-std::string html_escaped(std::string_view text);
-
 // The whole page: the HTML template of src/explore/page/ with its style,
-// script and explorer_data in it.
+// script (the pages' shared drawing, then the explorer's) and explorer_data
+// in it.
 std::string explorer_html(const SnapshotTree& tree, const Poses& poses, const BodyModel& body,
                           const ComicTemplate& look, const ExplorerRequest& request);
 

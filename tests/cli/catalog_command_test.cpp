@@ -334,5 +334,56 @@ TEST(CatalogCommand, BytesDoNotDependOnWorkersOrTheCache) {
   fs::remove_all(dir);
 }
 
+// The text of every <script type="application/json" class="dyncomic-row"> of a catalog page.
+std::vector<std::string> page_rows(const std::string& html) {
+  const std::string open = "<script type=\"application/json\" class=\"dyncomic-row\">";
+  std::vector<std::string> rows;
+  for (std::size_t at = html.find(open); at != std::string::npos; at = html.find(open, at)) {
+    at += open.size();
+    rows.push_back(html.substr(at, html.find("</script>", at) - at));
+  }
+  return rows;
+}
+
+TEST(CatalogCommand, ThePageHoldsEachMotionsWholeTreeFromTheBooksComic) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
+  const fs::path dir = temp_dir("page");
+  const auto page = [&](const std::string& name, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"catalog"};
+    for (const std::string& folder : cmu_folders()) args.push_back(folder);
+    args.insert(args.end(), extra.begin(), extra.end());
+    args.insert(args.end(),
+                {"-o", (dir / name).string(), "--plan", (dir / (name + ".json")).string()});
+    const testing::CommandResult run = run_dyncomic(args);
+    EXPECT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_NE(run.err.find("8 motions on one page"), std::string::npos) << run.err;
+    return read_file(dir / name);
+  };
+  const std::string cache = (dir / "cache").string();
+  const std::string serial = page("serial.html", {"--no-cache", "-j", "1"});
+  EXPECT_TRUE(serial == page("cold.html", {"--cache", cache, "-j", "2"}));
+  EXPECT_TRUE(serial == page("warm.html", {"--cache", cache, "-j", "2"}));
+  EXPECT_TRUE(serial == page("format.htm", {"--cache", cache, "--format", "html"}));
+  // A row per motion of the book, in its order, starting as its comic.
+  const nlohmann::json plan = nlohmann::json::parse(read_file(dir / "serial.html.json"));
+  const std::vector<std::string> rows = page_rows(serial);
+  ASSERT_EQ(rows.size(), plan["motions"].size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const nlohmann::json& motion = plan["motions"][i];
+    SCOPED_TRACE(motion["path"].get<std::string>());
+    const nlohmann::json row = nlohmann::json::parse(rows[i]);
+    EXPECT_EQ(row["frame_count"], motion["frame_count"]);
+    std::vector<int> nodes;
+    for (const nlohmann::json& panel : motion["panels"]) nodes.push_back(panel["node"]);
+    EXPECT_EQ(row["first_view"].get<std::vector<int>>(), nodes);
+    // The whole tree: every node, so every length from 1 to the leaves.
+    const std::size_t count = row["nodes"].size();
+    EXPECT_EQ(row["order"].size(), (count - 1) / 2);
+    EXPECT_EQ(row["root"].get<std::size_t>(), count - 1);
+  }
+  EXPECT_EQ(serial.find("https://"), std::string::npos);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace dyncomic

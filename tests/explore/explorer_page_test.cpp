@@ -5,7 +5,9 @@
 
 #include "dyncomic/compose/complexity_cuts.h"
 #include "dyncomic/layout/resources.h"
+#include "dyncomic/snapshot/snapshot_builder.h"
 
+#include "explore/unpacked_ints.h"
 #include "support/example_tree.h"
 
 namespace dyncomic {
@@ -24,37 +26,8 @@ ExplorerRequest request_with_title(std::string title) {
 
 // The positions of play["delta"], decoded as the page decodes them.
 std::vector<long> decoded_positions(const nlohmann::ordered_json& play) {
-  const std::string text = play["delta"];
-  std::string bytes;
-  unsigned bits = 0;
-  int count = 0;
-  for (const char c : text) {
-    if (c == '=') break;
-    const std::string digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    bits = bits << 6 | static_cast<unsigned>(digits.find(c));
-    count += 6;
-    if (count >= 8) {
-      count -= 8;
-      bytes += static_cast<char>(bits >> count & 0xFF);
-    }
-  }
-  const std::size_t stride3 = play["points"].get<std::size_t>() * 3;
-  std::vector<long> positions;
-  for (std::size_t at = 0; at < bytes.size();) {
-    unsigned long value = 0;
-    int shift = 0;
-    unsigned char byte = 0;
-    do {
-      byte = static_cast<unsigned char>(bytes[at++]);
-      value |= static_cast<unsigned long>(byte & 0x7F) << shift;
-      shift += 7;
-    } while (byte & 0x80);
-    const long delta =
-        value & 1 ? -static_cast<long>((value + 1) / 2) : static_cast<long>(value / 2);
-    const std::size_t i = positions.size();
-    positions.push_back(delta + (i >= stride3 ? positions[i - stride3] : 0));
-  }
-  return positions;
+  return testing::unpacked_ints(play["delta"].get<std::string>(),
+                                play["points"].get<std::size_t>() * 3);
 }
 
 ComicTemplate classic() { return load_template("classic", testing::project_data_dirs()); }
@@ -128,10 +101,10 @@ TEST(ExplorerPage, TheProjectionOfAViewPutsTheKeyPosesWhereTheSceneHasThem) {
     // The same bone in the scene: bones are sorted far to near, so find it by
     // its far end (within the rounding of both).
     bool found = false;
-    const auto& b = pose["b"];
-    for (std::size_t i = 0; i < b.size(); i += 5)
-      found = found || (std::abs(b[i + 2].get<double>() - x) <= 2 &&
-                        std::abs(b[i + 3].get<double>() - y) <= 2);
+    const std::vector<long> b = testing::unpacked_ints(pose["b"].get<std::string>(), 5);
+    for (std::size_t i = 0; i + 4 < b.size(); i += 5)
+      found = found || (std::abs(static_cast<double>(b[i + 2]) - x) <= 2 &&
+                        std::abs(static_cast<double>(b[i + 3]) - y) <= 2);
     EXPECT_TRUE(found) << "node frames " << node["f"] << "-" << node["l"] << ": (" << x << ", " << y
                        << ")";
     ++checked;
@@ -157,6 +130,49 @@ TEST(ExplorerPage, AHostileTitleIsTextInThePage) {
   // No address of anything outside the file.
   EXPECT_EQ(html.find("http://"), html.find("http://www.w3.org/2000/svg"));
   EXPECT_EQ(html.find("https://"), std::string::npos);
+}
+
+TEST(ExplorerPage, PackedIntsAreTheirDifferencesInBase64) {
+  const std::vector<long> values = {0, 5, -3, 70, 70, 1000000, -1000000, 63, 64, -64, -65};
+  for (const int lag : {1, 2, 5})
+    EXPECT_EQ(testing::unpacked_ints(packed_ints(values, lag), static_cast<std::size_t>(lag)),
+              values);
+  // Differences from −16 to 15 take one digit, to 511 two.
+  const std::vector<long> walk = {100, 101, 103, 102, 104, 110, 115, 120};
+  EXPECT_EQ(packed_ints(walk, 1).size(), 9u);
+  EXPECT_EQ(packed_ints(walk, 1), "oGCEBEMKK");  // 100 is 200 zigzagged: 8 + 32, then 6
+  EXPECT_EQ(packed_ints({}, 3), "");
+}
+
+TEST(ExplorerPage, ScenesArePackedQuantisedAndTheSceneKeepsItsPoints) {
+  // A node's bones and trajectory points are packed (five and two at a
+  // time) and unpack to the scene's coordinates in whole kSceneQuantum
+  // units; a trajectory keeps its ends and at most its points.
+  const auto& e = example_tree();
+  const nlohmann::ordered_json data =
+      explorer_data(e.tree, e.poses, e.body.body, classic(), request_with_title("walk"));
+  const SnapshotNode& root = e.tree.nodes[static_cast<std::size_t>(e.tree.root)];
+  const Scene2D scene = make_scene(e.poses, e.body.body, root.snapshot);
+  const auto quantum = [](double v) { return std::lround(v / kSceneQuantum); };
+  const auto& s = data["nodes"][static_cast<std::size_t>(e.tree.root)]["s"];
+  EXPECT_EQ(s["h"].get<long>(), quantum(scene.size.y()));
+  ASSERT_EQ(s["s"].size(), scene.subjects.size());
+  const Scene2D::KeyPose& pose = scene.subjects[0].key_poses[0];
+  const std::vector<long> bones =
+      testing::unpacked_ints(s["s"][0]["k"][0]["b"].get<std::string>(), 5);
+  ASSERT_EQ(bones.size(), pose.bones.size() * 5);
+  for (std::size_t b = 0; b < pose.bones.size(); ++b) {
+    EXPECT_EQ(bones[5 * b], quantum(pose.bones[b].from.x()));
+    EXPECT_EQ(bones[5 * b + 3], quantum(pose.bones[b].to.y()));
+  }
+  ASSERT_FALSE(scene.subjects[0].trajectories.empty());
+  const Scene2D::Trajectory& trajectory = scene.subjects[0].trajectories[0];
+  const std::vector<long> points =
+      testing::unpacked_ints(s["s"][0]["t"][0]["p"].get<std::string>(), 2);
+  ASSERT_GE(points.size(), 4u);
+  EXPECT_LE(points.size(), trajectory.points.size() * 2);
+  EXPECT_EQ(points[0], quantum(trajectory.points.front().x()));
+  EXPECT_EQ(points.back(), quantum(trajectory.points.back().y()));
 }
 
 TEST(ExplorerPage, PlayIsAtMostThirtyFramesASecond) {
