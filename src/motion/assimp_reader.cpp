@@ -11,10 +11,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <memory>
 #include <set>
+#include <string_view>
 #include <thread>
 #include <unordered_map>
 
@@ -45,6 +48,10 @@ constexpr double kMaxAbsPosition = 1e9;
 // Poses beyond this many joint positions are refused rather than allocated
 // (as forward_kinematics.h refuses them for BVH).
 constexpr std::size_t kMaxPositions = std::size_t{64} << 20;
+// At the keys' own rate, at most this many frames per key of the longest
+// key array (keys of a still joint or an eased curve may be sparse, but an
+// animation keyed a thousand times more sparsely than its own rate is none).
+constexpr double kMaxFramesPerKey = 1000;
 // Assimp's messages are cut to this many characters in ours.
 constexpr std::size_t kMaxMessage = 200;
 // Frames per thread below which threads cost more than they save.
@@ -203,7 +210,8 @@ double median_interval(const Key* keys, unsigned count, std::vector<double>& buf
 struct KeyTiming {
   double first = std::numeric_limits<double>::infinity();
   double last = -std::numeric_limits<double>::infinity();
-  double interval = 0;  // the key rate's period, in ticks; 0: a single key time
+  double interval = 0;        // the key rate's period, in ticks; 0: a single key time
+  std::size_t most_keys = 0;  // the longest key array's length
 };
 
 KeyTiming key_timing(const aiAnimation& animation) {
@@ -214,6 +222,7 @@ KeyTiming key_timing(const aiAnimation& animation) {
   std::vector<std::pair<double, std::size_t>> medians;
   auto take = [&](const auto* keys, unsigned count) {
     if (!keys || count == 0) return;
+    timing.most_keys = std::max<std::size_t>(timing.most_keys, count);
     for (unsigned k = 0; k < count; ++k) {
       if (!std::isfinite(keys[k].mTime)) continue;
       timing.first = std::min(timing.first, keys[k].mTime);
@@ -319,6 +328,36 @@ Eigen::Matrix4d local_transform(const JointSampler& joint, double time,
   return m;
 }
 
+// A file that starts as a binary glTF container ("glTF", GLB) must have
+// glTF 2.0's header whole before Assimp sees it: Assimp 5.2 takes other
+// versions for glTF 1.0's container and reads past the end of a short or
+// lying one (found by fuzzing: a 46-byte text file beginning "glTF").
+// glTF 2.0 §4.4: magic, version 2, the total length, then the first
+// chunk's length and type, JSON.
+void check_binary_gltf_header(const std::string& path, std::string_view head,
+                              std::uintmax_t file_size) {
+  constexpr std::string_view kMagic = "glTF";
+  constexpr std::size_t kHeaderBytes = 12, kChunkHeaderBytes = 8;
+  constexpr std::uint32_t kJsonChunk = 0x4E4F534A;  // "JSON", little-endian
+  if (!head.starts_with(kMagic)) return;
+  const auto word = [&](std::size_t at) {
+    std::uint32_t value = 0;
+    for (std::size_t i = 0; i < 4; ++i)
+      value |= std::uint32_t{static_cast<unsigned char>(head[at + i])} << (8 * i);
+    return value;
+  };
+  if (head.size() < kHeaderBytes + kChunkHeaderBytes)
+    fail(path, "a binary glTF (GLB) cut short: its header needs 20 bytes");
+  if (word(4) != 2)
+    fail(path, "a binary glTF (GLB) of version " + std::to_string(word(4)) +
+                   "; this reader takes glTF 2.0");
+  if (word(8) != file_size)
+    fail(path, "a binary glTF (GLB) whose header says " + std::to_string(word(8)) +
+                   " bytes, but the file holds " + std::to_string(file_size));
+  if (word(16) != kJsonChunk || word(12) > file_size - kHeaderBytes - kChunkHeaderBytes)
+    fail(path, "a binary glTF (GLB) whose first chunk is not a whole JSON chunk");
+}
+
 }  // namespace
 
 SceneMotion read_scene_file(const std::string& path, const SceneReadOptions& options,
@@ -343,12 +382,21 @@ SceneMotion read_scene_file(const std::string& path, const SceneReadOptions& opt
   try {
     if (path == "-") {
       input = std::make_unique<InputFile>(path, options.max_file_bytes);
+      check_binary_gltf_header(path, input->bytes().substr(0, 20), input->bytes().size());
       scene = importer.ReadFileFromMemory(input->bytes().data(), input->bytes().size(), 0,
                                           format_hint(options.format));
     } else {
       std::error_code error;
       if (std::filesystem::is_directory(path, error)) fail(path, "is a folder, not a motion file");
       if (!std::filesystem::exists(path, error)) fail(path, "cannot open the motion file");
+      {
+        std::ifstream file(path, std::ios::binary);
+        char head[20];
+        file.read(head, sizeof head);
+        check_binary_gltf_header(path,
+                                 std::string_view(head, static_cast<std::size_t>(file.gcount())),
+                                 std::filesystem::file_size(path, error));
+      }
       scene = importer.ReadFile(path, 0);
     }
   } catch (const InputError&) {
@@ -509,6 +557,22 @@ SceneMotion read_scene_file(const std::string& path, const SceneReadOptions& opt
     }
   }
   const double span_frames = (timing.last - timing.first) / interval;
+  // Keys evenly spaced give a frame per key; a few keys spread over a long
+  // span with a short interval somewhere give frames by the million out of
+  // nothing (found by fuzzing: the garbage key times Assimp reads from a
+  // glTF accessor without its componentType). Sampled at the keys' own
+  // rate, no animation has more than kMaxFramesPerKey frames per key of
+  // its longest key array.
+  if (!options.fps && result.has_animation &&
+      !(span_frames + 1 <=
+        kMaxFramesPerKey * static_cast<double>(std::max<std::size_t>(1, timing.most_keys)))) {
+    fail(path,
+         "the key times are no rate: sampling at the keys' interval gives " +
+             std::to_string(static_cast<long long>(std::min(span_frames, 1e18))) +
+             " frames, but the longest key array holds " + std::to_string(timing.most_keys) +
+             " keys; give the frame rate to sample it at",
+         "fps");
+  }
   const std::size_t joint_count = joints.size();
   const double max_frames =
       static_cast<double>(kMaxPositions / std::max<std::size_t>(1, joint_count));
