@@ -294,6 +294,13 @@ void add_catalog_command(CLI::App& app) {
       ->type_name("FILE.csv");
   add_render_output(*command, options->render, false,
                     "'" + std::string(kDefaultCatalogTitle) + "'");
+  // The catalog also writes the interactive page.
+  command->get_option("--output")
+      ->description(
+          "Output file: .pdf, .svg, .png or .html (the catalog page; '-' for standard "
+          "output)");
+  command->get_option("--format")
+      ->description("pdf, svg, png or html, when the output's extension does not say");
   command
       ->add_option("--layout", options->layout,
                    "Pages: a shipped layout (a4-catalog, letter-catalog, ...) or an XML file; "
