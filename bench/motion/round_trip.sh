@@ -2,8 +2,9 @@
 # Every real motion of ../shared/data exported by `assimp export` to glTF 2.0,
 # GLB and ASCII FBX and read back: positions against the BVH's (the largest
 # error over every frame and joint, x body height; target < 1e-4) and the
-# snapshot tree. The suite runs five of them (every folder, every skeleton
-# kind); this runs all, through the same test.
+# snapshot tree. The suite runs seven of them (every folder, every skeleton
+# kind, and the two FBX exports off near gimbal lock); this runs all, through
+# the same test.
 #
 # usage: bench/motion/round_trip.sh [BUILD_DIR]   (default: build)
 set -eu

@@ -5,6 +5,7 @@
 // (tests/motion) and the command-line tests (tests/cli).
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -150,6 +151,49 @@ inline std::filesystem::path write_gltf(const std::filesystem::path& dir, const 
       animations + "}";
   const auto path = dir / (name + ".gltf");
   write_bytes(path, json);
+  return path;
+}
+
+// An ASCII FBX 7.5 skeleton as Assimp's exporter writes one, cut to what its
+// reader needs: "arm" at (1, 2, 3) with "hand" 10 along its x, the arm's
+// Lcl Rotation keyed at 0, 1 and 2 s (whole FBX ticks) to the XYZ Euler
+// angles `euler` (degrees, x y z per key, R = Rz·Ry·Rx). Returns the path
+// of NAME.fbx in `dir`.
+inline std::filesystem::path write_ascii_fbx(const std::filesystem::path& dir,
+                                             const std::string& name,
+                                             const std::array<std::array<double, 3>, 3>& euler) {
+  constexpr long long kTicksPerSecond = 46186158000;  // FBX's time unit
+  std::string curves, connections;
+  for (int axis = 0; axis < 3; ++axis) {
+    std::string values;
+    for (int k = 0; k < 3; ++k) values += (k ? "," : "") + std::to_string(euler[k][axis]);
+    const std::string id = std::to_string(21 + axis);
+    curves += "\tAnimationCurve: " + id +
+              ", \"AnimCurve::\", \"\" {\n\t\tDefault: 0\n\t\tKeyVer: 4009\n"
+              "\t\tKeyTime: *3 {\n\t\t\ta: 0," +
+              std::to_string(kTicksPerSecond) + "," + std::to_string(2 * kTicksPerSecond) +
+              "\n\t\t}\n\t\tKeyValueFloat: *3 {\n\t\t\ta: " + values + "\n\t\t}\n\t}\n";
+    connections += "\tC: \"OP\"," + id + ",20, \"d|" + std::string(1, "XYZ"[axis]) + "\"\n";
+  }
+  const auto model = [](const char* id, const char* joint, const char* translation) {
+    return std::string("\tModel: ") + id + ", \"Model::" + joint +
+           "\", \"LimbNode\" {\n\t\tVersion: 232\n\t\tProperties70:  {\n"
+           "\t\t\tP: \"Lcl Translation\", \"Lcl Translation\", \"\", \"A\"," +
+           translation + "\n\t\t}\n\t}\n";
+  };
+  const std::string text =
+      "; FBX 7.5.0 project file\nFBXHeaderExtension:  {\n\tFBXHeaderVersion: 1003\n"
+      "\tFBXVersion: 7500\n}\nObjects:  {\n" +
+      model("1", "arm", "1,2,3") + model("2", "hand", "10,0,0") +
+      "\tAnimationStack: 10, \"AnimStack::take\", \"\" {\n\t}\n"
+      "\tAnimationLayer: 11, \"AnimLayer::\", \"\" {\n\t}\n"
+      "\tAnimationCurveNode: 20, \"AnimCurveNode::R\", \"\" {\n\t}\n" +
+      curves +
+      "}\nConnections:  {\n\tC: \"OO\",1,0\n\tC: \"OO\",2,1\n\tC: \"OO\",11,10\n"
+      "\tC: \"OO\",20,11\n\tC: \"OP\",20,1, \"Lcl Rotation\"\n" +
+      connections + "}\n";
+  const auto path = dir / (name + ".fbx");
+  write_bytes(path, text);
   return path;
 }
 

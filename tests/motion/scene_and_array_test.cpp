@@ -1,10 +1,12 @@
 // The readers of formats other than BVH, on hand-made fixtures and the real
 // binary FBX of ../shared/data: Assimp scenes, .npy/.npz arrays with their
 // skeletons, poses JSON; and the malformed corpus of those formats.
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <unistd.h>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "dyncomic/common/error.h"
@@ -64,6 +66,32 @@ TEST(SceneReader, SamplesASkeletonOnlyGltfAtItsKeyRate) {
     const double angle = f * M_PI / 2;
     const Eigen::Vector3d head(f - 0.3 * std::sin(angle), 1.5 + 0.3 * std::cos(angle), 0);
     EXPECT_LT((poses.at(f, 2) - head).norm(), 1e-6) << poses.at(f, 2).transpose();
+  }
+}
+
+// An FBX holds rotations as Euler angles; at gimbal lock (Y = ±90°) and next
+// to it they are read as written: every key gives the hand where the angles,
+// composed in double, put it (Assimp's FBX importer turns them into float
+// quaternions, a few 1e-7 of the bone).
+TEST(SceneReader, ReadsFbxEulerAnglesAtGimbalLockAsWritten) {
+  const TempDir dir("fbx-lock");
+  const std::array<std::array<double, 3>, 3> euler{{{30, 90, 0}, {0, -90, 45}, {-40, 89.99, 20}}};
+  const auto path = testing::write_ascii_fbx(dir.path(), "lock", euler);
+  const Poses poses = load_motion(path.string(), file_space()).poses;
+  ASSERT_EQ(poses.joint_names, (std::vector<std::string>{"arm", "hand"}));
+  ASSERT_EQ(poses.frame_count, 3);
+  EXPECT_DOUBLE_EQ(poses.frame_time, 1.0);
+  for (int f = 0; f < 3; ++f) {
+    SCOPED_TRACE(f);
+    const auto radians = [&](int axis) { return euler[f][axis] * M_PI / 180; };
+    const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(radians(2), Eigen::Vector3d::UnitZ()) *
+                                      Eigen::AngleAxisd(radians(1), Eigen::Vector3d::UnitY()) *
+                                      Eigen::AngleAxisd(radians(0), Eigen::Vector3d::UnitX()))
+                                         .toRotationMatrix();
+    const Eigen::Vector3d arm(1, 2, 3);
+    EXPECT_LT((poses.at(f, 0) - arm).norm(), 1e-9);
+    EXPECT_LT((poses.at(f, 1) - (arm + rotation * Eigen::Vector3d(10, 0, 0))).norm(), 1e-5)
+        << poses.at(f, 1).transpose();
   }
 }
 
