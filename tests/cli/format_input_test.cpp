@@ -395,8 +395,10 @@ bool marginal_dip(const std::vector<double>& speed, int frame, int before, int a
   const auto begin = speed.begin() + std::max(0, frame - kCutFrames);
   const auto lowest = std::min_element(begin, speed.begin() + std::min(n, frame + kCutFrames + 1));
   const auto at = lowest - speed.begin();
-  const double left = *std::max_element(speed.begin() + before, lowest + 1);
-  const double right = *std::max_element(lowest, speed.begin() + after + 1);
+  const double left =
+      *std::max_element(speed.begin() + std::min<std::ptrdiff_t>(before, at), lowest + 1);
+  const double right =
+      *std::max_element(lowest, speed.begin() + std::max<std::ptrdiff_t>(after, at) + 1);
   const double peak = std::min(left, right);
   const double asked = std::max(kMinDipSpeed, kMinDipFraction * peak);
   return std::abs((peak - speed[static_cast<std::size_t>(at)]) - asked) <= kMarginalDip * asked;
