@@ -55,6 +55,9 @@ set(pc_libs "")
 foreach(stage IN LISTS pc_stages)
   string(APPEND pc_libs " -ldyncomic_${stage}")
 endforeach()
+# The catalog's libraries without a pkg-config module of their own (libcsv)
+# or whose module Debian's -dev package may lack.
+string(APPEND pc_libs " -lxxhash -lcsv -pthread")
 # Relocatable: the prefix is found from the file's own place.
 file(RELATIVE_PATH pc_to_prefix ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
 string(REGEX REPLACE "/$" "" pc_to_prefix "${pc_to_prefix}")
@@ -81,9 +84,9 @@ set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME dyncomic-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 # The headers use Eigen, pugixml, Cairo, HarfBuzz, FreeType (and one motion
 # reader header nlohmann-json); the static libraries link Assimp, libzip,
-# Poppler, qpdf and fontconfig.
+# Poppler, qpdf, fontconfig, libxxhash and libcsv.
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-    "dyncomic (= ${PROJECT_VERSION}), libeigen3-dev, libpugixml-dev, libcairo2-dev, libharfbuzz-dev, libfreetype-dev, libfontconfig-dev, libpoppler-glib-dev, libassimp-dev, libzip-dev, libqpdf-dev, nlohmann-json3-dev, pkg-config")
+    "dyncomic (= ${PROJECT_VERSION}), libeigen3-dev, libpugixml-dev, libcairo2-dev, libharfbuzz-dev, libfreetype-dev, libfontconfig-dev, libpoppler-glib-dev, libassimp-dev, libzip-dev, libqpdf-dev, nlohmann-json3-dev, libxxhash-dev, libcsv-dev, pkg-config")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "${PROJECT_DESCRIPTION}: the dyncomic command")
 set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
     "${PROJECT_DESCRIPTION}: the pipeline as a C++ library (static, headers, CMake package)")

@@ -32,11 +32,13 @@ const std::map<std::string, std::set<std::string>>& stage_order() {
       {"compose", {"common", "page", "motion", "snapshot", "tree"}},
       {"notes", {"common"}},
       {"document", {"common", "page", "layout", "notes", "motion", "snapshot", "tree", "compose"}},
+      {"catalog",
+       {"common", "page", "layout", "notes", "motion", "snapshot", "tree", "compose", "document"}},
       {"render", {"common", "page", "layout", "snapshot", "document"}},
       {"explore", {"common", "page", "layout", "motion", "snapshot", "tree", "compose"}},
       {"cli",
        {"common", "page", "layout", "notes", "motion", "snapshot", "tree", "compose", "document",
-        "render", "explore"}},
+        "catalog", "render", "explore"}},
   };
   return order;
 }

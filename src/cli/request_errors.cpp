@@ -42,6 +42,8 @@ std::string option_for_field(const std::string& field) {
       {"dpi", "--dpi"},
       {"title", "--title"},
       {"floor_map", "--floor-map"},
+      {"sort", "--sort"},
+      {"group_by", "--group-by"},
       {"cut", "--cut"},
       {"timecode_fps", "--timecode-fps"},
       {"timecode_start", "--timecode-start"},
