@@ -448,9 +448,9 @@ bool content_within_rounded_outline(const Scene2D& scene, const Rect& panel,
   cairo_surface_destroy(recording);
   if (!ok) return false;
   if (w <= 0 || h <= 0) return true;
-  const Rect r{panel.x, panel.y, panel.w, panel.h};
-  return in_rounded_rect({x, y}, r, radius) && in_rounded_rect({x + w, y}, r, radius) &&
-         in_rounded_rect({x, y + h}, r, radius) && in_rounded_rect({x + w, y + h}, r, radius);
+  return in_rounded_rect({x, y}, panel, radius) && in_rounded_rect({x + w, y}, panel, radius) &&
+         in_rounded_rect({x, y + h}, panel, radius) &&
+         in_rounded_rect({x + w, y + h}, panel, radius);
 }
 
 }  // namespace
