@@ -11,6 +11,8 @@ import os from 'node:os';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 
+import { inkInBoxes } from './ink.mjs';
+
 const [exe, shared] = process.argv.slice(2);
 const chromium = process.env.DYNCOMIC_CHROMIUM || '/usr/bin/chromium';
 if (!fs.existsSync(chromium)) {
@@ -206,21 +208,7 @@ try {
     }).filter((b) => b.y + b.h < 900 && b.x + b.w < 1200));
     const shot = path.join(work, 'lib.png');
     await page.screenshot({ path: shot });
-    const inked = await page.evaluate(async (png, boxes) => {
-      const image = new Image();
-      image.src = png;
-      await image.decode();
-      const canvas = document.createElement('canvas');
-      canvas.width = image.width; canvas.height = image.height;
-      const g = canvas.getContext('2d', { willReadFrequently: true });
-      g.drawImage(image, 0, 0);
-      return boxes.map((b) => {
-        const data = g.getImageData(Math.round(b.x + 6), Math.round(b.y + 6), Math.max(1, Math.round(b.w - 12)), Math.max(1, Math.round(b.h - 12))).data;
-        let ink = 0;
-        for (let i = 0; i < data.length; i += 4) if (Math.min(data[i], data[i + 1], data[i + 2]) < 160) ++ink;
-        return ink;
-      });
-    }, 'data:image/png;base64,' + fs.readFileSync(shot).toString('base64'), boxes);
+    const inked = await inkInBoxes(page, shot, boxes, 6);
     check(inked.length > 0 && inked.every((n) => n > 30), `panels without ink: ${JSON.stringify(inked)}`);
     console.log(`  ink in ${inked.length} panels on screen`);
   }

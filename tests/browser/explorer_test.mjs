@@ -12,6 +12,8 @@ import os from 'node:os';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 
+import { inkInBoxes } from './ink.mjs';
+
 const [exe, shared, example] = process.argv.slice(2);
 const chromium = process.env.DYNCOMIC_CHROMIUM || '/usr/bin/chromium';
 if (!fs.existsSync(chromium)) {
@@ -232,23 +234,7 @@ try {
     }));
     const shot = path.join(work, motion.name + '.png');
     await page.screenshot({ path: shot, fullPage: true });
-    const inked = await page.evaluate(async (png, boxes) => {
-      const image = new Image();
-      image.src = png;
-      await image.decode();
-      const canvas = document.createElement('canvas');
-      canvas.width = image.width; canvas.height = image.height;
-      const g = canvas.getContext('2d', { willReadFrequently: true });
-      g.drawImage(image, 0, 0);
-      return boxes.map((b) => {
-        // Pixels clearly darker or more coloured than the panel's paper,
-        // inside the frame (a margin of 8 px keeps the frame out).
-        const data = g.getImageData(Math.round(b.x + 8), Math.round(b.y + 8), Math.max(1, Math.round(b.w - 16)), Math.max(1, Math.round(b.h - 16))).data;
-        let ink = 0;
-        for (let i = 0; i < data.length; i += 4) if (Math.min(data[i], data[i + 1], data[i + 2]) < 160) ++ink;
-        return ink;
-      });
-    }, 'data:image/png;base64,' + fs.readFileSync(shot).toString('base64'), boxes);
+    const inked = await inkInBoxes(page, shot, boxes, 8);
     check(inked.length > 0 && inked.every((n) => n > 50), `${motion.name}: panels without ink: ${JSON.stringify(inked)}`);
     console.log(`  ink in ${inked.length} panels: ${inked.join(' ')} pixels`);
 
