@@ -11,7 +11,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 
-import { inkInBoxes } from './ink.mjs';
+import { inkInBoxes, openOffline } from './support.mjs';
 
 const [exe, shared] = process.argv.slice(2);
 const chromium = process.env.DYNCOMIC_CHROMIUM || '/usr/bin/chromium';
@@ -81,23 +81,7 @@ const browser = await puppeteer.launch({
   headless: true,
   args: ['--no-sandbox', '--disable-gpu', '--allow-file-access-from-files', '--no-first-run', '--no-default-browser-check'],
 });
-async function open(file) {
-  const page = await browser.newPage();
-  await page.setViewport({ width: 1200, height: 900 });
-  const requests = [], errors = [];
-  await page.setRequestInterception(true);
-  page.on('request', (request) => {
-    const url = request.url();
-    if (url === pathToFileURL(file).href || url.startsWith('data:')) return request.continue();
-    requests.push(url);
-    request.abort();
-  });
-  page.on('console', (message) => { if (message.type() === 'error' || message.type() === 'warn') errors.push(message.text()); });
-  page.on('pageerror', (error) => errors.push(String(error)));
-  await page.goto(pathToFileURL(file).href, { waitUntil: 'load' });
-  await page.waitForFunction(() => window.dyncomic !== undefined);
-  return { page, requests, errors };
-}
+const open = (file) => openOffline(browser, file);
 const twoFrames = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
 try {
   const { page, requests, errors } = await open(html);

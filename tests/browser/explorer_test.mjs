@@ -12,7 +12,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 
-import { inkInBoxes } from './ink.mjs';
+import { inkInBoxes, openOffline } from './support.mjs';
 
 const [exe, shared, example] = process.argv.slice(2);
 const chromium = process.env.DYNCOMIC_CHROMIUM || '/usr/bin/chromium';
@@ -68,21 +68,7 @@ try {
     console.log(`${motion.name}: ${path.basename(motion.file)} page ${(bytes / 1024).toFixed(0)} KB`);
     if (motion.name === 'walk') check(bytes <= 300 * 1024, `a bandai-1 clip's page is ${bytes} bytes, more than 300 KB`);
 
-    const page = await browser.newPage();
-    await page.setViewport({ width: 1200, height: 900 });
-    const requests = [], errors = [];
-    await page.setRequestInterception(true);
-    page.on('request', (request) => {
-      const url = request.url();
-      // The page itself and the data: URLs it makes (no fetch of anything).
-      if (url === pathToFileURL(html).href || url.startsWith('data:')) return request.continue();
-      requests.push(url);
-      request.abort();
-    });
-    page.on('console', (message) => { if (message.type() === 'error' || message.type() === 'warn') errors.push(message.text()); });
-    page.on('pageerror', (error) => errors.push(String(error)));
-    await page.goto(pathToFileURL(html).href, { waitUntil: 'load' });
-    await page.waitForFunction(() => window.dyncomic !== undefined);
+    const { page, requests, errors } = await openOffline(browser, html);
 
     // §6.1: for every k the page's panels are `comic --panels k`'s.
     const leaves = await page.evaluate(() => window.dyncomic.leafCount());

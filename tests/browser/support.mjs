@@ -1,6 +1,29 @@
-// What the browser tests share: how much ink a screenshot shows in each of
-// a page's panels.
+// What the browser tests share: a page opened offline, and how much ink a
+// screenshot shows in each of its panels.
 import fs from 'node:fs';
+import { pathToFileURL } from 'node:url';
+
+// Opens `file` in a new 1200 × 900 tab of `browser` and waits for its
+// script API. Every request but the page itself and the data: URLs it makes
+// is aborted and recorded in `requests`; console errors and warnings and
+// uncaught exceptions go to `errors` (a page must make neither).
+export async function openOffline(browser, file) {
+  const page = await browser.newPage();
+  await page.setViewport({ width: 1200, height: 900 });
+  const requests = [], errors = [];
+  await page.setRequestInterception(true);
+  page.on('request', (request) => {
+    const url = request.url();
+    if (url === pathToFileURL(file).href || url.startsWith('data:')) return request.continue();
+    requests.push(url);
+    request.abort();
+  });
+  page.on('console', (message) => { if (message.type() === 'error' || message.type() === 'warn') errors.push(message.text()); });
+  page.on('pageerror', (error) => errors.push(String(error)));
+  await page.goto(pathToFileURL(file).href, { waitUntil: 'load' });
+  await page.waitForFunction(() => window.dyncomic !== undefined);
+  return { page, requests, errors };
+}
 
 // The number of pixels clearly darker or more coloured than the panel's
 // paper (a channel below 160) in each box of `boxes` ({x, y, w, h}, page
