@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -89,17 +90,52 @@ double hull_area_in_place(HullScratch& scratch) {
   return 0.5 * std::abs(twice);
 }
 
-double projected_area(const ViewContent& content, const Eigen::Vector3d& n, HullScratch& scratch) {
-  // Any orthonormal basis of the picture plane gives the same areas.
+// A basis of the picture plane of direction n; any orthonormal basis gives
+// the same areas.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> picture_basis(const Eigen::Vector3d& n) {
   const Eigen::Vector3d helper =
       std::abs(n.y()) < 0.9 ? Eigen::Vector3d::UnitY() : Eigen::Vector3d::UnitX();
   const Eigen::Vector3d e1 = helper.cross(n).normalized();
-  const Eigen::Vector3d e2 = n.cross(e1);
+  return {e1, n.cross(e1)};
+}
+
+double projected_area(const ViewContent& content, const Eigen::Vector3d& n, HullScratch& scratch) {
+  const auto [e1, e2] = picture_basis(n);
   double sum = 0;
   for (const auto& figure : content.figures) {
     scratch.points.clear();
     for (const auto& p : figure) scratch.points.emplace_back(p.dot(e1), p.dot(e2));
     sum += hull_area_in_place(scratch);
+  }
+  return sum;
+}
+
+// An upper bound of projected_area without a hull: per figure, the area of
+// the octagon that bounds its projected points between their extremes
+// along u, v, u + v and u - v. The hull lies inside it. Each corner the
+// diagonals cut off is a right triangle whose legs t stay within the box
+// side (the point at the box's extreme bounds them), and two triangles on
+// one side never overlap, so the octagon's area is the box's less t^2 / 2
+// per corner.
+double projected_area_bound(const ViewContent& content, const Eigen::Vector3d& n) {
+  const auto [e1, e2] = picture_basis(n);
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double sum = 0;
+  for (const auto& figure : content.figures) {
+    if (figure.size() < 3) continue;
+    double u_min = kInf, u_max = -kInf, v_min = kInf, v_max = -kInf;
+    double s_min = kInf, s_max = -kInf, d_min = kInf, d_max = -kInf;
+    for (const auto& p : figure) {
+      const double u = p.dot(e1), v = p.dot(e2);
+      u_min = std::min(u_min, u), u_max = std::max(u_max, u);
+      v_min = std::min(v_min, v), v_max = std::max(v_max, v);
+      s_min = std::min(s_min, u + v), s_max = std::max(s_max, u + v);
+      d_min = std::min(d_min, u - v), d_max = std::max(d_max, u - v);
+    }
+    const auto corner = [](double t) { return t > 0 ? 0.5 * t * t : 0.0; };
+    sum += (u_max - u_min) * (v_max - v_min) - corner(s_min - (u_min + v_min)) -
+           corner((u_max + v_max) - s_max) - corner((u_max - v_min) - d_max) -
+           corner(d_min - (u_min - v_max));
   }
   return sum;
 }
@@ -135,9 +171,9 @@ ViewChoice choose_view(const ViewContent& content, double body_height,
                        const Eigen::Vector3d& top_view_up) {
   const Segments segments = segments_of(content);
   HullScratch scratch;
-  const auto score_of = [&](const Eigen::Vector3d& n) {
-    return projected_length(segments, n) / body_height +
-           projected_area(content, n, scratch) / (body_height * body_height);
+  const double area_unit = body_height * body_height;
+  const auto score_of = [&](const Eigen::Vector3d& n, double length) {
+    return length / body_height + projected_area(content, n, scratch) / area_unit;
   };
   // Where the duration travels, a direction and its counterpart on the other
   // side of the body are one line of sight: it scores the better of their two
@@ -150,14 +186,13 @@ ViewChoice choose_view(const ViewContent& content, double body_height,
     double score, line, axis;
     int side;
     bool reads;
+    // Before scoring: the lengths (exact) and the scores' upper bound.
+    double length, counterpart_length, line_bound;
   };
   std::vector<Candidate> candidates;
-  double best_line = -std::numeric_limits<double>::infinity();
   for (const Eigen::Vector3d& n : view_grid()) {
     const double axis = cone_axis ? n.dot(*cone_axis) : 0.0;
     if (cone_axis && axis < -kConeSlack) continue;
-    const double score = score_of(n);
-    const double line = choose_side ? std::max(score, score_of({-n.x(), n.y(), -n.z()})) : score;
     const Eigen::Vector3d up = screen_up_for(n, top_view_up);
     const bool reads = content.travel.dot(up.cross(n)) > 0;  // travel along screen x
     // Which side of the figures it sees: +1 their fronts, -1 their backs, 0
@@ -165,8 +200,43 @@ ViewChoice choose_view(const ViewContent& content, double body_height,
     const double facing = content.facing.norm();
     const double front = facing > 0 ? n.dot(content.facing) / facing : 0.0;
     const int side = front > kFrontMinCosine ? 1 : front < -kFrontMinCosine ? -1 : 0;
-    candidates.push_back({n, up, score, line, axis, side, reads});
-    best_line = std::max(best_line, line);
+    const double length = projected_length(segments, n);
+    double line_bound = length / body_height + projected_area_bound(content, n) / area_unit;
+    double counterpart_length = 0;
+    if (choose_side) {
+      const Eigen::Vector3d counterpart(-n.x(), n.y(), -n.z());
+      counterpart_length = projected_length(segments, counterpart);
+      line_bound = std::max(line_bound, counterpart_length / body_height +
+                                            projected_area_bound(content, counterpart) / area_unit);
+    }
+    const double unscored = -std::numeric_limits<double>::infinity();
+    candidates.push_back(
+        {n, up, unscored, unscored, axis, side, reads, length, counterpart_length, line_bound});
+  }
+  // Score the directions best bound first, and stop where no bound reaches
+  // the slack window below the best score so far: the window only rises as
+  // scores come in, so every direction left unscored lies below the final
+  // window too, and the choice below is the one scoring every direction
+  // makes (the hulls were most of the view search; on a long capture the
+  // bounds spare most of them). The margin covers the rounding of a bound
+  // against its hull's area.
+  constexpr double kBoundMargin = 1e-9;
+  std::vector<std::size_t> order(candidates.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return candidates[a].line_bound > candidates[b].line_bound;
+  });
+  double best_line = -std::numeric_limits<double>::infinity();
+  for (const std::size_t i : order) {
+    Candidate& c = candidates[i];
+    const double window = best_line - kViewScoreSlack * std::abs(best_line);
+    if (c.line_bound + kBoundMargin * std::abs(c.line_bound) < window) break;
+    const Eigen::Vector3d& n = c.direction;
+    c.score = score_of(n, c.length);
+    c.line = choose_side
+                 ? std::max(c.score, score_of({-n.x(), n.y(), -n.z()}, c.counterpart_length))
+                 : c.score;
+    best_line = std::max(best_line, c.line);
   }
   // Among the directions whose line of sight scores within kViewScoreSlack
   // of the best: the one from which the travel reads left to right (where
