@@ -24,6 +24,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <optional>
@@ -33,6 +34,7 @@
 #include <fast_float/fast_float.h>
 
 #include "dyncomic/common/error.h"
+#include "dyncomic/motion/frame_sampling.h"
 #include "dyncomic/motion/input_file.h"
 #include "dyncomic/motion/limits.h"
 
@@ -479,17 +481,19 @@ struct ChunkResult {
 
 // White-space-separated tokens in [begin, end): the most values the chunk
 // can hold, so that every chunk can parse straight into its slice of the
-// motion's values.
+// motion's values. A token starts at a byte that is not white space after
+// one that is; counted without state carried from byte to byte, so that the
+// compiler vectorises the loop (this pass is then a small part of reading).
 std::size_t count_tokens(std::string_view text, std::size_t begin, std::size_t end) {
-  std::size_t tokens = 0;
-  bool in_token = false;
-  for (std::size_t p = begin; p < end; ++p) {
-    const char c = text[p];
-    const bool separator =
-        c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
-    tokens += !separator && !in_token;
-    in_token = !separator;
-  }
+  if (begin >= end) return 0;
+  // ' ' and '\t', '\n', '\v', '\f', '\r' (9 to 13).
+  const auto separator = [](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return static_cast<unsigned>(u == ' ' || static_cast<unsigned char>(u - 9) <= 4);
+  };
+  std::size_t tokens = separator(text[begin]) ^ 1u;
+  for (std::size_t p = begin + 1; p < end; ++p)
+    tokens += (separator(text[p]) ^ 1u) & separator(text[p - 1]);
   return tokens;
 }
 
@@ -501,14 +505,55 @@ std::size_t next_line_start(std::string_view text, std::size_t p) {
   return p;
 }
 
+// 10^0 to 10^22: the powers of ten a double holds exactly.
+constexpr std::array<double, 23> kExactPowersOfTen = {
+    1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
 // Parses the number token at `p` (< end); returns where it stops, or nullopt
 // when the token is not a number.
+//
+// Frame lines are plain decimals ("-12.345678"), nearly all of a file's
+// bytes. Those of at most 19 digits, whose digits make an integer m <= 2^53,
+// with at most 22 after the point, are m / 10^k exactly rounded once
+// (Clinger's fast path, the one fast_float takes for them too): the
+// correctly rounded value, so the same double fast_float returns. Anything
+// else (exponents, "1.", ".5", long mantissas, "inf", text) goes to
+// fast_float as before.
 std::optional<std::size_t> parse_token(std::string_view text, std::size_t p, std::size_t end,
                                        double& value) {
   const char* const base = text.data();
+  const char* const last = base + end;
+  const char* q = base + p;
+  const bool negative = *q == '-';
+  if (negative || *q == '+') ++q;
+  std::uint64_t digits_value = 0;
+  const char* const integer_start = q;
+  while (q < last && static_cast<unsigned char>(*q - '0') < 10)
+    digits_value = digits_value * 10 + static_cast<unsigned>(*q++ - '0');
+  const auto integer_digits = q - integer_start;
+  std::ptrdiff_t fraction_digits = 0;
+  bool point = false;
+  if (q < last && *q == '.') {
+    point = true;
+    const char* const fraction_start = ++q;
+    while (q < last && static_cast<unsigned char>(*q - '0') < 10)
+      digits_value = digits_value * 10 + static_cast<unsigned>(*q++ - '0');
+    fraction_digits = q - fraction_start;
+  }
+  if (integer_digits > 0 && (!point || fraction_digits > 0) &&
+      integer_digits + fraction_digits <= 19 && digits_value <= (std::uint64_t{1} << 53) &&
+      fraction_digits < static_cast<std::ptrdiff_t>(kExactPowersOfTen.size()) &&
+      (q == last || is_space(*q) || is_line_end(*q))) {
+    const double magnitude = static_cast<double>(digits_value) /
+                             kExactPowersOfTen[static_cast<std::size_t>(fraction_digits)];
+    value = negative ? -magnitude : magnitude;
+    return static_cast<std::size_t>(q - base);
+  }
+
   const char* first = base + p;
   if (*first == '+') ++first;  // as strtod accepts it
-  const auto parsed = fast_float::from_chars(first, base + end, value);
+  const auto parsed = fast_float::from_chars(first, last, value);
   const auto stop = static_cast<std::size_t>(parsed.ptr - base);
   if (parsed.ec != std::errc() || (stop < end && !is_space(text[stop]) && !is_line_end(text[stop])))
     return std::nullopt;
@@ -519,6 +564,7 @@ std::optional<std::size_t> parse_token(std::string_view text, std::size_t p, std
 // `width` numbers. Values that are not finite or beyond kMaxAbsValue are
 // written as NaN and listed; values beyond `width` on a line are skipped, as
 // Blender and three.js skip them, and listed. Stops at the first error.
+// With `out` null the lines are only checked: nothing is written.
 ChunkResult parse_frame_lines(std::string_view text, std::size_t begin, std::size_t end,
                               std::size_t width, double* out) {
   ChunkResult result;
@@ -541,7 +587,8 @@ ChunkResult parse_frame_lines(std::string_view text, std::size_t begin, std::siz
           result.bad_values.push_back({token, line_start});
           value = std::numeric_limits<double>::quiet_NaN();
         }
-        out[result.value_count++] = value;
+        if (out) out[result.value_count] = value;
+        ++result.value_count;
       } else if (values == width) {
         result.long_lines.push_back({token, line_start});
       }
@@ -626,8 +673,18 @@ void hold_previous_values(ChannelValues& values, std::size_t width, std::size_t 
 
 // Reads the frame lines: each non-blank line holds one number per channel.
 // Keeps at most the declared frames; what follows them is reported, not read.
-void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
-                 std::vector<std::string>* warnings) {
+// With `sample` (read_bvh_sample), every line is checked alike but only the
+// values of sample_frames(frames, sample->count) are kept, their indices in
+// sample->frames, the file's frame count in sample->frame_count; returns
+// false, having kept nothing, where values out of range need the frames
+// before them (hold_previous_values) and so the whole read.
+struct FrameSample {
+  int count = 0;
+  std::vector<int> frames;
+  int frame_count = 0;
+};
+bool read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
+                 std::vector<std::string>* warnings, FrameSample* sample = nullptr) {
   const auto width = static_cast<std::size_t>(motion.skeleton.channel_count);
   const std::string_view text = in.text();
   in.next_line();  // frames start on the line after the frame time
@@ -646,7 +703,12 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
   // With no channels a frame line is empty: the declared count is all there is.
   if (width == 0) {
     motion.frame_count = static_cast<int>(declared);
-    return;
+    if (sample) {
+      sample->frame_count = motion.frame_count;
+      sample->frames = sample_frames(motion.frame_count, sample->count);
+      motion.frame_count = static_cast<int>(sample->frames.size());
+    }
+    return true;
   }
 
   // Split at line starts, parse the chunks side by side.
@@ -661,21 +723,24 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
   bounds.push_back(text.size());
   // Two passes over the chunks: count the tokens, then parse each chunk
   // into its own slice of the values (no copies, nothing over-allocated
-  // beyond the tokens present).
+  // beyond the tokens present). A sample only checks the lines here.
   std::vector<std::size_t> first_value(chunks + 1, 0);
   auto in_parallel = [chunks](const auto& work) {
     std::vector<std::jthread> workers;
     for (std::size_t c = 1; c < chunks; ++c) workers.emplace_back(work, c);
     work(std::size_t{0});
   };
-  in_parallel(
-      [&](std::size_t c) { first_value[c + 1] = count_tokens(text, bounds[c], bounds[c + 1]); });
-  for (std::size_t c = 0; c < chunks; ++c) first_value[c + 1] += first_value[c];
-  motion.channel_values.resize(first_value[chunks]);
+  if (!sample) {
+    in_parallel(
+        [&](std::size_t c) { first_value[c + 1] = count_tokens(text, bounds[c], bounds[c + 1]); });
+    for (std::size_t c = 0; c < chunks; ++c) first_value[c + 1] += first_value[c];
+    motion.channel_values.resize(first_value[chunks]);
+  }
   std::vector<ChunkResult> results(chunks);
   in_parallel([&](std::size_t c) {
-    results[c] = parse_frame_lines(text, bounds[c], bounds[c + 1], width,
-                                   motion.channel_values.data() + first_value[c]);
+    results[c] =
+        parse_frame_lines(text, bounds[c], bounds[c + 1], width,
+                          sample ? nullptr : motion.channel_values.data() + first_value[c]);
   });
 
   // Read front to back: a bad line before the declared frames are complete
@@ -687,9 +752,9 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
     throw InputError({motion.source, line, column}, message);
   };
   std::size_t frames = 0;
-  std::size_t kept_end = data_start;  // after the last kept frame line
   std::size_t last_frame_line = std::string_view::npos;
-  std::size_t write = 0;  // values compacted so far
+  std::size_t write = 0;                  // values compacted so far
+  std::vector<std::size_t> sample_lines;  // a sample: every kept frame line
   std::size_t bad_value_count = 0, long_line_count = 0;
   std::optional<Repair> first_bad_value, first_long_line;
   for (std::size_t c = 0; c < chunks && frames < declared; ++c) {
@@ -699,8 +764,8 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
     for (std::size_t line_offset : chunk.frame_lines) {
       if (line_offset >= error_at || frames == declared) break;
       ++frames, ++chunk_frames;
+      if (sample) sample_lines.push_back(line_offset);
       last_frame_line = line_offset;
-      kept_end = next_line_start(text, line_offset);
     }
     const auto kept = [&](const Repair& repair) {
       return last_frame_line != std::string_view::npos && repair.line_offset <= last_frame_line;
@@ -716,9 +781,12 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
       ++long_line_count;
     }
     // Move this chunk's kept values after the previous chunk's.
-    const std::size_t count = chunk_frames * width;
-    std::copy_n(motion.channel_values.data() + first_value[c], count,
-                motion.channel_values.data() + write);
+    // (In place, as it is unless blank lines or long lines came before, is
+    // no move: a memmove of a range onto itself still reads and writes it.)
+    const std::size_t count = sample ? 0 : chunk_frames * width;
+    if (first_value[c] != write)
+      std::copy_n(motion.channel_values.data() + first_value[c], count,
+                  motion.channel_values.data() + write);
     write += count;
     if (frames < declared && chunk.error) {
       const ChunkError& error = *chunk.error;
@@ -732,9 +800,23 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
               false);
     }
   }
-  motion.channel_values.resize(write);
-  motion.channel_values.shrink_to_fit();
-  motion.frame_count = static_cast<int>(frames);
+  if (!sample) {
+    motion.channel_values.resize(write);
+    motion.channel_values.shrink_to_fit();
+    motion.frame_count = static_cast<int>(frames);
+  } else {
+    if (bad_value_count > 0) return false;
+    // Parse the sampled frames' lines again, now keeping their values.
+    sample->frame_count = static_cast<int>(frames);
+    sample->frames = sample_frames(sample->frame_count, sample->count);
+    motion.frame_count = static_cast<int>(sample->frames.size());
+    motion.channel_values.resize(sample->frames.size() * width);
+    for (std::size_t i = 0; i < sample->frames.size(); ++i) {
+      const std::size_t line = sample_lines[static_cast<std::size_t>(sample->frames[i])];
+      parse_frame_lines(text, line, next_line_start(text, line), width,
+                        motion.channel_values.data() + i * width);
+    }
+  }
 
   if (first_long_line) {
     warn(first_long_line->line_offset, std::string_view::npos,
@@ -761,13 +843,18 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
                           std::to_string(declared) +
                           " frames declared; keeping the complete frames");
     }
-    return;
+    return true;
   }
 
   // The declared frames are complete: say what follows them. Assimp and
   // three.js read exactly the declared frames and ignore the rest.
   std::size_t extra_frames = 0;
   std::size_t first_extra = std::string_view::npos, first_text = std::string_view::npos;
+  // Where the kept frames end, from the last of them alone (found for every
+  // line, it would scan each line a second time).
+  const std::size_t kept_end = last_frame_line == std::string_view::npos
+                                   ? data_start
+                                   : next_line_start(text, last_frame_line);
   for (std::size_t p = kept_end; p < text.size(); p = next_line_start(text, p)) {
     const LineKind kind = classify_line(text, p, width);
     if (kind.blank) continue;
@@ -801,15 +888,13 @@ void read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
     warn(last_frame_line, std::string_view::npos,
          "the file does not end with a line end: its last frame may be cut short");
   }
+  return true;
 }
 
-}  // namespace
-
-Motion read_bvh(std::string_view text, const std::string& file_name,
-                std::vector<std::string>* warnings, const BvhReadOptions& options) {
-  Motion motion;
-  motion.source = file_name;
-  Cursor cursor(text, motion.source);
+// Reads the hierarchy and the motion header into `motion` (skeleton, frame
+// time, the Frames: line); the cursor is left on the frame time's line.
+MotionHeader read_head(Cursor& cursor, Motion& motion, std::vector<std::string>* warnings,
+                       const BvhReadOptions& options) {
   motion.skeleton = HierarchyReader(cursor, warnings).read();
   const MotionHeader header = read_motion_header(cursor, warnings);
   motion.frames_line = header.frames_line;
@@ -834,6 +919,17 @@ Motion read_bvh(std::string_view text, const std::string& file_name,
   } else {
     motion.frame_time = header.frame_time;
   }
+  return header;
+}
+
+}  // namespace
+
+Motion read_bvh(std::string_view text, const std::string& file_name,
+                std::vector<std::string>* warnings, const BvhReadOptions& options) {
+  Motion motion;
+  motion.source = file_name;
+  Cursor cursor(text, motion.source);
+  const MotionHeader header = read_head(cursor, motion, warnings, options);
   read_frames(cursor, header, motion, warnings);
   return motion;
 }
@@ -842,6 +938,50 @@ Motion read_bvh_file(const std::string& path, std::vector<std::string>* warnings
                      const BvhReadOptions& options) {
   const InputFile file(path);
   return read_bvh(file.bytes(), path, warnings, options);
+}
+
+BvhSample read_bvh_sample(std::string_view text, const std::string& file_name, int count,
+                          std::vector<std::string>* warnings, const BvhReadOptions& options) {
+  BvhSample sample;
+  {
+    // The warnings are the caller's only if the sample stands.
+    std::vector<std::string> own;
+    std::vector<std::string>* const collect = warnings ? &own : nullptr;
+    sample.motion.source = file_name;
+    Cursor cursor(text, sample.motion.source);
+    const MotionHeader header = read_head(cursor, sample.motion, collect, options);
+    FrameSample frames{count, {}, 0};
+    if (read_frames(cursor, header, sample.motion, collect, &frames)) {
+      if (warnings) warnings->insert(warnings->end(), own.begin(), own.end());
+      sample.frames = std::move(frames.frames);
+      sample.frame_count = frames.frame_count;
+      return sample;
+    }
+  }
+  // Values out of range take their channel's value in the frame before,
+  // which may be any frame: read them all, then keep the sample's.
+  Motion full = read_bvh(text, file_name, warnings, options);
+  sample.frame_count = full.frame_count;
+  sample.frames = sample_frames(full.frame_count, count);
+  const auto width = static_cast<std::size_t>(full.skeleton.channel_count);
+  sample.motion.channel_values.clear();
+  sample.motion.channel_values.reserve(sample.frames.size() * width);
+  for (const int f : sample.frames) {
+    const std::span<const double> values = full.frame(f);
+    sample.motion.channel_values.insert(sample.motion.channel_values.end(), values.begin(),
+                                        values.end());
+  }
+  sample.motion.skeleton = std::move(full.skeleton);
+  sample.motion.frame_time = full.frame_time;
+  sample.motion.frames_line = full.frames_line;
+  sample.motion.frame_count = static_cast<int>(sample.frames.size());
+  return sample;
+}
+
+BvhSample read_bvh_sample_file(const std::string& path, int count,
+                               std::vector<std::string>* warnings, const BvhReadOptions& options) {
+  const InputFile file(path);
+  return read_bvh_sample(file.bytes(), path, count, warnings, options);
 }
 
 }  // namespace dyncomic

@@ -30,4 +30,20 @@ Motion read_bvh(std::string_view text, const std::string& file_name,
 Motion read_bvh_file(const std::string& path, std::vector<std::string>* warnings = nullptr,
                      const BvhReadOptions& options = {});
 
+// A BVH file read to describe it (`dyncomic info`): every line is checked as
+// read_bvh_file checks it, with the same errors and warnings, but the values
+// of only `count` evenly spaced frames (sample_frames) are kept; parsing a
+// long capture's numbers without storing them all is most of the saving.
+struct BvhSample {
+  Motion motion;            // the sampled frames only (motion.frame_count of them)
+  std::vector<int> frames;  // their indices in the file, ascending
+  int frame_count = 0;      // the file's frames
+};
+BvhSample read_bvh_sample(std::string_view text, const std::string& file_name, int count,
+                          std::vector<std::string>* warnings = nullptr,
+                          const BvhReadOptions& options = {});
+BvhSample read_bvh_sample_file(const std::string& path, int count,
+                               std::vector<std::string>* warnings = nullptr,
+                               const BvhReadOptions& options = {});
+
 }  // namespace dyncomic

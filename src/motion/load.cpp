@@ -82,7 +82,10 @@ Poses rest_pose(const Motion& motion) {
 // its rest pose as one frame and says so.
 struct SourceMotion {
   std::optional<Motion> motion;  // BVH with frames
-  Poses poses;                   // every other case
+  // A description's BVH: `motion` holds only the frames sample_frames(
+  // sampled_from, kAnalysisFrames) picks of this many.
+  std::optional<int> sampled_from;
+  Poses poses;  // every other case
   bool skeleton_only = false;
   SourceLocation no_frames_at;
   std::optional<UpAxis> file_up;  // the up axis the file states
@@ -113,8 +116,9 @@ void check_options_apply(MotionFormat format, const LoadOptions& options) {
     throw RequestError("fps", std::to_string(*options.fps), "a frame rate must be positive");
 }
 
+// `describe`: only what describe_motion needs (a BVH's sampled frames).
 SourceMotion read_source(const std::string& path, const LoadOptions& options,
-                         std::vector<std::string>* warnings) {
+                         std::vector<std::string>* warnings, bool describe = false) {
   const MotionFormat format = format_of(path, options);
   check_options_apply(format, options);
   SourceMotion source;
@@ -123,7 +127,15 @@ SourceMotion read_source(const std::string& path, const LoadOptions& options,
     case MotionFormat::kAuto:
     case MotionFormat::kBvh: {
       source.about.reader = "dyncomic BVH reader";
-      Motion motion = read_bvh_file(path, warnings, BvhReadOptions{options.fps});
+      Motion motion;
+      if (describe) {
+        BvhSample sample =
+            read_bvh_sample_file(path, kAnalysisFrames, warnings, BvhReadOptions{options.fps});
+        motion = std::move(sample.motion);
+        source.sampled_from = sample.frame_count;
+      } else {
+        motion = read_bvh_file(path, warnings, BvhReadOptions{options.fps});
+      }
       source.about.channels = motion.skeleton.channel_count;
       if (motion.frame_count == 0) {
         source.skeleton_only = true;
@@ -220,16 +232,15 @@ LoadedMotion load_motion(const std::string& path, const LoadOptions& options) {
 
 MotionSummary describe_motion(const std::string& path, const LoadOptions& options) {
   std::vector<std::string> warnings;
-  SourceMotion source = read_source(path, options, &warnings);
+  SourceMotion source = read_source(path, options, &warnings, /*describe=*/true);
   MotionSummary summary = std::move(source.about);
   summary.warnings = std::move(warnings);
   Poses poses;
   if (source.motion) {
     // Up axis, height and helper links are judged on evenly spaced frames
-    // (frame_sampling.h), so only those need posing.
-    const std::vector<int> frames = sample_frames(source.motion->frame_count, kAnalysisFrames);
-    poses = compute_world_positions(*source.motion, frames);
-    summary.frame_count = source.motion->frame_count;
+    // (frame_sampling.h), so the BVH reader kept only those.
+    poses = compute_world_positions(*source.motion);
+    summary.frame_count = source.sampled_from.value_or(source.motion->frame_count);
     summary.frame_time = source.motion->frame_time;
   } else {
     poses = std::move(source.poses);

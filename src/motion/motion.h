@@ -1,6 +1,7 @@
 // A motion as read from a file: skeleton plus local channel values per frame.
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <span>
 #include <string>
@@ -11,10 +12,18 @@
 
 namespace dyncomic {
 
+// Asks the kernel to back [data, data + bytes) with huge pages where it can
+// (Linux transparent huge pages in their `madvise` mode, Debian's default;
+// elsewhere, or below a few megabytes, nothing): the first touch of a
+// long capture's channel values then faults once per 2 MiB instead of once
+// per 4 KiB, a third of the time `info` takes on one.
+void advise_huge_pages(void* data, std::size_t bytes) noexcept;
+
 // An allocator whose value-initialisation leaves doubles uninitialised: the
 // reader sizes the channel values once and parses into them on all cores,
 // so zero-filling them first would only touch every page twice (about a
-// quarter of the time `info` takes on a long capture).
+// quarter of the time `info` takes on a long capture). Large blocks are
+// advised to huge pages (advise_huge_pages).
 template <typename T>
 struct UninitializedAllocator : std::allocator<T> {
   template <typename U>
@@ -24,6 +33,11 @@ struct UninitializedAllocator : std::allocator<T> {
   UninitializedAllocator() = default;
   template <typename U>
   UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  T* allocate(std::size_t n) {
+    T* const data = std::allocator<T>::allocate(n);
+    advise_huge_pages(data, n * sizeof(T));
+    return data;
+  }
   template <typename U>
   void construct(U* p) noexcept {
     ::new (static_cast<void*>(p)) U;

@@ -1,13 +1,21 @@
 #include "dyncomic/motion/bvh_reader.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <random>
 
 #include <gtest/gtest.h>
 
 #include "dyncomic/common/error.h"
+#include "dyncomic/motion/frame_sampling.h"
 #include "dyncomic/motion/limits.h"
 
 #include "motion/malformed_cases.h"
+#include "support/shared_data.h"
 
 namespace dyncomic {
 namespace {
@@ -257,6 +265,119 @@ TEST(BvhReader, ReportsAMissingFile) {
     ADD_FAILURE() << "no error";
   } catch (const InputError& error) {
     EXPECT_STREQ(error.what(), "/nonexistent/walk.bvh: cannot open the motion file");
+  }
+}
+
+// The reader's plain-decimal path and fast_float give every number the
+// correctly rounded double, which strtod gives too: the frame values are
+// strtod's, bit for bit, at the edges of the plain path (19 digits, 2^53,
+// 22 decimals, signs, zeros) and beyond it (exponents, "1.", ".5").
+TEST(BvhReader, ReadsEveryNumberAsStrtodDoes) {
+  // (Values beyond 1e9 are out of range, replaced by the frame before's.)
+  std::vector<std::string> numbers = {"0",
+                                      "-0",
+                                      "+0",
+                                      "0.0",
+                                      "-0.0",
+                                      "007.5",
+                                      "-12.345678",
+                                      "+3.25",
+                                      "1.",
+                                      ".5",
+                                      "-.5",
+                                      "1e5",
+                                      "-2.5E-3",
+                                      "0.9007199254740992",  // 2^53 as digits
+                                      "0.9007199254740993",  // 2^53 + 1
+                                      "-900719925.4740993",
+                                      "0.1234567890123456789",      // 19 digits
+                                      "1.2345678901234567890",      // 20
+                                      "0.0000000000000000000001",   // 22 decimals
+                                      "0.00000000000000000000001",  // 23
+                                      "123456.7890123456789",
+                                      "999999999",
+                                      "-999999999.999999"};
+  std::mt19937_64 random(20131007);
+  for (int i = 0; i < 2000; ++i) {
+    const int integer_digits = static_cast<int>(random() % 9),
+              fraction_digits = static_cast<int>(random() % 12);
+    std::string number = random() % 2 ? "-" : "";
+    number += std::to_string(random() % 10);
+    for (int d = 0; d < integer_digits; ++d) number += static_cast<char>('0' + random() % 10);
+    if (fraction_digits > 0) number += ".";
+    for (int d = 0; d < fraction_digits; ++d) number += static_cast<char>('0' + random() % 10);
+    numbers.push_back(number);
+  }
+  // One channel, one frame per number.
+  std::string text =
+      "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 1 Xposition\n"
+      " End Site\n {\n  OFFSET 0 1 0\n }\n}\nMOTION\nFrames: " +
+      std::to_string(numbers.size()) + "\nFrame Time: 0.01\n";
+  for (const auto& number : numbers) text += number + "\n";
+  const Motion motion = read_bvh(text, "numbers.bvh");
+  ASSERT_EQ(motion.frame_count, static_cast<int>(numbers.size()));
+  for (std::size_t i = 0; i < numbers.size(); ++i) {
+    const double expected = std::strtod(numbers[i].c_str(), nullptr);
+    const double read = motion.channel_values[i];
+    EXPECT_TRUE(read == expected && std::signbit(read) == std::signbit(expected))
+        << numbers[i] << ": " << read << " against strtod's " << expected;
+  }
+}
+
+// A sample (what `info` reads) checks every line as the whole read does:
+// the same errors, the same warnings, and the sampled frames' values.
+void expect_sample_of(const std::string& text, const std::string& name, int count,
+                      const BvhReadOptions& options = {}) {
+  SCOPED_TRACE(name);
+  std::vector<std::string> whole_warnings, sample_warnings;
+  std::optional<Motion> whole;
+  std::string whole_error, sample_error;
+  try {
+    whole = read_bvh(text, name, &whole_warnings, options);
+  } catch (const InputError& error) {
+    whole_error = error.what();
+  }
+  try {
+    const BvhSample sample = read_bvh_sample(text, name, count, &sample_warnings, options);
+    ASSERT_TRUE(whole) << "the sample read a file the whole read refuses: " << whole_error;
+    EXPECT_EQ(sample.frame_count, whole->frame_count);
+    EXPECT_EQ(sample.frames, sample_frames(whole->frame_count, count));
+    ASSERT_EQ(sample.motion.frame_count, static_cast<int>(sample.frames.size()));
+    EXPECT_EQ(sample.motion.frame_time, whole->frame_time);
+    EXPECT_EQ(sample.motion.frames_line, whole->frames_line);
+    EXPECT_EQ(sample.motion.skeleton.channel_count, whole->skeleton.channel_count);
+    for (std::size_t i = 0; i < sample.frames.size(); ++i) {
+      const auto expected = whole->frame(sample.frames[i]);
+      const auto kept = sample.motion.frame(static_cast<int>(i));
+      ASSERT_TRUE(std::equal(kept.begin(), kept.end(), expected.begin(), expected.end()))
+          << "frame " << sample.frames[i];
+    }
+  } catch (const InputError& error) {
+    sample_error = error.what();
+  }
+  EXPECT_EQ(sample_error, whole_error);
+  EXPECT_EQ(sample_warnings, whole_warnings);
+}
+
+TEST(BvhReader, ASampleChecksEveryLineAsTheWholeReadDoes) {
+  for (const auto& c : testing::malformed_cases()) expect_sample_of(c.text, c.name, 1);
+  for (const auto& c : testing::bvh_variant_cases()) {
+    BvhReadOptions options;
+    if (c.fps > 0) options.fps = c.fps;
+    for (const int count : {1, 2, 64}) expect_sample_of(c.text, c.name, count, options);
+  }
+  expect_sample_of(testing::kSkeletonOnlyBvh, "rest", 8);
+}
+
+TEST(BvhReader, ASampleOfARealCaptureHoldsItsFramesValues) {
+  DYNCOMIC_REQUIRE_SHARED_DATA();
+  const auto files = testing::shared_bvh_files();
+  ASSERT_FALSE(files.empty());
+  for (std::size_t i = 0; i < files.size(); i += 7) {
+    std::ifstream in(files[i], std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    expect_sample_of(text, files[i].string(), kAnalysisFrames);
+    expect_sample_of(text, files[i].string(), 5);
   }
 }
 
