@@ -159,12 +159,14 @@ TreeWithScenes tree_from_json(const nlohmann::json& json) {
   return out;
 }
 
-std::string build_tree_json(const std::string& path, const LoadOptions& options) {
+std::string build_tree_json(const std::string& path, const LoadOptions& options,
+                            bool right_to_left) {
   const Poses poses = load_motion(path, options).poses;
   const BodyAnalysis body = analyze_body(poses);
   // On this thread alone: the catalog's pool is the parallelism.
   TreeOptions single;
   single.threads = 1;
+  single.right_to_left = right_to_left;
   const SnapshotTree tree = build_snapshot_tree(poses, body, single);
   return snapshot_tree_json(tree, poses, make_tree_scenes(tree, poses, body.body));
 }
@@ -190,19 +192,23 @@ namespace {
 // One motion, from the cache when it holds a sound entry, else built (and
 // kept in the cache).
 CatalogMotion make_motion(const CatalogEntry& entry, const CatalogBuildOptions& options) {
+  // Rows that read right to left show their snapshots' travel so, as a
+  // comic on such pages does.
+  const bool right_to_left = options.rows_geometry.right_to_left;
   if (!options.cache) {
-    return catalog_motion(entry, nlohmann::json::parse(build_tree_json(entry.path, options.load)),
-                          options.rows_geometry, options.page_data);
+    return catalog_motion(
+        entry, nlohmann::json::parse(build_tree_json(entry.path, options.load, right_to_left)),
+        options.rows_geometry, options.page_data);
   }
   std::string bytes;
   try {
     bytes = read_file_bytes(entry.path);
   } catch (const InputError&) {
     // The reader says why, in the words it would use without the cache.
-    build_tree_json(entry.path, options.load);
+    build_tree_json(entry.path, options.load, right_to_left);
     throw;
   }
-  const std::string key = tree_cache_key(bytes, options.load);
+  const std::string key = tree_cache_key(bytes, options.load, right_to_left);
   bytes = std::string();
   if (std::optional<nlohmann::json> cached = read_tree_cache(*options.cache, key)) {
     try {
@@ -214,7 +220,7 @@ CatalogMotion make_motion(const CatalogEntry& entry, const CatalogBuildOptions& 
       // A foreign or damaged entry: rebuilt below, never trusted.
     }
   }
-  const std::string tree_json = build_tree_json(entry.path, options.load);
+  const std::string tree_json = build_tree_json(entry.path, options.load, right_to_left);
   write_tree_cache(*options.cache, key,
                    tree_cache_entry(key, fs::path(entry.path).filename().string(), tree_json));
   return catalog_motion(entry, nlohmann::json::parse(tree_json), options.rows_geometry,

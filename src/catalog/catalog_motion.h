@@ -69,8 +69,10 @@ TreeWithScenes tree_from_json(const nlohmann::json& json);
 using CatalogPageData = std::function<std::string(const TreeWithScenes&, const PageLayout& plan)>;
 
 // Reads the motion at `path` (motion/load.h), builds its tree on this thread
-// and every node's picture, as `dyncomic tree --json --scenes` writes them.
-std::string build_tree_json(const std::string& path, const LoadOptions& options);
+// and every node's picture, as `dyncomic tree --json --scenes` writes them;
+// for pages that read right to left (TreeOptions::right_to_left) when asked.
+std::string build_tree_json(const std::string& path, const LoadOptions& options,
+                            bool right_to_left = false);
 
 // What the catalog keeps of a motion: its kFit plan on `rows_geometry` and
 // the pictures of the plan's panels only (and `page_data`'s text, when given).

@@ -42,12 +42,13 @@ std::string options_text(const LoadOptions& o) {
 
 }  // namespace
 
-std::string tree_cache_key(std::string_view file_bytes, const LoadOptions& options) {
+std::string tree_cache_key(std::string_view file_bytes, const LoadOptions& options,
+                           bool right_to_left) {
   XXH3_state_t* state = XXH3_createState();
   if (state == nullptr) throw std::bad_alloc();
   XXH3_128bits_reset(state);
-  const std::string head =
-      str_cat(kCacheFormat, "\n", version(), "\n", options_text(options), "\n");
+  const std::string head = str_cat(kCacheFormat, "\n", version(), "\n", options_text(options),
+                                   right_to_left ? ";right-to-left" : "", "\n");
   XXH3_128bits_update(state, head.data(), head.size());
   XXH3_128bits_update(state, file_bytes.data(), file_bytes.size());
   const XXH128_hash_t hash = XXH3_128bits_digest(state);

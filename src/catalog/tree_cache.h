@@ -25,9 +25,14 @@
 namespace dyncomic {
 
 // The key of a motion's entry: XXH3-128 (libxxhash) of the file's bytes,
-// the reader options that change its poses and the library version, as 32
-// lowercase hex digits. A changed byte, option or version gives a new key.
-std::string tree_cache_key(std::string_view file_bytes, const LoadOptions& options);
+// the reader options that change its poses, the reading direction its
+// snapshots were made for (TreeOptions::right_to_left) and the library
+// version, as 32 lowercase hex digits. A changed byte, option, direction or
+// version gives a new key. Left to right adds nothing to the key, so that
+// the entries `dyncomic tree --cache` makes (left to right: it has no
+// layout) are the ones a left-to-right catalog looks up.
+std::string tree_cache_key(std::string_view file_bytes, const LoadOptions& options,
+                           bool right_to_left = false);
 
 // The whole content of a motion file, for its key. Throws InputError at
 // the file when it cannot be read.

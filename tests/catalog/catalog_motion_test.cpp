@@ -13,6 +13,7 @@
 #include "dyncomic/compose/page_planner.h"
 #include "dyncomic/layout/resources.h"
 #include "dyncomic/snapshot/body_analysis.h"
+#include "dyncomic/snapshot/scene_json.h"
 #include "dyncomic/tree/tree_builder.h"
 
 #include "support/shared_data.h"
@@ -65,6 +66,9 @@ TEST(TreeCache, KeyedByContentOptionsAndNeverTrustedWhenDamaged) {
   LoadOptions fps;
   fps.fps = 60;
   EXPECT_NE(key, tree_cache_key(bytes, fps));
+  // Trees for pages that read right to left are others; left to right keeps its key.
+  EXPECT_EQ(key, tree_cache_key(bytes, {}, false));
+  EXPECT_NE(key, tree_cache_key(bytes, {}, true));
 
   const fs::path dir = temp_dir("cache");
   EXPECT_FALSE(read_tree_cache(dir, key));
@@ -174,6 +178,44 @@ TEST(BuildCatalogMotions, AnyWorkersAndTheCacheGiveTheSameMotions) {
   options.strict = true;
   const CatalogBuild strict = build_catalog_motions(entries, options);
   EXPECT_EQ(strict.failures.size(), 1u);
+  fs::remove_all(dir);
+}
+
+// A catalog whose rows read right to left shows its snapshots' travel
+// right to left, as a comic on such pages does: its trees are built so, and
+// cached apart from the left-to-right ones.
+TEST(BuildCatalogMotions, RowsThatReadRightToLeftGetTheirOwnTrees) {
+  const std::string path = testing::example_motion().string();
+  CatalogEntry entry;
+  entry.path = path;
+  entry.name = "walk_and_wave";
+  PageGeometry right_to_left = rows_geometry();
+  right_to_left.right_to_left = true;
+  const auto pictures = [](const CatalogMotion& motion) {
+    std::string text = page_layout_json(motion.plan);
+    for (const Scene2D& scene : motion.scenes) text += scene_json(scene, {}).dump();
+    return text;
+  };
+  const std::string expected = pictures(
+      catalog_motion(entry, nlohmann::json::parse(build_tree_json(path, {}, true)), right_to_left));
+  // The walk along a curve turns its views round where travel reads the other way.
+  ASSERT_NE(expected, pictures(catalog_motion(
+                          entry, nlohmann::json::parse(build_tree_json(path, {})), right_to_left)));
+
+  const fs::path dir = temp_dir("right-to-left");
+  CatalogBuildOptions options;
+  options.cache = dir;
+  options.rows_geometry = rows_geometry();
+  ASSERT_EQ(build_catalog_motions({&entry, 1}, options).motions.size(), 1u);  // fills the cache
+  options.rows_geometry = right_to_left;
+  for (const bool from_cache : {false, true}) {
+    const CatalogBuild build = build_catalog_motions({&entry, 1}, options);
+    ASSERT_EQ(build.motions.size(), 1u);
+    EXPECT_EQ(build.motions[0].from_cache, from_cache);
+    EXPECT_EQ(pictures(build.motions[0]), expected);
+  }
+  options.cache.reset();
+  EXPECT_EQ(pictures(build_catalog_motions({&entry, 1}, options).motions.at(0)), expected);
   fs::remove_all(dir);
 }
 
