@@ -22,10 +22,12 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <optional>
 #include <span>
@@ -510,6 +512,36 @@ constexpr std::array<double, 23> kExactPowersOfTen = {
     1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
     1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
+// The digits at `q`, at most 8 of them, read as one 8-byte word at once
+// (the eight-digit trick fast_float uses, "SIMD within a register"): how
+// many there are before the first other byte, and their value. The caller
+// makes sure 8 bytes can be read. A digit byte never borrows nor carries
+// into the next, so the lowest flagged byte is the first non-digit.
+struct Digits {
+  unsigned count;
+  std::uint64_t value;
+};
+Digits eight_digits_at(const char* q) {
+  std::uint64_t word;
+  std::memcpy(&word, q, sizeof word);
+  const std::uint64_t digits = word - 0x3030303030303030u;
+  const std::uint64_t not_digit =
+      ((word + 0x4646464646464646u) | digits) & 0x8080808080808080u;  // little-endian bytes
+  const unsigned count = not_digit ? static_cast<unsigned>(std::countr_zero(not_digit)) / 8 : 8;
+  if (count == 0) return {0, 0};
+  // The digits moved to the top bytes, zeros (leading zeros) below them,
+  // then pairs, then fours, then all eight combined.
+  std::uint64_t v = digits << (8 * (8 - count));
+  v = v * 10 + (v >> 8);
+  v = (((v & 0x000000FF000000FFu) * (100 + (std::uint64_t{1000000} << 32))) +
+       (((v >> 16) & 0x000000FF000000FFu) * (1 + (std::uint64_t{10000} << 32)))) >>
+      32;
+  return {count, static_cast<std::uint32_t>(v)};
+}
+
+constexpr std::array<std::uint64_t, 9> kPowersOfTen = {1,      10,      100,      1000,     10000,
+                                                       100000, 1000000, 10000000, 100000000};
+
 // Parses the number token at `p` (< end); returns where it stops, or nullopt
 // when the token is not a number.
 //
@@ -519,7 +551,9 @@ constexpr std::array<double, 23> kExactPowersOfTen = {
 // (Clinger's fast path, the one fast_float takes for them too): the
 // correctly rounded value, so the same double fast_float returns. Anything
 // else (exponents, "1.", ".5", long mantissas, "inf", text) goes to
-// fast_float as before.
+// fast_float as before. Below 8 digits on each side of the point, the
+// digits are read 8 bytes at a time (eight_digits_at): the two halves do
+// not wait on each other, where a digit at a time is a chain of multiplies.
 std::optional<std::size_t> parse_token(std::string_view text, std::size_t p, std::size_t end,
                                        double& value) {
   const char* const base = text.data();
@@ -527,6 +561,27 @@ std::optional<std::size_t> parse_token(std::string_view text, std::size_t p, std
   const char* q = base + p;
   const bool negative = *q == '-';
   if (negative || *q == '+') ++q;
+  if (last - q >= 17) {  // both words readable, the point between them
+    const Digits integer = eight_digits_at(q);
+    if (integer.count > 0 && integer.count < 8) {
+      const char* r = q + integer.count;
+      Digits fraction{0, 0};
+      bool plain = true;
+      if (*r == '.') {
+        fraction = eight_digits_at(r + 1);
+        plain = fraction.count > 0 && fraction.count < 8;
+        r += 1 + fraction.count;
+      }
+      if (plain && (is_space(*r) || is_line_end(*r))) {
+        // At most 14 digits: well below 2^53, so exact.
+        const double magnitude =
+            static_cast<double>(integer.value * kPowersOfTen[fraction.count] + fraction.value) /
+            kExactPowersOfTen[fraction.count];
+        value = negative ? -magnitude : magnitude;
+        return static_cast<std::size_t>(r - base);
+      }
+    }
+  }
   std::uint64_t digits_value = 0;
   const char* const integer_start = q;
   while (q < last && static_cast<unsigned char>(*q - '0') < 10)
@@ -811,11 +866,20 @@ bool read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
     sample->frames = sample_frames(sample->frame_count, sample->count);
     motion.frame_count = static_cast<int>(sample->frames.size());
     motion.channel_values.resize(sample->frames.size() * width);
-    for (std::size_t i = 0; i < sample->frames.size(); ++i) {
-      const std::size_t line = sample_lines[static_cast<std::size_t>(sample->frames[i])];
-      parse_frame_lines(text, line, next_line_start(text, line), width,
-                        motion.channel_values.data() + i * width);
-    }
+    // A frame line ends where the next one starts (only blank lines lie
+    // between them); the last one where the kept frames do. Side by side,
+    // as the first pass.
+    const auto parse_sampled = [&](std::size_t c) {
+      const std::size_t n = sample->frames.size();
+      for (std::size_t i = n * c / chunks; i < n * (c + 1) / chunks; ++i) {
+        const auto f = static_cast<std::size_t>(sample->frames[i]);
+        const std::size_t line = sample_lines[f];
+        const std::size_t line_end =
+            f + 1 < sample_lines.size() ? sample_lines[f + 1] : next_line_start(text, line);
+        parse_frame_lines(text, line, line_end, width, motion.channel_values.data() + i * width);
+      }
+    };
+    in_parallel(parse_sampled);
   }
 
   if (first_long_line) {
