@@ -91,6 +91,11 @@ set(DYNCOMIC_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder with real motion capture for tests (../shared/data)")
 
 include(GNUInstallDirs)
+# The whole command's installed folder (src/cli), and the way there from the
+# front's (what it looks for, and what the tests copy).
+set(DYNCOMIC_FULL_DIR ${CMAKE_INSTALL_LIBEXECDIR}/dyncomic)
+file(RELATIVE_PATH DYNCOMIC_FULL_FROM_BIN ${CMAKE_INSTALL_FULL_BINDIR}
+     ${CMAKE_INSTALL_PREFIX}/${DYNCOMIC_FULL_DIR})
 add_subdirectory(src)
 add_subdirectory(examples)
 add_subdirectory(packaging)

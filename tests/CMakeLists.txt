@@ -23,7 +23,9 @@ target_link_libraries(dyncomic_test_pdf PUBLIC dyncomic_test_data dyncomic::layo
                       PkgConfig::POPPLER_GLIB PkgConfig::CAIRO)
 
 add_library(dyncomic_test_cli STATIC support/run_command.cpp)
-target_compile_definitions(dyncomic_test_cli PUBLIC DYNCOMIC_EXE="$<TARGET_FILE:dyncomic>")
+target_compile_definitions(dyncomic_test_cli PUBLIC DYNCOMIC_EXE="$<TARGET_FILE:dyncomic>"
+                           DYNCOMIC_FULL_EXE="$<TARGET_FILE:dyncomic-full>"
+                           DYNCOMIC_FULL_FROM_BIN="${DYNCOMIC_FULL_FROM_BIN}")
 target_link_libraries(dyncomic_test_cli PUBLIC dyncomic_test_data)
 add_dependencies(dyncomic_test_cli dyncomic)
 

@@ -2,6 +2,10 @@
 //
 // Exit codes: 0 success, 1 bad input (one line "file:line[:col]: message"),
 // 2 bad usage.
+//
+// Built twice (cli/hand_over.h): as dyncomic-full, every command; with
+// DYNCOMIC_FRONT as dyncomic, which runs info, poses and tree and hands the
+// rest to dyncomic-full.
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -13,8 +17,15 @@
 #include "dyncomic/cli/output.h"
 #include "dyncomic/common/error.h"
 #include "dyncomic/common/version.h"
+#if DYNCOMIC_FRONT
+#include "dyncomic/cli/hand_over.h"
+#endif
 
 int main(int argc, char** argv) {
+#if DYNCOMIC_FRONT
+  dyncomic::cli::keep_command_line(argc, argv);
+  if (argc < 2 || !dyncomic::cli::front_runs(argv[1])) dyncomic::cli::hand_over();
+#endif
   CLI::App app{
       "dyncomic turns 3D skeletal animation (BVH motion capture) into dynamic comics:\n"
       "a tree of 2D snapshots (Choi et al. 2013) from which it lays out full-frame comics\n"
@@ -28,11 +39,13 @@ int main(int argc, char** argv) {
   dyncomic::cli::add_info_command(app);
   dyncomic::cli::add_poses_command(app);
   dyncomic::cli::add_tree_command(app);
+#if !DYNCOMIC_FRONT
   dyncomic::cli::add_comic_command(app);
   dyncomic::cli::add_timebar_command(app);
   dyncomic::cli::add_demo_command(app);
   dyncomic::cli::add_catalog_command(app);
   dyncomic::cli::add_explore_command(app);
+#endif
 
   // CLI11 would answer a mistyped command with "A subcommand is required";
   // name it instead.

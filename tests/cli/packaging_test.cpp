@@ -80,12 +80,32 @@ TEST(Packaging, BashCompletionNamesEveryOptionOfEveryCommand) {
 
 // A copy of the binary finds its data in ../share/dyncomic beside it, and
 // nowhere else: not in the source tree it was built from.
+// The two executables as installed: bin/dyncomic, and dyncomic-full where
+// the front looks for it (cli/hand_over.h).
+fs::path install_copy(const fs::path& root) {
+  fs::create_directories(root / "bin");
+  fs::copy_file(DYNCOMIC_EXE, root / "bin/dyncomic");
+  const fs::path full =
+      (root / "bin" / DYNCOMIC_FULL_FROM_BIN / "dyncomic-full").lexically_normal();
+  fs::create_directories(full.parent_path());
+  fs::copy_file(DYNCOMIC_FULL_EXE, full);
+  return full;
+}
+
+// The project's data where an installed copy under `root` looks for it.
+void link_data(const fs::path& root) {
+  const fs::path data = root / "share/dyncomic";
+  fs::create_directories(data);
+  const fs::path source = testing::project_data_dirs().front();
+  for (const char* folder : {"layouts", "templates", "fonts", "examples"})
+    fs::create_directory_symlink(source / folder, data / folder);
+}
+
 TEST(Packaging, ACopiedBinaryFindsItsDataBesideItselfOnly) {
   const fs::path root =
       fs::temp_directory_path() / ("dyncomic-copied-" + std::to_string(::getpid()));
   fs::remove_all(root);
-  fs::create_directories(root / "bin");
-  fs::copy_file(DYNCOMIC_EXE, root / "bin/dyncomic");
+  install_copy(root);
   const std::string exe = (root / "bin/dyncomic").string();
   const std::string out = (root / "demo.pdf").string();
 
@@ -98,14 +118,43 @@ TEST(Packaging, ACopiedBinaryFindsItsDataBesideItselfOnly) {
       << alone.err;
   EXPECT_FALSE(fs::exists(out));
 
-  const fs::path data = root / "share/dyncomic";
-  fs::create_directories(data);
-  const fs::path source = testing::project_data_dirs().front();
-  for (const char* folder : {"layouts", "templates", "fonts", "examples"})
-    fs::create_directory_symlink(source / folder, data / folder);
+  link_data(root);
   const auto beside = testing::run_program(exe, {"demo", "-o", out});
   EXPECT_EQ(beside.exit_code, 0) << beside.err;
   EXPECT_TRUE(fs::exists(out));
+  fs::remove_all(root);
+}
+
+// The front runs the reading commands alone and hands the rest to
+// dyncomic-full; without it, those say so and write nothing.
+TEST(Packaging, TheFrontHandsDrawingAndSceneFilesToTheWholeCommand) {
+  const fs::path root =
+      fs::temp_directory_path() / ("dyncomic-front-" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  const fs::path full = install_copy(root);
+  link_data(root);
+  const std::string exe = (root / "bin/dyncomic").string();
+  const std::string motion = testing::example_motion().string();
+  const std::string out = (root / "comic.pdf").string();
+  EXPECT_EQ(testing::run_program(exe, {"comic", motion, "-o", out}).exit_code, 0);
+  EXPECT_TRUE(fs::exists(out));
+  const auto version = testing::run_program(exe, {"--version"});
+  EXPECT_EQ(version.out, testing::run_program(DYNCOMIC_FULL_EXE, {"--version"}).out);
+
+  fs::remove(full);
+  fs::remove(out);
+  const auto info = testing::run_program(exe, {"info", motion});
+  EXPECT_EQ(info.exit_code, 0) << info.err;
+  EXPECT_NE(info.out.find("format      BVH"), std::string::npos) << info.out;
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"comic", motion, "-o", out},
+                                               {"--help"},
+                                               {"info", motion, "--input-format", "fbx"}}) {
+    const auto handed = testing::run_program(exe, args);
+    EXPECT_EQ(handed.exit_code, 1);
+    EXPECT_TRUE(handed.err.starts_with("dyncomic: cannot run dyncomic-full")) << handed.err;
+    EXPECT_EQ(handed.err.find('\n'), handed.err.size() - 1) << handed.err;  // one line
+  }
+  EXPECT_FALSE(fs::exists(out));
   fs::remove_all(root);
 }
 
