@@ -8,9 +8,12 @@
 
 namespace dyncomic {
 
-// A read-only view of a whole file: mapped where the file is a regular one
-// (no copy of a large capture), read into memory otherwise (pipes, "-" for
-// standard input).
+// A read-only view of a whole file: a regular one of a few MiB or more is
+// read into memory backed by huge pages where the system has them (on our
+// virtual machines a page's first touch is what costs: reading a long
+// capture so is twice as fast as through a mapping of 4 KiB pages), a
+// smaller one is mapped, anything else (pipes, "-" for standard input) is
+// read into a string.
 class InputFile {
  public:
   static constexpr std::size_t kNoLimit = std::numeric_limits<std::size_t>::max();
@@ -28,8 +31,14 @@ class InputFile {
   std::string_view bytes() const { return mapped_ ? std::string_view(mapped_, size_) : owned_; }
 
  private:
-  const char* mapped_ = nullptr;
+  // Reads the open regular file `fd` of size_ bytes into a huge-page block;
+  // false (nothing kept) where the block cannot be had or the read fails.
+  bool read_into_huge_pages(int fd);
+
+  const char* mapped_ = nullptr;  // the file's bytes, when mapped or read so
   std::size_t size_ = 0;
+  void* region_ = nullptr;  // the mapping to unmap: the file's, or the huge-page block
+  std::size_t region_size_ = 0;
   std::string owned_;
 };
 

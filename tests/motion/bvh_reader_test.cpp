@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <optional>
 #include <random>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 
@@ -20,6 +22,7 @@
 namespace dyncomic {
 namespace {
 
+namespace fs = std::filesystem;
 using testing::kValidBvh;
 using testing::valid_with;
 
@@ -379,6 +382,30 @@ TEST(BvhReader, ASampleOfARealCaptureHoldsItsFramesValues) {
     expect_sample_of(text, files[i].string(), kAnalysisFrames);
     expect_sample_of(text, files[i].string(), 5);
   }
+}
+
+// Files of a few MiB and more are read another way (into huge pages, two
+// halves at once from 16 MiB on: motion/input_file.h); what is read is the
+// file's text all the same.
+TEST(BvhReader, ALargeFileReadsAsItsText) {
+  const fs::path dir = fs::temp_directory_path() / ("dyncomic-large-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  for (const int frames : {300000, 1000000}) {  // about 6 and 20 MiB
+    std::string text = valid_with("Frames: 2", "Frames: " + std::to_string(frames));
+    text = text.substr(0, text.find("0 0 0 0 0 0 0 0 0"));
+    for (int f = 0; f < frames; ++f)
+      text += std::to_string(f) + " 0 -1.5 0 0 0 0 " + std::to_string(f % 360) + ".25 0\n";
+    const fs::path path = dir / ("large-" + std::to_string(frames) + ".bvh");
+    std::ofstream(path, std::ios::binary) << text;
+    ASSERT_GE(fs::file_size(path), std::uintmax_t{4} << 20);
+    const Motion from_file = read_bvh_file(path.string());
+    const Motion from_text = read_bvh(text, path.string());
+    ASSERT_EQ(from_file.frame_count, frames);
+    EXPECT_TRUE(from_file.channel_values == from_text.channel_values);
+    EXPECT_EQ(from_file.frame(frames - 1)[0], frames - 1);
+    EXPECT_EQ(from_file.frame(frames / 2)[7], (frames / 2) % 360 + 0.25);
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace
