@@ -63,17 +63,21 @@ def motion(name, repeat, eighth=False):
 
 
 def measure(command, n=runs):
-    """Median wall and CPU seconds and the largest peak memory (MB) of n runs."""
+    """Median wall and CPU seconds and the largest peak memory (MB) of n runs.
+    The command is started and waited for directly (its resource usage from
+    wait4), so that no helper's start-up adds to a run of tens of
+    milliseconds."""
     walls, cpus, peaks = [], [], []
     for _ in range(n):
-        log = os.path.join(work, "time.txt")
         start = time.monotonic()
-        subprocess.run(["/usr/bin/time", "-f", "%U %S %M", "-o", log, *command], check=True,
-                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        _, status, usage = os.wait4(child.pid, 0)
         walls.append(time.monotonic() - start)
-        user, system, kb = open(log).read().split()[-3:]
-        cpus.append(float(user) + float(system))
-        peaks.append(int(kb) / 1024)
+        child.returncode = os.waitstatus_to_exitcode(status)
+        if child.returncode != 0:
+            raise subprocess.CalledProcessError(child.returncode, command)
+        cpus.append(usage.ru_utime + usage.ru_stime)
+        peaks.append(usage.ru_maxrss / 1024)  # KiB on Linux
     return statistics.median(walls), statistics.median(cpus), max(peaks)
 
 

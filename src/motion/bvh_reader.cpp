@@ -542,8 +542,13 @@ Digits eight_digits_at(const char* q) {
 constexpr std::array<std::uint64_t, 9> kPowersOfTen = {1,      10,      100,      1000,     10000,
                                                        100000, 1000000, 10000000, 100000000};
 
-// Parses the number token at `p` (< end); returns where it stops, or nullopt
-// when the token is not a number.
+// Where a token that is not a number "stops".
+constexpr std::size_t kNotANumber = std::string_view::npos;
+
+// Parses the number token at `p` (< end); returns where it stops, or
+// kNotANumber. (Not an optional: GCC returns one through memory, a byte
+// store then a word load of it, which stalled the store forwarding of every
+// number and took nearly half of the parse.)
 //
 // Frame lines are plain decimals ("-12.345678"), nearly all of a file's
 // bytes. Those of at most 19 digits, whose digits make an integer m <= 2^53,
@@ -554,8 +559,7 @@ constexpr std::array<std::uint64_t, 9> kPowersOfTen = {1,      10,      100,    
 // fast_float as before. Below 8 digits on each side of the point, the
 // digits are read 8 bytes at a time (eight_digits_at): the two halves do
 // not wait on each other, where a digit at a time is a chain of multiplies.
-std::optional<std::size_t> parse_token(std::string_view text, std::size_t p, std::size_t end,
-                                       double& value) {
+std::size_t parse_token(std::string_view text, std::size_t p, std::size_t end, double& value) {
   const char* const base = text.data();
   const char* const last = base + end;
   const char* q = base + p;
@@ -611,7 +615,7 @@ std::optional<std::size_t> parse_token(std::string_view text, std::size_t p, std
   const auto parsed = fast_float::from_chars(first, last, value);
   const auto stop = static_cast<std::size_t>(parsed.ptr - base);
   if (parsed.ec != std::errc() || (stop < end && !is_space(text[stop]) && !is_line_end(text[stop])))
-    return std::nullopt;
+    return kNotANumber;
   return stop;
 }
 
@@ -632,8 +636,8 @@ ChunkResult parse_frame_lines(std::string_view text, std::size_t begin, std::siz
       if (p >= end || is_line_end(text[p])) break;
       const std::size_t token = p;
       double value = 0;
-      const auto stop = parse_token(text, p, end, value);
-      if (!stop) {
+      const std::size_t stop = parse_token(text, p, end, value);
+      if (stop == kNotANumber) {
         result.error = ChunkError{ChunkError::Kind::kNotANumber, token, line_start};
         return result;
       }
@@ -648,7 +652,7 @@ ChunkResult parse_frame_lines(std::string_view text, std::size_t begin, std::siz
         result.long_lines.push_back({token, line_start});
       }
       ++values;
-      p = *stop;
+      p = stop;
     }
     if (values > 0) {
       if (values < width) {
@@ -695,10 +699,10 @@ LineKind classify_line(std::string_view text, std::size_t p, std::size_t width) 
     if (p >= text.size() || is_line_end(text[p])) break;
     kind.blank = false;
     double value = 0;
-    const auto stop = parse_token(text, p, text.size(), value);
-    if (!stop) return kind;
+    const std::size_t stop = parse_token(text, p, text.size(), value);
+    if (stop == kNotANumber) return kind;
     ++values;
-    p = *stop;
+    p = stop;
   }
   kind.frame = !kind.blank && values >= width;
   return kind;
