@@ -63,12 +63,13 @@ def motion(name, repeat, eighth=False):
 
 
 def measure(command, n=runs):
-    """Median wall and CPU seconds and the largest peak memory (MB) of n runs.
+    """Median wall and CPU seconds and the largest peak memory (MB) of n runs
+    after one that warms the caches.
     The command is started and waited for directly (its resource usage from
     wait4), so that no helper's start-up adds to a run of tens of
     milliseconds."""
     walls, cpus, peaks = [], [], []
-    for _ in range(n):
+    for run in range(n + 1):  # the first warms the caches and is not counted
         start = time.monotonic()
         child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         _, status, usage = os.wait4(child.pid, 0)
@@ -78,6 +79,7 @@ def measure(command, n=runs):
             raise subprocess.CalledProcessError(child.returncode, command)
         cpus.append(usage.ru_utime + usage.ru_stime)
         peaks.append(usage.ru_maxrss / 1024)  # KiB on Linux
+    del walls[0], cpus[0]
     return statistics.median(walls), statistics.median(cpus), max(peaks)
 
 
