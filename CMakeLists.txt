@@ -78,6 +78,7 @@ pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 pkg_check_modules(POPPLER_GLIB REQUIRED IMPORTED_TARGET poppler-glib)
 # Page boxes and annotations Cairo cannot write: qpdf finishes the PDF.
 pkg_check_modules(QPDF REQUIRED IMPORTED_TARGET libqpdf)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(POLYCLIPPING REQUIRED IMPORTED_TARGET polyclipping)
 # Motion formats other than BVH: Assimp (FBX, glTF, Collada), xtensor's xnpy
 # (.npy) and libzip (.npz, through pkg-config: Debian's CMake package for it

@@ -13,7 +13,8 @@ usage: bench/speed_targets.py [--quick] [--runs N] [BUILD_DIR]   (default: build
             73,546 frames) with the default -j (one per core) and -j 1, and on
             its first eighth: 8x the frames against 9x the time; peak memory.
   publish   `dyncomic comic ... --layout a4-storyboard`, tree included: the
-            default comic and every leaf (--panels 990, 36 pages).
+            default comic and every leaf (--panels 990, 36 pages); every
+            leaf as one PNG at 300 dpi, once: its peak memory.
 Times are medians of N runs (wall, and user+system CPU). --quick: one run of
 each, for CI (about a minute on 2 cores). The motions are made under
 $TMPDIR (default /tmp) from ../shared/data with bench/concat_bvh.py.
@@ -62,14 +63,15 @@ def motion(name, repeat, eighth=False):
     return path
 
 
-def measure(command, n=runs):
-    """Median wall and CPU seconds and the largest peak memory (MB) of n runs
-    after one that warms the caches.
+def measure(command, n=None, warm=True):
+    """Median wall and CPU seconds and the largest peak memory (MB) of n runs,
+    after one that warms the caches unless `warm` is false.
     The command is started and waited for directly (its resource usage from
     wait4), so that no helper's start-up adds to a run of tens of
     milliseconds."""
+    n = runs if n is None else n
     walls, cpus, peaks = [], [], []
-    for run in range(n + 1):  # the first warms the caches and is not counted
+    for _ in range(n + warm):  # with `warm`, the first is not counted
         start = time.monotonic()
         child = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         _, status, usage = os.wait4(child.pid, 0)
@@ -79,7 +81,8 @@ def measure(command, n=runs):
             raise subprocess.CalledProcessError(child.returncode, command)
         cpus.append(usage.ru_utime + usage.ru_stime)
         peaks.append(usage.ru_maxrss / 1024)  # KiB on Linux
-    del walls[0], cpus[0]
+    if warm:
+        del walls[0], cpus[0]
     return statistics.median(walls), statistics.median(cpus), max(peaks)
 
 
@@ -144,10 +147,17 @@ def publishing():
     pdf = os.path.join(work, "comic.pdf")
     comic = measure([dyncomic, "comic", ten, "-o", pdf, "--layout", "a4-storyboard"])
     every = measure([dyncomic, "comic", ten, "-o", pdf, "--layout", "a4-storyboard", "--panels", "990"])
+    png = os.path.join(work, "comic.png")
+    # Once (half a minute): a page's raster at a time, so memory stays that of the PDF.
+    raster = measure([dyncomic, "comic", ten, "-o", png, "--layout", "a4-storyboard", "--panels", "990",
+                      "--dpi", "300"], n=1, warm=False)
     print("publishing: the 10-minute motion, tree included, a4-storyboard PDF")
     verdict("default comic: %.2f s wall (target <= 3.0 s), %.2f s CPU, %.0f MB peak" % comic, comic[0] <= 3.0)
     verdict("every leaf (--panels 990): %.2f s wall (target <= 4.0 s), %.2f s CPU, %.0f MB peak" % every,
             every[0] <= 4.0)
+    verdict("every leaf as one PNG at 300 dpi: %.1f s wall, %.0f MB peak (target: one page's raster, "
+            "about 35 MB, above the PDF's %.0f MB)" % (raster[0], raster[2], every[2]),
+            raster[2] <= every[2] + 2 * 35)
 
 
 # A failing command (a missing build, a motion that cannot be made) ends its

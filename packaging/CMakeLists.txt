@@ -86,7 +86,7 @@ set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 # reader header nlohmann-json); the static libraries link Assimp, libzip,
 # Poppler, qpdf, fontconfig, libxxhash and libcsv.
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_DEPENDS
-    "dyncomic (= ${PROJECT_VERSION}), libeigen3-dev, libpugixml-dev, libcairo2-dev, libharfbuzz-dev, libfreetype-dev, libfontconfig-dev, libpoppler-glib-dev, libassimp-dev, libzip-dev, libqpdf-dev, nlohmann-json3-dev, libxxhash-dev, libcsv-dev, pkg-config")
+    "dyncomic (= ${PROJECT_VERSION}), libeigen3-dev, libpugixml-dev, libcairo2-dev, libharfbuzz-dev, libfreetype-dev, libfontconfig-dev, libpoppler-glib-dev, libassimp-dev, libzip-dev, libqpdf-dev, libpng-dev, nlohmann-json3-dev, libxxhash-dev, libcsv-dev, pkg-config")
 set(CPACK_COMPONENT_RUNTIME_DESCRIPTION "${PROJECT_DESCRIPTION}: the dyncomic command")
 set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
     "${PROJECT_DESCRIPTION}: the pipeline as a C++ library (static, headers, CMake package)")

@@ -38,11 +38,15 @@ struct RenderOptions {
   std::optional<std::int64_t> timestamp;
 };
 
-// Limits of PNG output: Cairo's image surfaces stop at 32767 pixels a side,
-// and 120 megapixels (480 MB while drawing; three A4 pages at 600 dpi) is
-// more than any preview needs. PDF has no such limit.
+// Limits of PNG output, per page (pages are drawn one at a time, each on
+// its own Cairo image, and stacked into one PNG as they are compressed):
+// Cairo's image surfaces stop at 32767 pixels a side, and 120 megapixels
+// (480 MB while drawing; an A4 page at 1,200 dpi is 140) is more than any
+// page needs. In all, at most 2^31 - 1 rows, the most a PNG may have. PDF
+// has no such limit.
 inline constexpr int kMaxPngSide = 32767;
 inline constexpr double kMaxPngPixels = 120e6;
+inline constexpr double kMaxPngHeight = 2147483647.0;
 inline constexpr double kMinDpi = 10, kMaxDpi = 2400;
 
 // Throws RequestError ("dpi") unless kMinDpi <= options.dpi <= kMaxDpi.

@@ -13,6 +13,7 @@
 #include "dyncomic/common/str_cat.h"
 #include "dyncomic/common/utf8.h"
 #include "dyncomic/common/version.h"
+#include "dyncomic/render/png_stream.h"
 
 namespace dyncomic {
 namespace {
@@ -204,22 +205,27 @@ std::string render_svg(const SurfaceRequest& request,
   return bytes;
 }
 
-std::string render_png(const SurfaceRequest& request, const RenderOptions& options,
-                       const std::function<void(cairo_t*, int)>& paint) {
+// `what`: "a PNG" (the whole image) or "a PNG page".
+[[noreturn]] void png_too_large(const RenderOptions& options, double width, double height,
+                                const SurfaceRequest& request, const char* what) {
+  std::ostringstream dpi;
+  dpi << options.dpi;
+  throw RequestError("dpi", dpi.str(),
+                     str_cat(what, " of ", std::to_string(static_cast<long long>(width)), " × ",
+                             std::to_string(static_cast<long long>(height)), " pixels (",
+                             std::to_string(request.pages), request.pages == 1 ? " page" : " pages",
+                             ") is too large; lower the resolution, show fewer frames, "
+                             "or write PDF"));
+}
+
+// One page: one Cairo image, written by Cairo.
+std::string render_png_page(const SurfaceRequest& request, const RenderOptions& options,
+                            const std::function<void(cairo_t*, int)>& paint) {
   const double scale = options.dpi / 72.0;
   const double width = std::round(request.page_width * scale);
-  const double height = std::round(request.page_height * request.pages * scale);
-  if (width > kMaxPngSide || height > kMaxPngSide || width * height > kMaxPngPixels) {
-    std::ostringstream dpi;
-    dpi << options.dpi;
-    throw RequestError(
-        "dpi", dpi.str(),
-        str_cat("a PNG of ", std::to_string(static_cast<long long>(width)), " × ",
-                std::to_string(static_cast<long long>(height)), " pixels (",
-                std::to_string(request.pages), request.pages == 1 ? " page" : " pages",
-                ") is too large; lower the resolution, show fewer frames, "
-                "or write PDF"));
-  }
+  const double height = std::round(request.page_height * scale);
+  if (width > kMaxPngSide || height > kMaxPngSide || width * height > kMaxPngPixels)
+    png_too_large(options, width, height, request, "a PNG");
   cairo_surface_t* surface = cairo_image_surface_create(
       CAIRO_FORMAT_ARGB32, static_cast<int>(width), static_cast<int>(height));
   check(cairo_surface_status(surface), "creating the PNG image", request.source);
@@ -232,6 +238,59 @@ std::string render_png(const SurfaceRequest& request, const RenderOptions& optio
   cairo_surface_destroy(surface);
   check(status, "drawing the PNG", request.source);
   check(written, "writing the PNG", request.source);
+  return bytes;
+}
+
+// Several pages: one image of them stacked, drawn and compressed a page at
+// a time (PngStream), so that memory holds one page's raster, whatever the
+// number of pages. Page p fills the rows from round(p H s) to
+// round((p + 1) H s) (H the page height, s the scale): the rows it covers
+// in the stacked picture, drawn through a device offset at the coordinates
+// it has there.
+std::string render_png(const SurfaceRequest& request, const RenderOptions& options,
+                       const std::function<void(cairo_t*, int)>& paint) {
+  if (request.pages == 1) return render_png_page(request, options, paint);
+  const double scale = options.dpi / 72.0;
+  const double width = std::round(request.page_width * scale);
+  const double height = std::round(request.page_height * request.pages * scale);
+  const double band = std::ceil(request.page_height * scale) + 1;
+  if (width > kMaxPngSide || band > kMaxPngSide || width * band > kMaxPngPixels)
+    png_too_large(options, width, band, request, "a PNG page");
+  if (height > kMaxPngHeight) png_too_large(options, width, height, request, "a PNG");
+  std::string bytes;
+  PngStream png(static_cast<int>(width), static_cast<int>(height), bytes);
+  int top = 0;
+  for (int page = 0; page < request.pages; ++page) {
+    const int bottom = page + 1 == request.pages
+                           ? static_cast<int>(height)
+                           : static_cast<int>(std::round(request.page_height * (page + 1) * scale));
+    cairo_surface_t* surface =
+        cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width), bottom - top);
+    check(cairo_surface_status(surface), "creating the PNG image", request.source);
+    cairo_surface_set_device_offset(surface, 0, -top);
+    cairo_t* cr = cairo_create(surface);
+    try {
+      cairo_save(cr);
+      cairo_scale(cr, scale, scale);
+      cairo_translate(cr, 0, page * request.page_height);
+      cairo_rectangle(cr, 0, 0, request.page_width, request.page_height);
+      cairo_clip(cr);
+      paint(cr, page);
+      cairo_restore(cr);
+    } catch (...) {
+      cairo_destroy(cr);
+      cairo_surface_destroy(surface);
+      throw;
+    }
+    const cairo_status_t status = cairo_status(cr);
+    cairo_destroy(cr);
+    const bool written = status == CAIRO_STATUS_SUCCESS && png.write_rows(surface);
+    cairo_surface_destroy(surface);
+    check(status, "drawing the PNG", request.source);
+    if (!written) throw std::bad_alloc();
+    top = bottom;
+  }
+  if (!png.finish()) throw std::bad_alloc();
   return bytes;
 }
 

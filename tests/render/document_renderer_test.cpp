@@ -1,5 +1,6 @@
 #include "dyncomic/render/document_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -292,6 +293,65 @@ TEST(RenderDocument, PngHasTheRequestedSize) {
   }
 }
 
+// A PNG's pixels, as Cairo reads them back (premultiplied ARGB32).
+struct Pixels {
+  int width = 0, height = 0, stride = 0;
+  std::vector<unsigned char> data;
+};
+Pixels decode_png(const std::string& bytes) {
+  struct Cursor {
+    const std::string* bytes;
+    std::size_t at = 0;
+  } cursor{&bytes};
+  cairo_surface_t* surface = cairo_image_surface_create_from_png_stream(
+      [](void* closure, unsigned char* out, unsigned int length) {
+        auto* c = static_cast<Cursor*>(closure);
+        if (c->at + length > c->bytes->size()) return CAIRO_STATUS_READ_ERROR;
+        std::memcpy(out, c->bytes->data() + c->at, length);
+        c->at += length;
+        return CAIRO_STATUS_SUCCESS;
+      },
+      &cursor);
+  Pixels pixels;
+  if (cairo_surface_status(surface) == CAIRO_STATUS_SUCCESS) {
+    pixels.width = cairo_image_surface_get_width(surface);
+    pixels.height = cairo_image_surface_get_height(surface);
+    pixels.stride = cairo_image_surface_get_stride(surface);
+    const unsigned char* data = cairo_image_surface_get_data(surface);
+    pixels.data.assign(data, data + static_cast<std::size_t>(pixels.stride) * pixels.height);
+  }
+  cairo_surface_destroy(surface);
+  return pixels;
+}
+
+// A PNG of several pages is drawn and compressed a page at a time
+// (render/png_stream.h), so its memory is one page's raster: its rows hold
+// each page exactly as a PNG of that page alone.
+TEST(RenderDocument, APngOfSeveralPagesHoldsEachPageAsItsOwnPng) {
+  const Layout layout = load_layout("letter-landscape", testing::project_data_dirs());
+  const ComicDocument document =
+      testing::synthetic_document(layout, testing::synthetic_plan(layout, 30), "Pages");
+  ASSERT_GE(document.pages.size(), 3u);
+  const ComicTemplate look = load_template("classic", testing::project_data_dirs());
+  constexpr double kDpi = 144;  // whole pixels a page: 612 pt is 1,224 rows
+  const double page_rows = document.height * kDpi / 72;
+  ASSERT_EQ(page_rows, std::round(page_rows));
+  const Pixels all = decode_png(render(document, look, OutputFormat::kPng, kDpi));
+  ASSERT_EQ(all.width, std::lround(document.width * kDpi / 72));
+  ASSERT_EQ(all.height, std::lround(page_rows * static_cast<double>(document.pages.size())));
+  for (std::size_t p = 0; p < document.pages.size(); ++p) {
+    SCOPED_TRACE(p);
+    ComicDocument one = document;
+    one.pages = {document.pages[p]};
+    one.outline.clear();
+    const Pixels alone = decode_png(render(one, look, OutputFormat::kPng, kDpi));
+    ASSERT_EQ(alone.width, all.width);
+    ASSERT_EQ(alone.height, static_cast<int>(page_rows));
+    const std::size_t band = static_cast<std::size_t>(all.stride) * alone.height;
+    EXPECT_TRUE(std::equal(alone.data.begin(), alone.data.end(), all.data.begin() + p * band));
+  }
+}
+
 // A PNG larger than one image can be is refused, not half-drawn.
 TEST(RenderDocument, HugePngIsAnError) {
   const Layout layout = load_layout("a4-storyboard", testing::project_data_dirs());
@@ -305,7 +365,7 @@ TEST(RenderDocument, HugePngIsAnError) {
     // A usage error of the resolution, not bad input.
     EXPECT_EQ(e.field(), "dpi");
     EXPECT_EQ(e.value(), "1200");
-    EXPECT_TRUE(e.message().starts_with("a PNG of ")) << e.message();
+    EXPECT_TRUE(e.message().starts_with("a PNG page of 9921 × ")) << e.message();
   }
   RenderOptions options;
   options.dpi = 5;
