@@ -171,23 +171,27 @@ void add_svg_title(std::string& svg, const std::string& title) {
 // SVG and PNG have no pages: the pages stand one below the other on one
 // canvas, each painting only its own band. `scale`: device units per point.
 // Should painting throw, `cr` and `surface` are released before it passes on.
-void paint_stacked_pages(cairo_t* cr, cairo_surface_t* surface, const SurfaceRequest& request,
-                         double scale, const std::function<void(cairo_t*, int)>& paint) {
+void paint_stacked_page(cairo_t* cr, cairo_surface_t* surface, const SurfaceRequest& request,
+                        double scale, int page, const std::function<void(cairo_t*, int)>& paint) {
   try {
-    for (int page = 0; page < request.pages; ++page) {
-      cairo_save(cr);
-      cairo_scale(cr, scale, scale);
-      cairo_translate(cr, 0, page * request.page_height);
-      cairo_rectangle(cr, 0, 0, request.page_width, request.page_height);
-      cairo_clip(cr);
-      paint(cr, page);
-      cairo_restore(cr);
-    }
+    cairo_save(cr);
+    cairo_scale(cr, scale, scale);
+    cairo_translate(cr, 0, page * request.page_height);
+    cairo_rectangle(cr, 0, 0, request.page_width, request.page_height);
+    cairo_clip(cr);
+    paint(cr, page);
+    cairo_restore(cr);
   } catch (...) {
     cairo_destroy(cr);
     cairo_surface_destroy(surface);
     throw;
   }
+}
+
+void paint_stacked_pages(cairo_t* cr, cairo_surface_t* surface, const SurfaceRequest& request,
+                         double scale, const std::function<void(cairo_t*, int)>& paint) {
+  for (int page = 0; page < request.pages; ++page)
+    paint_stacked_page(cr, surface, request, scale, page, paint);
 }
 
 std::string render_svg(const SurfaceRequest& request,
@@ -269,19 +273,7 @@ std::string render_png(const SurfaceRequest& request, const RenderOptions& optio
     check(cairo_surface_status(surface), "creating the PNG image", request.source);
     cairo_surface_set_device_offset(surface, 0, -top);
     cairo_t* cr = cairo_create(surface);
-    try {
-      cairo_save(cr);
-      cairo_scale(cr, scale, scale);
-      cairo_translate(cr, 0, page * request.page_height);
-      cairo_rectangle(cr, 0, 0, request.page_width, request.page_height);
-      cairo_clip(cr);
-      paint(cr, page);
-      cairo_restore(cr);
-    } catch (...) {
-      cairo_destroy(cr);
-      cairo_surface_destroy(surface);
-      throw;
-    }
+    paint_stacked_page(cr, surface, request, scale, page, paint);
     const cairo_status_t status = cairo_status(cr);
     cairo_destroy(cr);
     const bool written = status == CAIRO_STATUS_SUCCESS && png.write_rows(surface);

@@ -465,39 +465,20 @@ TEST(RenderDocument, StackedPagesKeepTheirContent) {
   RenderOptions options;
   options.format = OutputFormat::kPng;
   options.dpi = 72;
-  const std::string png = render_document(document, look, options);
-  cairo_surface_t* image = nullptr;
-  {
-    struct Reader {
-      const std::string* data;
-      std::size_t at = 0;
-    } reader{&png};
-    image = cairo_image_surface_create_from_png_stream(
-        [](void* closure, unsigned char* out, unsigned int length) {
-          auto* r = static_cast<Reader*>(closure);
-          if (r->at + length > r->data->size()) return CAIRO_STATUS_READ_ERROR;
-          std::memcpy(out, r->data->data() + r->at, length);
-          r->at += length;
-          return CAIRO_STATUS_SUCCESS;
-        },
-        &reader);
-  }
-  ASSERT_EQ(cairo_surface_status(image), CAIRO_STATUS_SUCCESS);
-  const unsigned char* data = cairo_image_surface_get_data(image);
-  const int stride = cairo_image_surface_get_stride(image);
+  const Pixels image = decode_png(render_document(document, look, options));
+  ASSERT_GT(image.width, 0);
   // Count dark pixels (figures, frames) in the first page's band.
   const auto band_ink = [&](int page) {
     int dark = 0;
     const int top = static_cast<int>(page * layout.media_height()),
               bottom = static_cast<int>((page + 1) * layout.media_height());
     for (int y = top; y < bottom; ++y)
-      for (int x = 0; x < cairo_image_surface_get_width(image); ++x)
-        if (data[y * stride + 4 * x + 1] < 80) ++dark;
+      for (int x = 0; x < image.width; ++x)
+        if (image.data[static_cast<std::size_t>(y * image.stride + 4 * x + 1)] < 80) ++dark;
     return dark;
   };
   for (int page = 0; page < static_cast<int>(document.pages.size()); ++page)
     EXPECT_GT(band_ink(page), 500) << page;
-  cairo_surface_destroy(image);
 }
 
 }  // namespace
