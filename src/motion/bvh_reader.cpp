@@ -565,7 +565,9 @@ std::size_t parse_token(std::string_view text, std::size_t p, std::size_t end, d
   const char* q = base + p;
   const bool negative = *q == '-';
   if (negative || *q == '+') ++q;
-  if (last - q >= 17) {  // both words readable, the point between them
+  // Both words readable, the point between them; the words' bytes in
+  // memory order (little-endian, as on every machine we build for).
+  if (std::endian::native == std::endian::little && last - q >= 17) {
     const Digits integer = eight_digits_at(q);
     if (integer.count > 0 && integer.count < 8) {
       const char* r = q + integer.count;
