@@ -9,6 +9,7 @@
 #include <optional>
 #include <sys/mman.h>
 #include <sys/stat.h>
+#include <system_error>
 #include <thread>
 #include <unistd.h>
 
@@ -117,12 +118,18 @@ bool InputFile::read_into_huge_pages(int fd) {
   };
   // A long capture's halves side by side: copying and first touching the
   // pages are most of the read.
-  const std::size_t half = size_ >= kParallelReadBytes ? size_ / 2 : size_;
+  std::size_t half = size_ >= kParallelReadBytes ? size_ / 2 : size_;
   std::optional<std::size_t> second = 0;
   std::optional<std::size_t> first;
   {
     std::jthread other;
-    if (half < size_) other = std::jthread([&] { second = read_range(half, size_); });
+    if (half < size_) {
+      try {
+        other = std::jthread([&] { second = read_range(half, size_); });
+      } catch (const std::system_error&) {
+        half = size_;  // no thread to be had: all on this one
+      }
+    }
     first = read_range(0, half);
   }
   if (!first || !second) {
