@@ -507,10 +507,8 @@ std::size_t next_line_start(std::string_view text, std::size_t p) {
   return p;
 }
 
-// 10^0 to 10^22: the powers of ten a double holds exactly.
-constexpr std::array<double, 23> kExactPowersOfTen = {
-    1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
-    1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+// 10^0 to 10^7, as the divisor of a fraction of up to 7 digits (exact in a double).
+constexpr std::array<double, 8> kExactPowersOfTen = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7};
 
 // The digits at `q`, at most 8 of them, read as one 8-byte word at once
 // (the eight-digit trick fast_float uses, "SIMD within a register"): how
@@ -539,8 +537,9 @@ Digits eight_digits_at(const char* q) {
   return {count, static_cast<std::uint32_t>(v)};
 }
 
-constexpr std::array<std::uint64_t, 9> kPowersOfTen = {1,      10,      100,      1000,     10000,
-                                                       100000, 1000000, 10000000, 100000000};
+// The same as integers, to shift the integer part's digits past the fraction's.
+constexpr std::array<std::uint64_t, 8> kPowersOfTen = {1,     10,     100,     1000,
+                                                       10000, 100000, 1000000, 10000000};
 
 // Where a token that is not a number "stops".
 constexpr std::size_t kNotANumber = std::string_view::npos;
@@ -551,14 +550,14 @@ constexpr std::size_t kNotANumber = std::string_view::npos;
 // number and took nearly half of the parse.)
 //
 // Frame lines are plain decimals ("-12.345678"), nearly all of a file's
-// bytes. Those of at most 19 digits, whose digits make an integer m <= 2^53,
-// with at most 22 after the point, are m / 10^k exactly rounded once
-// (Clinger's fast path, the one fast_float takes for them too): the
-// correctly rounded value, so the same double fast_float returns. Anything
-// else (exponents, "1.", ".5", long mantissas, "inf", text) goes to
-// fast_float as before. Below 8 digits on each side of the point, the
-// digits are read 8 bytes at a time (eight_digits_at): the two halves do
-// not wait on each other, where a digit at a time is a chain of multiplies.
+// bytes. Those with fewer than 8 digits on each side of the point are read
+// 8 bytes at a time (eight_digits_at; the two halves do not wait on each
+// other, where a digit at a time is a chain of multiplies) and are
+// m / 10^k, m their digits' integer (at most 14 digits, so exact), rounded
+// once: Clinger's fast path, the one fast_float takes for them too, so the
+// correctly rounded value fast_float returns. Anything else (exponents,
+// "1.", ".5", longer mantissas, "inf", text, the last bytes of a chunk)
+// goes to fast_float.
 std::size_t parse_token(std::string_view text, std::size_t p, std::size_t end, double& value) {
   const char* const base = text.data();
   const char* const last = base + end;
@@ -588,30 +587,6 @@ std::size_t parse_token(std::string_view text, std::size_t p, std::size_t end, d
       }
     }
   }
-  std::uint64_t digits_value = 0;
-  const char* const integer_start = q;
-  while (q < last && static_cast<unsigned char>(*q - '0') < 10)
-    digits_value = digits_value * 10 + static_cast<unsigned>(*q++ - '0');
-  const auto integer_digits = q - integer_start;
-  std::ptrdiff_t fraction_digits = 0;
-  bool point = false;
-  if (q < last && *q == '.') {
-    point = true;
-    const char* const fraction_start = ++q;
-    while (q < last && static_cast<unsigned char>(*q - '0') < 10)
-      digits_value = digits_value * 10 + static_cast<unsigned>(*q++ - '0');
-    fraction_digits = q - fraction_start;
-  }
-  if (integer_digits > 0 && (!point || fraction_digits > 0) &&
-      integer_digits + fraction_digits <= 19 && digits_value <= (std::uint64_t{1} << 53) &&
-      fraction_digits < static_cast<std::ptrdiff_t>(kExactPowersOfTen.size()) &&
-      (q == last || is_space(*q) || is_line_end(*q))) {
-    const double magnitude = static_cast<double>(digits_value) /
-                             kExactPowersOfTen[static_cast<std::size_t>(fraction_digits)];
-    value = negative ? -magnitude : magnitude;
-    return static_cast<std::size_t>(q - base);
-  }
-
   const char* first = base + p;
   if (*first == '+') ++first;  // as strtod accepts it
   const auto parsed = fast_float::from_chars(first, last, value);

@@ -37,7 +37,7 @@ struct PngStream::Impl {
   std::vector<png_byte> row;
 };
 
-PngStream::PngStream(int width, int height, std::string& out) : impl_(new Impl) {
+PngStream::PngStream(int width, int height, std::string& out) : impl_(std::make_unique<Impl>()) {
   impl_->width = width;
   impl_->row.resize(static_cast<std::size_t>(width) * 4);
   impl_->png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -52,15 +52,11 @@ PngStream::PngStream(int width, int height, std::string& out) : impl_(new Impl) 
       });
   if (!started) {
     png_destroy_write_struct(&impl_->png, &impl_->info);
-    delete impl_;
     throw std::bad_alloc();
   }
 }
 
-PngStream::~PngStream() {
-  png_destroy_write_struct(&impl_->png, &impl_->info);
-  delete impl_;
-}
+PngStream::~PngStream() { png_destroy_write_struct(&impl_->png, &impl_->info); }
 
 bool PngStream::write_rows(cairo_surface_t* band) {
   cairo_surface_flush(band);
