@@ -120,6 +120,7 @@ CatalogBook make_catalog_book(std::span<const CatalogMotion> motions,
   struct Placed {
     std::vector<PanelContent> panels;
     std::vector<PlacedText> texts;
+    std::vector<PlacedDrawing> drawings;
   };
   std::vector<Placed> pages(1);
   double y = top;
@@ -155,14 +156,21 @@ CatalogBook make_catalog_book(std::span<const CatalogMotion> motions,
                                  {x0 + width * 0.7, y, width * 0.3, kMotionHeadingHeight},
                                  FontRole::kCaption, TextAlign::kRight, origin));
     const double rows_top = y + kMotionHeadingHeight;
-    std::size_t scene = 0;
-    for (const PageLayoutPage& plan_page : motion.plan.pages)
-      for (const RowLayout& row : plan_page.rows)
-        for (const PanelPlacement& panel : row.panels) {
-          Rect rect = panel.panel;
-          rect.y = rows_top + (rect.y - g.margin_top);
-          page.panels.push_back({rect, motion.scenes[scene++], std::nullopt});
-        }
+    // The plan's rows stand from the top margin of their own page.
+    const auto on_page = [&](Rect rect) {
+      rect.y = rows_top + (rect.y - g.margin_top);
+      return rect;
+    };
+    if (!motion.rows_pdf.empty()) {
+      const Rect box = rows_drawing_box(motion_rows_geometry(g, rows));
+      page.drawings.push_back({on_page(box), motion.rows_pdf});
+    } else {
+      std::size_t scene = 0;
+      for (const PageLayoutPage& plan_page : motion.plan.pages)
+        for (const RowLayout& row : plan_page.rows)
+          for (const PanelPlacement& panel : row.panels)
+            page.panels.push_back({on_page(panel.panel), motion.scenes[scene++], std::nullopt});
+    }
     const std::string description = description_text(motion.entry);
     if (g.caption_height > 0 && !description.empty())
       page.texts.push_back(text_at(description,
@@ -257,8 +265,10 @@ CatalogBook make_catalog_book(std::span<const CatalogMotion> motions,
     panel_pages.push_back(std::move(out));
   }
   book.document = document_on_layout(std::move(panel_pages), layout, title);
-  for (std::size_t p = 0; p < all.size(); ++p)
+  for (std::size_t p = 0; p < all.size(); ++p) {
     book.document.pages[p].texts = std::move(all[p].texts);
+    book.document.pages[p].drawings = std::move(all[p].drawings);
+  }
 
   // The outline: the index, each section with its motions, "not included".
   std::vector<OutlineEntry>& outline = book.document.outline;

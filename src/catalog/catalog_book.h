@@ -59,7 +59,9 @@ void check_catalog_book_options(std::span<const CatalogEntry> entries,
 // The book of `motions` (CatalogMotion::plan on motion_rows_geometry(
 // layout.geometry, rows_per_motion)) on `layout`'s pages. Throws
 // RequestError ("sort", "group_by") for a column no entry has. With no
-// motions the book is its index and the "not included" page.
+// motions the book is its index and the "not included" page. A motion's
+// rows drawn beforehand (CatalogMotion::rows_pdf) are placed as a drawing
+// (DocumentPage::drawings: the book is then for PDF only), else its panels.
 CatalogBook make_catalog_book(std::span<const CatalogMotion> motions,
                               std::span<const CatalogFailure> failures, const Layout& layout,
                               const CatalogBookOptions& options);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <cstdio>
 #include <exception>
 #include <map>
 #include <mutex>
@@ -53,7 +54,27 @@ PageGeometry motion_rows_geometry(const PageGeometry& page, int rows) {
   return g;
 }
 
-TreeWithScenes tree_from_json(const nlohmann::json& json) {
+Rect rows_drawing_box(const PageGeometry& rows_geometry) {
+  return {rows_geometry.margin_left - kRowsDrawingMargin,
+          rows_geometry.margin_top - kRowsDrawingMargin,
+          rows_geometry.content_width() + 2 * kRowsDrawingMargin,
+          rows_geometry.content_height() + 2 * kRowsDrawingMargin};
+}
+
+namespace {
+
+// The picture of a node's JSON ("scene"), its trajectories' joints numbered by `joint_names`.
+Scene2D node_scene(const nlohmann::json& scene, const std::vector<std::string>& joint_names) {
+  try {
+    return scene_from_json(scene, joint_names);
+  } catch (const RequestError& error) {
+    bad_tree(str_cat("a scene: ", error.message()));
+  }
+}
+
+}  // namespace
+
+TreeWithScenes tree_from_json(const nlohmann::json& json, bool scenes) {
   if (!json.is_object()) bad_tree("not an object");
   TreeWithScenes out;
   SnapshotTree& tree = out.tree;
@@ -148,14 +169,12 @@ TreeWithScenes tree_from_json(const nlohmann::json& json) {
     tree.key_frame_pool.push_back(tree.nodes[static_cast<std::size_t>(i)].snapshot.range.last);
   tree.key_frame_pool.erase(std::unique(tree.key_frame_pool.begin(), tree.key_frame_pool.end()),
                             tree.key_frame_pool.end());
-  out.scenes.reserve(scene_json_of.size());
-  for (const nlohmann::json* scene : scene_json_of) {
-    try {
-      out.scenes.push_back(scene_from_json(*scene, joint_names));
-    } catch (const RequestError& error) {
-      bad_tree(str_cat("a scene: ", error.message()));
-    }
+  if (scenes) {
+    out.scenes.reserve(scene_json_of.size());
+    for (const nlohmann::json* scene : scene_json_of)
+      out.scenes.push_back(node_scene(*scene, joint_names));
   }
+  out.joint_names = std::move(joint_names);
   return out;
 }
 
@@ -173,7 +192,8 @@ std::string build_tree_json(const std::string& path, const LoadOptions& options,
 
 CatalogMotion catalog_motion(CatalogEntry entry, const nlohmann::json& tree_json,
                              const PageGeometry& rows_geometry, const CatalogPageData& page_data) {
-  TreeWithScenes read = tree_from_json(tree_json);
+  // Without page data, only the plan's pictures are read.
+  TreeWithScenes read = tree_from_json(tree_json, static_cast<bool>(page_data));
   CatalogMotion motion;
   motion.entry = std::move(entry);
   motion.frame_count = read.tree.frame_count;
@@ -183,22 +203,149 @@ CatalogMotion catalog_motion(CatalogEntry entry, const nlohmann::json& tree_json
   for (const PageLayoutPage& page : motion.plan.pages)
     for (const RowLayout& row : page.rows)
       for (const PanelPlacement& panel : row.panels)
-        motion.scenes.push_back(std::move(read.scenes[static_cast<std::size_t>(panel.node)]));
+        motion.scenes.push_back(
+            page_data
+                ? std::move(read.scenes[static_cast<std::size_t>(panel.node)])
+                : node_scene(tree_json["nodes"][static_cast<std::size_t>(panel.node)]["scene"],
+                             read.joint_names));
   return motion;
 }
 
 namespace {
 
+// What a rows drawing and its plan depend on besides the tree: the look
+// and every number of the rows' geometry, each as it is.
+std::string rows_drawing_text(const PageGeometry& g, const std::string& look_digest) {
+  std::string text = str_cat("look=", look_digest, ";geometry=");
+  for (const double value :
+       {g.width, g.height, g.margin_top, g.margin_right, g.margin_bottom, g.margin_left, g.gutter,
+        g.row_gutter, g.panel_height, g.panel_height_max, g.caption_height, g.header_height,
+        g.footer_height}) {
+    char number[40];
+    std::snprintf(number, sizeof number, "%.17g,", value);
+    text += number;
+  }
+  return str_cat(text, std::to_string(g.rows_per_page), g.right_to_left ? ",rtl" : ",ltr");
+}
+
+using Json = nlohmann::json;
+
+Json rect_json(const Rect& r) { return Json::array({r.x, r.y, r.w, r.h}); }
+
+Rect rect_of(const Json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>(),
+          j.at(3).get<double>()};
+}
+
+// What the book needs of a motion besides its rows' drawing: its frames
+// and plan, every number as it is (JSON's doubles read back exactly).
+std::string rows_facts(const CatalogMotion& motion) {
+  Json pages = Json::array();
+  for (const PageLayoutPage& page : motion.plan.pages) {
+    Json rows = Json::array();
+    for (const RowLayout& row : page.rows) {
+      Json panels = Json::array();
+      for (const PanelPlacement& panel : row.panels)
+        panels.push_back({panel.node, panel.number, panel.frames.first, panel.frames.last,
+                          rect_json(panel.panel), rect_json(panel.caption), panel.natural_width});
+      rows.push_back({row.y, row.height, row.width, std::move(panels)});
+    }
+    pages.push_back(std::move(rows));
+  }
+  return Json{{"frame_count", motion.frame_count},
+              {"frame_time", motion.frame_time},
+              {"mode", motion.plan.mode},
+              {"row_cost", motion.plan.row_cost},
+              {"pages", std::move(pages)}}
+      .dump();
+}
+
+// The motion of a rows entry, or nullopt when its facts are not sound: a
+// plan whose panels do not tile the motion's frames, a drawing that is not
+// one of the rows' box.
+std::optional<CatalogMotion> motion_of_rows(const CatalogEntry& entry, RowsCacheEntry cached,
+                                            const CatalogBuildOptions& options,
+                                            const std::string& rows_key) {
+  CatalogMotion motion;
+  try {
+    const Json facts = Json::parse(cached.facts);
+    motion.frame_count = facts.at("frame_count").get<int>();
+    motion.frame_time = facts.at("frame_time").get<double>();
+    motion.plan.geometry = options.rows_geometry;
+    motion.plan.mode = facts.at("mode").get<std::string>();
+    motion.plan.row_cost = facts.at("row_cost").get<double>();
+    int next_frame = 0;
+    for (const Json& page : facts.at("pages")) {
+      PageLayoutPage& out_page = motion.plan.pages.emplace_back();
+      for (const Json& row : page) {
+        RowLayout& out_row = out_page.rows.emplace_back();
+        out_row.y = row.at(0).get<double>();
+        out_row.height = row.at(1).get<double>();
+        out_row.width = row.at(2).get<double>();
+        for (const Json& panel : row.at(3)) {
+          PanelPlacement& p = out_row.panels.emplace_back();
+          p.node = panel.at(0).get<int>();
+          p.number = panel.at(1).get<int>();
+          p.frames = {panel.at(2).get<int>(), panel.at(3).get<int>()};
+          p.panel = rect_of(panel.at(4));
+          p.caption = rect_of(panel.at(5));
+          p.natural_width = panel.at(6).get<double>();
+          if (p.node < 0 || p.frames.first != next_frame || p.frames.last < p.frames.first)
+            return std::nullopt;
+          next_frame = p.frames.last + 1;
+        }
+      }
+    }
+    if (motion.frame_count < 1 || next_frame != motion.frame_count || !(motion.frame_time > 0))
+      return std::nullopt;
+  } catch (const Json::exception&) {
+    return std::nullopt;
+  }
+  const Rect box = rows_drawing_box(options.rows_geometry);
+  if (!options.rows_drawing->check(cached.pdf, box, "dyncomic rows " + rows_key))
+    return std::nullopt;
+  motion.entry = entry;
+  motion.rows_pdf = std::move(cached.pdf);
+  motion.from_cache = motion.rows_from_cache = true;
+  return motion;
+}
+
+// Draws the motion's rows (freeing its pictures) and keeps them in the
+// cache under `rows_key` (empty: no cache).
+void draw_rows(CatalogMotion& motion, const CatalogBuildOptions& options,
+               const std::string& rows_key) {
+  std::vector<PanelContent> panels;
+  std::size_t scene = 0;
+  for (const PageLayoutPage& page : motion.plan.pages)
+    for (const RowLayout& row : page.rows)
+      for (const PanelPlacement& panel : row.panels)
+        panels.push_back({panel.panel, std::move(motion.scenes[scene++]), std::nullopt});
+  motion.scenes = {};
+  // The subject names the entry (so that a foreign one is not taken); it is
+  // not part of the book, whose bytes stay those of a run without the cache.
+  motion.rows_pdf = options.rows_drawing->draw(panels, rows_drawing_box(options.rows_geometry),
+                                               rows_key.empty() ? "" : "dyncomic rows " + rows_key);
+  if (!rows_key.empty())
+    write_rows_cache(*options.cache, rows_key, {rows_facts(motion), motion.rows_pdf});
+}
+
 // One motion, from the cache when it holds a sound entry, else built (and
-// kept in the cache).
-CatalogMotion make_motion(const CatalogEntry& entry, const CatalogBuildOptions& options) {
+// kept in the cache); its rows drawn when asked (and, when the cache holds
+// them, taken from there without reading its tree).
+CatalogMotion make_motion(const CatalogEntry& entry, const CatalogBuildOptions& options,
+                          const std::string& look_digest) {
   // Rows that read right to left show their snapshots' travel so, as a
   // comic on such pages does.
   const bool right_to_left = options.rows_geometry.right_to_left;
+  std::string rows_key;
+  const auto finish = [&](CatalogMotion motion) {
+    if (options.rows_drawing) draw_rows(motion, options, rows_key);
+    return motion;
+  };
   if (!options.cache) {
-    return catalog_motion(
+    return finish(catalog_motion(
         entry, nlohmann::json::parse(build_tree_json(entry.path, options.load, right_to_left)),
-        options.rows_geometry, options.page_data);
+        options.rows_geometry, options.page_data));
   }
   std::string bytes;
   try {
@@ -210,21 +357,31 @@ CatalogMotion make_motion(const CatalogEntry& entry, const CatalogBuildOptions& 
   }
   const std::string key = tree_cache_key(bytes, options.load, right_to_left);
   bytes = std::string();
+  if (options.rows_drawing) {
+    rows_key = rows_cache_key(key, rows_drawing_text(options.rows_geometry, look_digest));
+    // Page data needs the whole tree: then the rows are drawn from it.
+    if (!options.page_data) {
+      if (std::optional<RowsCacheEntry> cached = read_rows_cache(*options.cache, rows_key))
+        if (std::optional<CatalogMotion> motion =
+                motion_of_rows(entry, std::move(*cached), options, rows_key))
+          return std::move(*motion);
+    }
+  }
   if (std::optional<nlohmann::json> cached = read_tree_cache(*options.cache, key)) {
+    std::optional<CatalogMotion> motion;
     try {
-      CatalogMotion motion =
-          catalog_motion(entry, *cached, options.rows_geometry, options.page_data);
-      motion.from_cache = true;
-      return motion;
+      motion = catalog_motion(entry, *cached, options.rows_geometry, options.page_data);
+      motion->from_cache = true;
     } catch (const RequestError&) {
       // A foreign or damaged entry: rebuilt below, never trusted.
     }
+    if (motion) return finish(std::move(*motion));
   }
   const std::string tree_json = build_tree_json(entry.path, options.load, right_to_left);
   write_tree_cache(*options.cache, key,
                    tree_cache_entry(key, fs::path(entry.path).filename().string(), tree_json));
-  return catalog_motion(entry, nlohmann::json::parse(tree_json), options.rows_geometry,
-                        options.page_data);
+  return finish(catalog_motion(entry, nlohmann::json::parse(tree_json), options.rows_geometry,
+                               options.page_data));
 }
 
 }  // namespace
@@ -234,6 +391,8 @@ CatalogBuild build_catalog_motions(std::span<const CatalogEntry> entries,
                                    const std::function<void(const CatalogProgress&)>& progress) {
   // What an interrupted or killed run left half-written is swept first.
   if (options.cache) remove_stale_cache_temporaries(*options.cache);
+  const std::string look_digest =
+      options.rows_drawing ? content_digest(options.rows_drawing->look) : std::string();
   const int total = static_cast<int>(entries.size());
   std::vector<std::optional<CatalogMotion>> motions(entries.size());
   std::vector<std::optional<std::string>> failures(entries.size());
@@ -253,7 +412,7 @@ CatalogBuild build_catalog_motions(std::span<const CatalogEntry> entries,
       std::optional<CatalogMotion> motion;
       std::optional<std::string> failure;
       try {
-        motion = make_motion(entry, options);
+        motion = make_motion(entry, options, look_digest);
       } catch (const InputError& error) {
         failure = options.describe_input_error ? options.describe_input_error(error) : error.what();
       } catch (const RequestError& error) {

@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 #include "dyncomic/catalog/library.h"
 #include "dyncomic/common/error.h"
 #include "dyncomic/compose/page_layout.h"
+#include "dyncomic/document/comic_document.h"
 #include "dyncomic/motion/load.h"
 #include "dyncomic/page/page_geometry.h"
 #include "dyncomic/snapshot/scene2d.h"
@@ -31,8 +33,13 @@ struct CatalogMotion {
   int frame_count = 0;
   double frame_time = 0;
   PageLayout plan;
+  // The pictures of the plan's panels; empty once drawn (rows_pdf).
   std::vector<Scene2D> scenes;
-  bool from_cache = false;
+  // Its rows as drawn (CatalogBuildOptions::rows_drawing): a one-page PDF
+  // of rows_drawing_box(rows geometry) with the plan's panels; else empty.
+  std::string rows_pdf;
+  bool from_cache = false;       // its tree came from the cache
+  bool rows_from_cache = false;  // and its rows' drawing too
   // What CatalogBuildOptions::page_data made of the whole tree (the catalog
   // page's row, e.g.); empty without it.
   std::string page_data;
@@ -52,16 +59,42 @@ struct CatalogFailure {
 // footer, so that §6.3 (kFit) chooses the comic that fills them.
 PageGeometry motion_rows_geometry(const PageGeometry& page, int rows);
 
-// The tree of a tree JSON object (tree/tree_json.h, with scenes) and the
-// picture of every node, trajectories' joints numbered in the order their
-// names first appear. Throws RequestError ("tree") when it does not follow
-// the schema: nodes out of order, children that are no nodes, frames outside
-// the motion, a node without its scene.
+// Room around a motion's rows in their drawing, for the panels' frames,
+// whose strokes stand half their width outside the panels, points.
+inline constexpr double kRowsDrawingMargin = 6;
+
+// Where a motion's rows drawing lies on the page of `rows_geometry` (the
+// plan's coordinates): the content area and kRowsDrawingMargin around it.
+Rect rows_drawing_box(const PageGeometry& rows_geometry);
+
+// Drawing each motion's rows on its worker (for a PDF book, whose drawing
+// would otherwise be one thread's work after all the trees), and keeping
+// the drawing in the cache beside the tree (tree_cache.h, rows_cache_key).
+struct CatalogRowsDrawing {
+  // What the drawing depends on besides the panels: the template's bytes,
+  // say. Part of the drawing's cache key.
+  std::string look;
+  // The panels (the plan's rectangles) as a one-page PDF of `box` whose
+  // subject is `subject` (render_panels_pdf). Called on the workers.
+  std::function<std::string(std::span<const PanelContent> panels, const Rect& box,
+                            const std::string& subject)>
+      draw;
+  // Whether a cache entry is such a drawing whole (is_panels_pdf); one that
+  // is not is drawn again and overwritten. Called on the workers.
+  std::function<bool(std::string_view pdf, const Rect& box, const std::string& subject)> check;
+};
+
+// The tree of a tree JSON object (tree/tree_json.h, with scenes) and, with
+// `scenes`, the picture of every node, trajectories' joints numbered in the
+// order their names first appear (joint_names). Throws RequestError
+// ("tree") when it does not follow the schema: nodes out of order, children
+// that are no nodes, frames outside the motion, a node without its scene.
 struct TreeWithScenes {
   SnapshotTree tree;
   std::vector<Scene2D> scenes;
+  std::vector<std::string> joint_names;
 };
-TreeWithScenes tree_from_json(const nlohmann::json& json);
+TreeWithScenes tree_from_json(const nlohmann::json& json, bool scenes = true);
 
 // Made of a motion's whole tree and pictures and its kFit plan, on the
 // worker, before all but the plan's pictures are freed: a front end's text
@@ -93,6 +126,8 @@ struct CatalogBuildOptions {
   std::function<std::string(const InputError&)> describe_input_error{};
   // Each motion's CatalogMotion::page_data; none without it. Called on the workers.
   CatalogPageData page_data{};
+  // Each motion's CatalogMotion::rows_pdf; none without it.
+  std::optional<CatalogRowsDrawing> rows_drawing{};
 };
 
 // How far the build is, for a progress display. Called on the thread that
@@ -109,7 +144,8 @@ struct CatalogBuild {
 
 // Every entry's CatalogMotion: `threads` workers take the entries in order,
 // each reads its motion and builds its tree single-threaded (or takes it from
-// the cache, writing what it built), keeping only its CatalogMotion. A motion
+// the cache, writing what it built) and, with rows_drawing, draws its rows
+// (or takes them from the cache), keeping only its CatalogMotion. A motion
 // that throws InputError or RequestError is a failure (with `strict`, no
 // further motion is started and the failures hold only the first in entry
 // order); std::bad_alloc is passed on. The result does not depend on the

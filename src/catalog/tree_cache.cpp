@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <sys/stat.h>
 #include <thread>
 #include <unistd.h>
 #include <xxhash.h>
@@ -21,6 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::string_view kCacheFormat = "dyncomic-tree-cache";
+constexpr std::string_view kRowsCacheFormat = "dyncomic-rows-cache";
 
 // The options that change the poses a load gives, as text: part of the key.
 std::string options_text(const LoadOptions& o) {
@@ -42,6 +44,17 @@ std::string options_text(const LoadOptions& o) {
 
 }  // namespace
 
+namespace {
+
+std::string hex_digest(XXH128_hash_t hash) {
+  char hex[33];
+  std::snprintf(hex, sizeof hex, "%016llx%016llx", static_cast<unsigned long long>(hash.high64),
+                static_cast<unsigned long long>(hash.low64));
+  return hex;
+}
+
+}  // namespace
+
 std::string tree_cache_key(std::string_view file_bytes, const LoadOptions& options,
                            bool right_to_left) {
   XXH3_state_t* state = XXH3_createState();
@@ -53,19 +66,56 @@ std::string tree_cache_key(std::string_view file_bytes, const LoadOptions& optio
   XXH3_128bits_update(state, file_bytes.data(), file_bytes.size());
   const XXH128_hash_t hash = XXH3_128bits_digest(state);
   XXH3_freeState(state);
-  char hex[33];
-  std::snprintf(hex, sizeof hex, "%016llx%016llx", static_cast<unsigned long long>(hash.high64),
-                static_cast<unsigned long long>(hash.low64));
-  return hex;
+  return hex_digest(hash);
 }
 
+std::string content_digest(std::string_view bytes) {
+  return hex_digest(XXH3_128bits(bytes.data(), bytes.size()));
+}
+
+std::string rows_cache_key(const std::string& tree_key, std::string_view drawing) {
+  return content_digest(str_cat("dyncomic-rows\n", tree_key, "\n", drawing));
+}
+
+fs::path rows_cache_path(const fs::path& dir, const std::string& key) {
+  return dir / (key + ".pdf");
+}
+
+namespace {
+
+// The whole of the file at `path` in one read of its size; nullopt when it
+// cannot be read.
+std::optional<std::string> whole_file(const fs::path& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) return std::nullopt;
+  std::string bytes;
+  struct stat status {};
+  if (::fstat(::fileno(file), &status) == 0 && S_ISREG(status.st_mode))
+    bytes.resize(static_cast<std::size_t>(status.st_size));
+  std::size_t size = std::fread(bytes.data(), 1, bytes.size(), file);
+  // A file that grew meanwhile, or one without a size (a pipe): the rest.
+  char more[65536];
+  for (std::size_t n; !std::ferror(file) && (n = std::fread(more, 1, sizeof more, file)) > 0;) {
+    bytes.resize(size);
+    bytes.append(more, n);
+    size += n;
+  }
+  const bool failed = std::ferror(file) != 0;
+  std::fclose(file);
+  if (failed) return std::nullopt;
+  bytes.resize(size);
+  return bytes;
+}
+
+}  // namespace
+
 std::string read_file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path, 0, 0}, "cannot open the file");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (in.bad()) throw InputError({path, 0, 0}, "cannot read the file");
-  return std::move(bytes).str();
+  std::ifstream probe(path, std::ios::binary);
+  if (!probe) throw InputError({path, 0, 0}, "cannot open the file");
+  probe.close();
+  std::optional<std::string> bytes = whole_file(path);
+  if (!bytes) throw InputError({path, 0, 0}, "cannot read the file");
+  return std::move(*bytes);
 }
 
 fs::path tree_cache_path(const fs::path& dir, const std::string& key) {
@@ -80,13 +130,36 @@ std::string tree_cache_entry(const std::string& key, const std::string& file_nam
                  ",\n\"file\": ", Json(file_name).dump(), ",\n\"tree\": ", tree_json, "}\n");
 }
 
+std::optional<std::string> read_cache_file(const fs::path& file) { return whole_file(file); }
+
+std::string rows_cache_entry(const std::string& key, const RowsCacheEntry& entry) {
+  const std::string body = str_cat(entry.facts, "\n", entry.pdf);
+  return str_cat(kRowsCacheFormat, " ", version(), " ", key, " ", std::to_string(body.size()), " ",
+                 content_digest(body), "\n", body);
+}
+
+std::optional<RowsCacheEntry> read_rows_cache(const fs::path& dir, const std::string& key) {
+  const std::optional<std::string> bytes = read_cache_file(rows_cache_path(dir, key));
+  if (!bytes) return std::nullopt;
+  const std::size_t head = bytes->find('\n');
+  if (head == std::string::npos) return std::nullopt;
+  const std::string_view body = std::string_view(*bytes).substr(head + 1);
+  const std::string expected = str_cat(kRowsCacheFormat, " ", version(), " ", key, " ",
+                                       std::to_string(body.size()), " ", content_digest(body));
+  if (std::string_view(*bytes).substr(0, head) != expected) return std::nullopt;
+  const std::size_t facts = body.find('\n');
+  if (facts == std::string_view::npos) return std::nullopt;
+  return RowsCacheEntry{std::string(body.substr(0, facts)), std::string(body.substr(facts + 1))};
+}
+
+bool write_rows_cache(const fs::path& dir, const std::string& key, const RowsCacheEntry& entry) {
+  return write_cache_file(rows_cache_path(dir, key), rows_cache_entry(key, entry));
+}
+
 std::optional<nlohmann::json> read_tree_cache(const fs::path& dir, const std::string& key) {
-  std::ifstream in(tree_cache_path(dir, key), std::ios::binary);
-  if (!in) return std::nullopt;
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) return std::nullopt;
-  nlohmann::json entry = nlohmann::json::parse(text.str(), nullptr, false);
+  const std::optional<std::string> text = read_cache_file(tree_cache_path(dir, key));
+  if (!text) return std::nullopt;
+  nlohmann::json entry = nlohmann::json::parse(*text, nullptr, false);
   if (entry.is_discarded() || !entry.is_object()) return std::nullopt;
   const auto is = [&](const char* field, std::string_view value) {
     const auto it = entry.find(field);
@@ -99,31 +172,36 @@ std::optional<nlohmann::json> read_tree_cache(const fs::path& dir, const std::st
   return std::move(*tree);
 }
 
-bool write_tree_cache(const fs::path& dir, const std::string& key, const std::string& entry) {
+bool write_cache_file(const fs::path& file, std::string_view bytes) {
+  const fs::path dir = file.parent_path();
   std::error_code error;
   fs::create_directories(dir, error);
   if (error) return false;
   // A name no other writer uses: this process and thread, and a counter.
   static std::atomic<unsigned> counter{0};
   const fs::path temporary =
-      dir / str_cat(".", key, ".", std::to_string(::getpid()), ".",
+      dir / str_cat(".", file.filename().string(), ".", std::to_string(::getpid()), ".",
                     std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id())), ".",
                     std::to_string(counter.fetch_add(1)), ".tmp");
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(entry.data(), static_cast<std::streamsize>(entry.size()));
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     out.close();
     if (!out) {
       fs::remove(temporary, error);
       return false;
     }
   }
-  fs::rename(temporary, tree_cache_path(dir, key), error);
+  fs::rename(temporary, file, error);
   if (error) {
     fs::remove(temporary, error);
     return false;
   }
   return true;
+}
+
+bool write_tree_cache(const fs::path& dir, const std::string& key, const std::string& entry) {
+  return write_cache_file(tree_cache_path(dir, key), entry);
 }
 
 int remove_stale_cache_temporaries(const fs::path& dir, fs::file_time_type now) {

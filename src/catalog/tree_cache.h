@@ -52,11 +52,51 @@ std::optional<nlohmann::json> read_tree_cache(const std::filesystem::path& dir,
                                               const std::string& key);
 
 // Writes `entry` (tree_cache_entry) for `key` into `dir` (made when absent)
-// atomically: a temporary file in `dir`, then a rename. Returns false, and
-// leaves no temporary file, when the folder cannot be written (a cache is
-// an aid: the caller goes on without it).
+// atomically (write_cache_file). Returns false when the folder cannot be
+// written (a cache is an aid: the caller goes on without it).
 bool write_tree_cache(const std::filesystem::path& dir, const std::string& key,
                       const std::string& entry);
+
+// The key of a motion's rows as drawn (catalog_motion.h's rows drawing):
+// XXH3-128 of the key of the tree they show (tree_cache_key, which holds
+// the library version) and `drawing`, the text of everything else the
+// drawing and its plan depend on (the template, the rows' geometry), as 32
+// lowercase hex digits. Its entry lives at DIR/KEY.pdf.
+std::string rows_cache_key(const std::string& tree_key, std::string_view drawing);
+std::filesystem::path rows_cache_path(const std::filesystem::path& dir, const std::string& key);
+
+// What a rows entry holds: one line of JSON of what the book needs of the
+// motion besides the drawing (its frames and plan), and the drawing.
+struct RowsCacheEntry {
+  std::string facts;  // no line break
+  std::string pdf;
+};
+
+// A rows entry's bytes: the line `dyncomic-rows-cache VERSION KEY SIZE
+// DIGEST`, then the body, `facts`, a line break and the PDF; SIZE and DIGEST
+// (content_digest) are the body's.
+std::string rows_cache_entry(const std::string& key, const RowsCacheEntry& entry);
+
+// The rows entry for `key` in `dir`; nullopt when there is none or it is
+// not a whole entry of this key and version (its size and digest checked),
+// when it is drawn again and overwritten.
+std::optional<RowsCacheEntry> read_rows_cache(const std::filesystem::path& dir,
+                                              const std::string& key);
+
+// Writes the rows entry for `key` into `dir` (write_cache_file).
+bool write_rows_cache(const std::filesystem::path& dir, const std::string& key,
+                      const RowsCacheEntry& entry);
+
+// XXH3-128 of `bytes` as 32 lowercase hex digits.
+std::string content_digest(std::string_view bytes);
+
+// The bytes of the cache file `file`; nullopt when it cannot be read.
+std::optional<std::string> read_cache_file(const std::filesystem::path& file);
+
+// Writes `bytes` as `file` (its folder made when absent) atomically: a
+// temporary file beside it (`.NAME....tmp`), then a rename. Returns false,
+// and leaves no temporary file, when the folder cannot be written.
+bool write_cache_file(const std::filesystem::path& file, std::string_view bytes);
 
 // Temporaries of entries older than this were left by a writer that died
 // (killed, or interrupted while writing one): a writer needs well under a
@@ -64,7 +104,7 @@ bool write_tree_cache(const std::filesystem::path& dir, const std::string& key,
 // machine or on another sharing the folder.
 inline constexpr std::chrono::minutes kStaleCacheTemporaryAge{60};
 
-// Removes the temporaries in `dir` (write_tree_cache's `.KEY....tmp` files)
+// Removes the temporaries in `dir` (write_cache_file's `.NAME....tmp` files)
 // last written more than kStaleCacheTemporaryAge before `now`; returns how
 // many. Nothing else in the folder is touched, and a folder that cannot be
 // read is left alone.

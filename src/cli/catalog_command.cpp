@@ -13,6 +13,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <thread>
 #include <unistd.h>
@@ -21,6 +22,7 @@
 #include "dyncomic/catalog/catalog_book.h"
 #include "dyncomic/catalog/catalog_motion.h"
 #include "dyncomic/catalog/library.h"
+#include "dyncomic/catalog/tree_cache.h"
 #include "dyncomic/cli/commands.h"
 #include "dyncomic/cli/data_folders.h"
 #include "dyncomic/cli/motion_input.h"
@@ -213,6 +215,19 @@ void run_catalog(const CatalogOptions& options) {
       return catalog_tree_data(read.tree, read.scenes, first_view);
     };
   }
+  if (render && render->format == OutputFormat::kPdf) {
+    // The rows drawn on the workers and kept in the cache: the book's
+    // drawing is then mostly theirs, in parallel, and none of it on a warm run.
+    build_options.rows_drawing = CatalogRowsDrawing{
+        .look = read_file_bytes(look->source),
+        .draw =
+            [&look](std::span<const PanelContent> panels, const Rect& box,
+                    const std::string& subject) {
+              return render_panels_pdf(panels, box, *look, subject);
+            },
+        .check = [](std::string_view pdf, const Rect& box,
+                    const std::string& subject) { return is_panels_pdf(pdf, box, subject); }};
+  }
   if (!options.no_cache)
     build_options.cache = options.cache.empty() ? default_cache_dir() : fs::path(options.cache);
   // The planner's checks of the rows' window, before any motion is read.
@@ -246,8 +261,11 @@ void run_catalog(const CatalogOptions& options) {
   if (render) drawing = render_document(book.document, *look, *render);
   if (!options.plan_path.empty())
     write_output(options.plan_path, catalog_plan_json(book, build.motions, build.failures));
-  int cached = 0;
-  for (const CatalogMotion& motion : build.motions) cached += motion.from_cache ? 1 : 0;
+  int cached = 0, rows_cached = 0;
+  for (const CatalogMotion& motion : build.motions) {
+    cached += motion.from_cache ? 1 : 0;
+    rows_cached += motion.rows_from_cache ? 1 : 0;
+  }
   if (page) {
     CatalogPageRequest request;
     request.title =
@@ -268,7 +286,10 @@ void run_catalog(const CatalogOptions& options) {
   }
   if (!options.quiet)
     std::cerr << "catalog: " << build.motions.size() << " of " << entries.size() << " motions ("
-              << cached << " trees from the cache), " << build.failures.size() << " not included, "
+              << cached << " trees"
+              << (build_options.rows_drawing ? " and " + std::to_string(rows_cached) + " drawn rows"
+                                             : std::string())
+              << " from the cache), " << build.failures.size() << " not included, "
               << build_options.threads << " workers, " << number_text("%.1f", progress.elapsed())
               << " s\n";
   if (!build.failures.empty())

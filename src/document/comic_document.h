@@ -92,6 +92,12 @@ struct FloorMap {
   std::vector<Stretch> stretches;  // in panel order, subject after subject
 };
 
+// A drawing made beforehand, as the bytes of a one-page PDF, and where it goes.
+struct PlacedDrawing {
+  Rect box;
+  std::string pdf;
+};
+
 struct DocumentPage {
   DocumentBand header, footer;
   std::optional<FloorMap> floor_map;
@@ -101,6 +107,11 @@ struct DocumentPage {
   // Further texts on the page, drawn after the panels: a catalog's
   // headings, description bands, index and "not included" lines.
   std::vector<PlacedText> texts;
+  // Panels drawn beforehand (render_panels_pdf: a catalog's rows, drawn on
+  // its workers or kept in its cache), each a one-page PDF exactly `box`
+  // in size, placed there after everything else on the page. PDF output
+  // only.
+  std::vector<PlacedDrawing> drawings;
 };
 
 // An entry of the PDF outline (bookmarks).

@@ -8,6 +8,7 @@
 #include "dyncomic/render/background_sheet.h"
 #include "dyncomic/render/font_face.h"
 #include "dyncomic/render/panel_painter.h"
+#include "dyncomic/render/pdf_boxes.h"
 #include "dyncomic/render/render_surface.h"
 #include "dyncomic/render/shaped_text.h"
 #include "dyncomic/render/text_box.h"
@@ -298,6 +299,13 @@ std::string render_document(const ComicDocument& document, const ComicTemplate& 
       }
     }
   }
+  for (std::size_t p = 0; p < document.pages.size(); ++p)
+    for (const PlacedDrawing& drawing : document.pages[p].drawings) {
+      Rect box = drawing.box;
+      box.x += document.trim_offset();
+      box.y += document.trim_offset();
+      request.drawings.push_back({static_cast<int>(p), box, drawing.pdf});
+    }
   return render_pages(request, options, [&](cairo_t* cr, int page) {
     if (document.pages.empty()) {
       set_color(cr, look.page_color);
@@ -307,6 +315,23 @@ std::string render_document(const ComicDocument& document, const ComicTemplate& 
     paint_page(cr, document, document.pages[static_cast<std::size_t>(page)], look,
                background.get());
   });
+}
+
+std::string render_panels_pdf(std::span<const PanelContent> panels, const Rect& box,
+                              const ComicTemplate& look, const std::string& subject) {
+  SurfaceRequest request;
+  request.page_width = box.w;
+  request.page_height = box.h;
+  request.subject = subject;
+  request.source = look.source;
+  return render_pages(request, RenderOptions{}, [&](cairo_t* cr, int) {
+    cairo_translate(cr, -box.x, -box.y);
+    for (const PanelContent& panel : panels) paint_panel(cr, panel.scene, panel.panel, look);
+  });
+}
+
+bool is_panels_pdf(std::string_view pdf, const Rect& box, const std::string& subject) {
+  return is_pdf_drawing(pdf, box.w, box.h, subject);
 }
 
 }  // namespace dyncomic

@@ -2,6 +2,7 @@
 // PNG bytes.
 #pragma once
 
+#include <span>
 #include <string>
 
 #include "dyncomic/document/comic_document.h"
@@ -23,8 +24,20 @@ namespace dyncomic {
 // error of a text's origin (InputError at a file, RequestError naming a
 // field) for text no installed font can draw, InputError for an unreadable
 // background sheet (at the template's line), RequestError ("dpi") for a PNG
-// too large for one image.
+// too large for one image. A document with drawings (DocumentPage::drawings)
+// can be drawn as PDF only (std::invalid_argument otherwise).
 std::string render_document(const ComicDocument& document, const ComicTemplate& look,
                             const RenderOptions& options);
+
+// `panels` (their rectangles on a page, points) drawn in `look` as a PDF of
+// one page, the page's rectangle `box` (which holds the panels' frames
+// whole), with `subject` as its subject and no date: a drawing for
+// DocumentPage::drawings, made on any thread. Same inputs, same bytes.
+std::string render_panels_pdf(std::span<const PanelContent> panels, const Rect& box,
+                              const ComicTemplate& look, const std::string& subject);
+
+// Whether `pdf` is such a drawing of `box`'s size and subject `subject`,
+// as is_pdf_drawing reads it (a cache entry that is not is drawn again).
+bool is_panels_pdf(std::string_view pdf, const Rect& box, const std::string& subject);
 
 }  // namespace dyncomic

@@ -5,6 +5,7 @@
 #include <map>
 #include <new>
 #include <sstream>
+#include <stdexcept>
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -100,11 +101,12 @@ std::string render_pdf(const SurfaceRequest& request, const RenderOptions& optio
                          : static_cast<cairo_pdf_outline_flags_t>(0)));
   }
   finish_stream_surface(cr, surface, "PDF", request.source);
-  // What Cairo cannot write (page boxes, annotations), qpdf adds; PDFs
-  // without either keep Cairo's bytes.
-  if (request.boxes || !request.notes.empty()) {
+  // What Cairo cannot write (page boxes, annotations) and the drawings made
+  // beforehand, qpdf adds; PDFs without any keep Cairo's bytes.
+  if (request.boxes || !request.notes.empty() || !request.drawings.empty()) {
     const PageBoxes boxes = request.boxes.value_or(PageBoxes{});
-    bytes = finish_pdf(bytes, boxes.trim, boxes.bleed, request.notes, request.source);
+    bytes =
+        finish_pdf(bytes, boxes.trim, boxes.bleed, request.notes, request.drawings, request.source);
   }
   return bytes;
 }
@@ -295,6 +297,8 @@ std::int64_t document_timestamp(const RenderOptions& options) {
 std::string render_pages(const SurfaceRequest& request, const RenderOptions& options,
                          const std::function<void(cairo_t*, int)>& paint) {
   check_render_options(options);
+  if (!request.drawings.empty() && options.format != OutputFormat::kPdf)
+    throw std::invalid_argument("drawings made as PDF can only be placed in PDF output");
   switch (options.format) {
     case OutputFormat::kPdf:
       return render_pdf(request, options, paint);

@@ -34,6 +34,8 @@ struct SurfaceRequest {
   std::optional<PageBoxes> boxes{};
   // PDF only: full texts kept as text annotations (drawn shortened).
   std::vector<PdfNote> notes{};
+  // PDF only: drawings made beforehand, placed after what `paint` draws.
+  std::vector<PdfDrawing> drawings{};
 };
 
 // Calls `paint(cr, page)` for every page on a fresh context whose origin is
@@ -41,7 +43,7 @@ struct SurfaceRequest {
 // Throws RequestError ("dpi") for a resolution out of range or a PNG that
 // would exceed kMaxPngSide or kMaxPngPixels, std::bad_alloc when Cairo runs
 // out of memory, and InputError at request.source when Cairo cannot draw
-// what it was given.
+// what it was given, and std::invalid_argument for drawings in SVG or PNG.
 std::string render_pages(const SurfaceRequest& request, const RenderOptions& options,
                          const std::function<void(cairo_t*, int)>& paint);
 

@@ -95,6 +95,39 @@ TEST(TreeCache, KeyedByContentOptionsAndNeverTrustedWhenDamaged) {
   fs::remove_all(dir);
 }
 
+// A motion's drawn rows: keyed by its tree's key and what else they depend
+// on; an entry is its facts and drawing whole, of its key and version, or
+// nothing.
+TEST(TreeCache, RowsEntriesAreWholeOrNothing) {
+  const std::string tree_key = tree_cache_key("HIERARCHY\nROOT Hips\n", {});
+  const std::string key = rows_cache_key(tree_key, "look=1;geometry=2");
+  EXPECT_EQ(key.size(), 32u);
+  EXPECT_NE(key, rows_cache_key(tree_key, "look=1;geometry=3"));
+  EXPECT_NE(key, rows_cache_key(tree_cache_key("other", {}), "look=1;geometry=2"));
+  EXPECT_EQ(rows_cache_path("dir", key), fs::path("dir") / (key + ".pdf"));
+
+  const fs::path dir = temp_dir("rows");
+  EXPECT_FALSE(read_rows_cache(dir, key));
+  const RowsCacheEntry entry{"{\"frame_count\": 3}", "%PDF-1.5\n\x01\n\nbinary\n%%EOF\n"};
+  ASSERT_TRUE(write_rows_cache(dir, key, entry));
+  const std::optional<RowsCacheEntry> read = read_rows_cache(dir, key);
+  ASSERT_TRUE(read);
+  EXPECT_EQ(read->facts, entry.facts);
+  EXPECT_EQ(read->pdf, entry.pdf);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+  const std::string other = rows_cache_key(tree_key, "look=2");
+  fs::copy_file(rows_cache_path(dir, key), rows_cache_path(dir, other));
+  EXPECT_FALSE(read_rows_cache(dir, other));  // another key inside
+  std::string bytes = rows_cache_entry(key, entry);
+  std::ofstream(rows_cache_path(dir, key), std::ios::trunc | std::ios::binary)
+      << bytes.substr(0, bytes.size() - 1);
+  EXPECT_FALSE(read_rows_cache(dir, key));  // cut short
+  bytes[bytes.size() - 3] = 'X';
+  std::ofstream(rows_cache_path(dir, key), std::ios::trunc | std::ios::binary) << bytes;
+  EXPECT_FALSE(read_rows_cache(dir, key));  // a byte changed
+  fs::remove_all(dir);
+}
+
 // Temporaries older than the limit are swept; younger ones (a live writer,
 // maybe on another machine) and everything else stay.
 TEST(TreeCache, SweepsOnlyStaleTemporaries) {

@@ -305,20 +305,50 @@ TEST(CatalogCommand, BytesDoNotDependOnWorkersOrTheCache) {
   EXPECT_TRUE(serial.first == parallel.first);
   EXPECT_TRUE(serial.first == cold.first);
   EXPECT_TRUE(serial.first == warm.first);
-  EXPECT_NE(cold.second.find("(0 trees from the cache)"), std::string::npos) << cold.second;
-  EXPECT_NE(warm.second.find("(8 trees from the cache)"), std::string::npos) << warm.second;
+  EXPECT_NE(cold.second.find("(0 trees and 0 drawn rows from the cache)"), std::string::npos)
+      << cold.second;
+  EXPECT_NE(warm.second.find("(8 trees and 8 drawn rows from the cache)"), std::string::npos)
+      << warm.second;
+  // An SVG book draws its rows in place: the cache gives it trees only.
+  const auto svg = book("warm.svg", {"--cache", cache});
+  EXPECT_NE(svg.second.find("(8 trees from the cache)"), std::string::npos) << svg.second;
 
-  // A damaged entry is rebuilt, never trusted; a foreign one too.
-  std::vector<fs::path> entries;
-  for (const auto& entry : fs::directory_iterator(cache)) entries.push_back(entry.path());
-  ASSERT_EQ(entries.size(), 8u);
-  std::sort(entries.begin(), entries.end());
-  std::ofstream(entries[0], std::ios::trunc) << "{\"format\": \"dyncomic-tree-cache\", \"tree\": ";
-  fs::copy_file(entries[2], entries[1],
-                fs::copy_options::overwrite_existing);  // another key inside
+  // Every motion has its tree's entry and its drawn rows' entry.
+  const auto cache_entries = [&](const char* extension) {
+    std::vector<fs::path> found;
+    for (const auto& entry : fs::directory_iterator(cache))
+      if (entry.path().extension() == extension) found.push_back(entry.path());
+    std::sort(found.begin(), found.end());
+    return found;
+  };
+  const std::vector<fs::path> trees = cache_entries(".json"), rows = cache_entries(".pdf");
+  ASSERT_EQ(trees.size(), 8u);
+  ASSERT_EQ(rows.size(), 8u);
+
+  // A damaged rows entry is drawn again, never trusted: cut short, another
+  // key's inside, one byte of its drawing changed, a foreign PDF.
+  const std::string whole_rows = read_file(rows[0]);
+  std::ofstream(rows[0], std::ios::trunc) << whole_rows.substr(0, whole_rows.size() / 2);
+  fs::copy_file(rows[2], rows[1], fs::copy_options::overwrite_existing);
+  std::string changed = read_file(rows[3]);
+  changed[changed.size() / 2] = static_cast<char>(changed[changed.size() / 2] ^ 1);
+  std::ofstream(rows[3], std::ios::trunc | std::ios::binary) << changed;
+  std::ofstream(rows[4], std::ios::trunc | std::ios::binary) << read_file(dir / "serial.pdf");
+  const auto redrawn = book("redrawn.pdf", {"--cache", cache});
+  EXPECT_TRUE(serial.first == redrawn.first);
+  EXPECT_NE(redrawn.second.find("(8 trees and 4 drawn rows from the cache)"), std::string::npos)
+      << redrawn.second;
+  EXPECT_EQ(read_file(rows[0]), whole_rows);  // written whole again
+
+  // A damaged tree entry is rebuilt, never trusted; a foreign one too
+  // (the rows, which need no tree when they are in the cache, removed).
+  for (const fs::path& entry : rows) fs::remove(entry);
+  std::ofstream(trees[0], std::ios::trunc) << "{\"format\": \"dyncomic-tree-cache\", \"tree\": ";
+  fs::copy_file(trees[2], trees[1], fs::copy_options::overwrite_existing);  // another key inside
   const auto repaired = book("repaired.pdf", {"--cache", cache});
   EXPECT_TRUE(serial.first == repaired.first);
-  EXPECT_NE(repaired.second.find("(6 trees from the cache)"), std::string::npos) << repaired.second;
+  EXPECT_NE(repaired.second.find("(6 trees and 0 drawn rows from the cache)"), std::string::npos)
+      << repaired.second;
 
   // A cluster's recipe: one `tree --cache` per file, then one catalog.
   const std::string cluster = (dir / "cluster").string();
@@ -330,7 +360,8 @@ TEST(CatalogCommand, BytesDoNotDependOnWorkersOrTheCache) {
     }
   const auto filled = book("cluster.pdf", {"--cache", cluster});
   EXPECT_TRUE(serial.first == filled.first);
-  EXPECT_NE(filled.second.find("(8 trees from the cache)"), std::string::npos) << filled.second;
+  EXPECT_NE(filled.second.find("(8 trees and 0 drawn rows from the cache)"), std::string::npos)
+      << filled.second;
   fs::remove_all(dir);
 }
 

@@ -194,17 +194,26 @@ TEST(CatalogInterruption, LeavesWholeCacheEntriesThatARerunGoesOnFrom) {
       {"catalog", lib, "--no-cache", "--quiet", "-o", (dir / "ref.pdf").string()});
   ASSERT_EQ(reference.exit_code, 0) << reference.err;
 
+  // The trees' entries, the drawn rows' entries and the temporaries.
+  struct Entries {
+    std::vector<fs::path> trees, rows, temporaries;
+  };
   const auto entries = [&] {
-    std::vector<fs::path> json, temporaries;
+    Entries found;
     if (fs::exists(cache))
-      for (const auto& entry : fs::directory_iterator(cache))
-        (entry.path().extension() == ".json" ? json : temporaries).push_back(entry.path());
-    return std::pair{json, temporaries};
+      for (const auto& entry : fs::directory_iterator(cache)) {
+        const fs::path& path = entry.path();
+        if (path.filename().string().front() == '.')
+          found.temporaries.push_back(path);
+        else
+          (path.extension() == ".json" ? found.trees : found.rows).push_back(path);
+      }
+    return found;
   };
   const pid_t pid =
       spawn_quietly({"catalog", lib, "--cache", cache, "-j", "2", "-o", book.string()});
   // Interrupted once a few trees are in the cache.
-  for (int waited = 0; entries().first.size() < 5 && waited < 6000; ++waited)
+  for (int waited = 0; entries().trees.size() < 5 && waited < 6000; ++waited)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ASSERT_EQ(::kill(pid, SIGINT), 0);
   const int status = wait_for(pid);
@@ -212,13 +221,22 @@ TEST(CatalogInterruption, LeavesWholeCacheEntriesThatARerunGoesOnFrom) {
   EXPECT_EQ(WTERMSIG(status), SIGINT);
   EXPECT_TRUE(fs::is_empty(dir / "out"));
 
-  const auto [whole, temporaries] = entries();
+  const auto [whole, rows, temporaries] = entries();
   ASSERT_GE(whole.size(), 5u);
   EXPECT_LT(whole.size(), kClips);
+  EXPECT_LE(rows.size(), whole.size());  // a motion's rows are drawn from its tree
   for (const fs::path& entry : whole) {
     const nlohmann::json json = nlohmann::json::parse(read_file(entry));  // whole, or this throws
     EXPECT_EQ(json.at("format"), "dyncomic-tree-cache") << entry;
     EXPECT_EQ(json.at("key"), entry.stem().string()) << entry;
+  }
+  for (const fs::path& entry : rows) {
+    EXPECT_EQ(entry.extension(), ".pdf") << entry;
+    const std::string bytes = read_file(entry);
+    EXPECT_EQ(bytes.rfind("dyncomic-rows-cache ", 0), 0u) << entry;
+    EXPECT_NE(bytes.find(" " + entry.stem().string() + " "), std::string::npos) << entry;
+    // Whole: the PDF's end is there.
+    EXPECT_NE(bytes.find("%%EOF", bytes.size() - 16), std::string::npos) << entry;
   }
   // What was being written when the signal came is an hour old by the
   // rerun (as if left by a run long gone), so the rerun sweeps it.
@@ -230,12 +248,14 @@ TEST(CatalogInterruption, LeavesWholeCacheEntriesThatARerunGoesOnFrom) {
   const testing::CommandResult rerun =
       testing::run_dyncomic({"catalog", lib, "--cache", cache, "-j", "2", "-o", book.string()});
   ASSERT_EQ(rerun.exit_code, 0) << rerun.err;
-  EXPECT_NE(rerun.err.find("(" + std::to_string(whole.size()) + " trees from the cache)"),
+  EXPECT_NE(rerun.err.find("(" + std::to_string(whole.size()) + " trees and " +
+                           std::to_string(rows.size()) + " drawn rows from the cache)"),
             std::string::npos)
       << rerun.err;
   EXPECT_EQ(read_file(book), read_file(dir / "ref.pdf"));
-  EXPECT_EQ(entries().first.size(), kClips);
-  EXPECT_TRUE(entries().second.empty());
+  EXPECT_EQ(entries().trees.size(), kClips);
+  EXPECT_EQ(entries().rows.size(), kClips);
+  EXPECT_TRUE(entries().temporaries.empty());
   fs::remove_all(dir);
 }
 

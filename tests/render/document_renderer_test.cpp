@@ -85,6 +85,60 @@ TEST(RenderDocument, PdfReadsBack) {
   }
 }
 
+// A page's panels drawn beforehand as a one-page PDF (on a catalog's
+// workers) and placed as a drawing look as the panels drawn in place, the
+// page's text stays as it was, and the drawing is checked before it is
+// taken from a cache.
+TEST(RenderDocument, PanelsDrawnBeforehandLookAsDrawnInPlace) {
+  const Layout layout = load_layout("a4-storyboard", testing::project_data_dirs());
+  const PageLayout plan = testing::synthetic_plan(layout, 23);
+  const ComicDocument in_place = testing::synthetic_document(layout, plan, "Walk test");
+  for (const char* name : {"classic", "paper", "blueprint"}) {
+    SCOPED_TRACE(name);
+    const ComicTemplate look = load_template(name, testing::project_data_dirs());
+    ComicDocument drawn = in_place;
+    DocumentPage& page = drawn.pages[0];
+    double left = 1e9, top = 1e9, right = -1e9, bottom = -1e9;
+    for (const PanelContent& panel : page.panels) {
+      left = std::min(left, panel.panel.x);
+      top = std::min(top, panel.panel.y);
+      right = std::max(right, panel.panel.x + panel.panel.w);
+      bottom = std::max(bottom, panel.panel.y + panel.panel.h);
+    }
+    const Rect box{left - 6, top - 6, right - left + 12, bottom - top + 12};
+    std::vector<PanelContent> panels = page.panels;
+    for (PanelContent& panel : panels) panel.caption.reset();
+    const std::string drawing = render_panels_pdf(panels, box, look, "rows 1");
+    EXPECT_EQ(drawing, render_panels_pdf(panels, box, look, "rows 1"));  // same bytes
+    EXPECT_TRUE(is_panels_pdf(drawing, box, "rows 1"));
+    EXPECT_FALSE(is_panels_pdf(drawing, box, "rows 2"));
+    EXPECT_FALSE(is_panels_pdf(drawing, {box.x, box.y, box.w + 1, box.h}, "rows 1"));
+    EXPECT_FALSE(is_panels_pdf(drawing.substr(0, drawing.size() / 2), box, "rows 1"));
+    EXPECT_FALSE(is_panels_pdf("not a PDF", box, "rows 1"));
+    // The panels come from the drawing, their captions stay text of the page.
+    for (const PanelContent& panel : page.panels)
+      if (panel.caption) page.texts.push_back(*panel.caption);
+    page.panels.clear();
+    page.drawings.push_back({box, drawing});
+    const std::string expected = render(in_place, look), actual = render(drawn, look);
+    const testing::PdfRaster a(expected, 100), b(actual, 100);
+    ASSERT_EQ(a.pages(), b.pages());
+    for (int p = 0; p < a.pages(); ++p) {
+      SCOPED_TRACE("page " + std::to_string(p + 1));
+      EXPECT_LT(a.difference(b, p, 48), 1e-4);
+    }
+    EXPECT_EQ(squeeze(testing::read_pdf(expected).pages[0].text),
+              squeeze(testing::read_pdf(actual).pages[0].text));
+    const std::string path = testing::write_temp_file(actual, ".pdf");
+    const testing::ToolResult check = testing::run_tool("qpdf --check " + path);
+    EXPECT_EQ(check.exit_code, 0) << check.output;
+    fs::remove(path);
+    RenderOptions svg;
+    svg.format = OutputFormat::kSvg;
+    EXPECT_THROW(render_document(drawn, look, svg), std::invalid_argument);
+  }
+}
+
 // Captions too long for their box shrink, wrap or end in "…", and every
 // character Poppler finds lies inside its own caption box, the header or the
 // footer: text never overlaps a neighbour.

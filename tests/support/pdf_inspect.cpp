@@ -192,6 +192,27 @@ double PdfRaster::ink(int page, const Rect& rect, unsigned background) const {
   return static_cast<double>(inked) / (static_cast<double>(x1 - x0) * (y1 - y0));
 }
 
+double PdfRaster::difference(const PdfRaster& other, int page, int threshold) const {
+  auto* a = static_cast<cairo_surface_t*>(images_.at(static_cast<std::size_t>(page)));
+  auto* b = static_cast<cairo_surface_t*>(other.images_.at(static_cast<std::size_t>(page)));
+  const int width = cairo_image_surface_get_width(a), height = cairo_image_surface_get_height(a);
+  if (width != cairo_image_surface_get_width(b) || height != cairo_image_surface_get_height(b))
+    return 1;
+  const unsigned char* pa = cairo_image_surface_get_data(a);
+  const unsigned char* pb = cairo_image_surface_get_data(b);
+  const int stride = cairo_image_surface_get_stride(a);
+  long differing = 0;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const unsigned char* u = pa + y * stride + 4 * x;
+      const unsigned char* v = pb + y * stride + 4 * x;
+      if (std::abs(u[0] - v[0]) > threshold || std::abs(u[1] - v[1]) > threshold ||
+          std::abs(u[2] - v[2]) > threshold)
+        ++differing;
+    }
+  return static_cast<double>(differing) / (static_cast<double>(width) * height);
+}
+
 std::string write_temp_file(const std::string& bytes, const std::string& suffix) {
   static int counter = 0;
   const std::filesystem::path path = std::filesystem::temp_directory_path() /

@@ -48,6 +48,10 @@ class PdfRaster {
   int pages() const { return static_cast<int>(images_.size()); }
   // As ink_fraction(), on page `page`.
   double ink(int page, const Rect& rect, unsigned background) const;
+  // Fraction of the pixels of page `page` that differ by more than
+  // `threshold` (of 255) in some channel from those of `other`'s page
+  // `page` (1 where the sizes differ).
+  double difference(const PdfRaster& other, int page, int threshold) const;
 
  private:
   double scale_;
