@@ -90,5 +90,46 @@ TEST(Threads, ConcurrentRunsGiveTheSerialBytes) {
   }
 }
 
+// A catalog's workers: panels drawn as PDFs (no text) and read back by
+// qpdf on several threads at once give the serial bytes. Run under
+// ThreadSanitizer too (.ci/check-tsan).
+TEST(Threads, PanelDrawingsAtOnceGiveTheSerialBytes) {
+  const Layout layout = load_layout("a4-catalog", testing::project_data_dirs());
+  std::vector<std::vector<PanelContent>> panel_sets;
+  std::vector<ComicTemplate> looks;
+  const char* names[] = {"classic", "paper", "blueprint"};
+  const Poses poses = testing::load_poses(testing::example_motion());
+  const BodyAnalysis body = analyze_body(poses);
+  TreeOptions single;
+  single.threads = 1;
+  const SnapshotTree tree = build_snapshot_tree(poses, body, single);
+  const PageLayout plan = plan_pages(tree, layout.geometry, PlanRequest{});
+  const ComicSection section{&poses, &body.body, &tree, &plan, ""};
+  const ComicDocument document = make_comic_document(std::span(&section, 1), layout, "");
+  for (const DocumentPage& page : document.pages) {
+    std::vector<PanelContent> panels = page.panels;
+    for (PanelContent& panel : panels) panel.caption.reset();
+    panel_sets.push_back(std::move(panels));
+  }
+  for (const char* name : names) looks.push_back(load_template(name, testing::project_data_dirs()));
+  const Rect box{0, 0, document.width, document.height};
+  const auto draw = [&](std::size_t i) {
+    const std::string pdf = render_panels_pdf(panel_sets[i % panel_sets.size()], box,
+                                              looks[i % looks.size()], "job " + std::to_string(i));
+    return is_panels_pdf(pdf, box, "job " + std::to_string(i)) ? pdf : std::string();
+  };
+  const std::size_t count = 2 * std::max(panel_sets.size(), looks.size()) + 2;
+  std::vector<std::string> serial, concurrent(count);
+  for (std::size_t i = 0; i < count; ++i) serial.push_back(draw(i));
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < count; ++i) threads.emplace_back([&, i] { concurrent[i] = draw(i); });
+  for (std::thread& thread : threads) thread.join();
+  for (std::size_t i = 0; i < count; ++i) {
+    SCOPED_TRACE("drawing " + std::to_string(i));
+    EXPECT_FALSE(serial[i].empty());
+    EXPECT_EQ(concurrent[i], serial[i]);
+  }
+}
+
 }  // namespace
 }  // namespace dyncomic
