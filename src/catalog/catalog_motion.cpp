@@ -206,8 +206,9 @@ CatalogMotion catalog_motion(CatalogEntry entry, const nlohmann::json& tree_json
         motion.scenes.push_back(
             page_data
                 ? std::move(read.scenes[static_cast<std::size_t>(panel.node)])
-                : node_scene(tree_json["nodes"][static_cast<std::size_t>(panel.node)]["scene"],
-                             read.joint_names));
+                : node_scene(
+                      tree_json.at("nodes").at(static_cast<std::size_t>(panel.node)).at("scene"),
+                      read.joint_names));
   return motion;
 }
 

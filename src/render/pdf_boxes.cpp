@@ -152,11 +152,11 @@ std::string finish_pdf(const std::string& pdf, const Rect& trim, const Rect& ble
       form_dict.replaceKey("/BBox", QPDFObjectHandle::newFromRectangle(QPDFObjectHandle::Rectangle(
                                         0, 0, drawing.box.w, drawing.box.h)));
       form_dict.replaceKey("/Resources", document.copyForeignObject(resources));
-      QPDFObjectHandle page = pages[p].getObjectHandle();
-      QPDFObjectHandle page_resources = page.getKey("/Resources");
+      // The page's own resources (inherited ones copied onto it first).
+      QPDFObjectHandle page_resources = pages[p].getAttribute("/Resources", true);
       if (!page_resources.isDictionary()) {
         page_resources = QPDFObjectHandle::newDictionary();
-        page.replaceKey("/Resources", page_resources);
+        pages[p].getObjectHandle().replaceKey("/Resources", page_resources);
       }
       QPDFObjectHandle xobjects = page_resources.getKey("/XObject");
       if (!xobjects.isDictionary()) {
