@@ -8,7 +8,10 @@
 # $FUZZ_BUILD/logs/TARGET.log. Prints one line per target (executions,
 # edges covered, corpus size) and exits non-zero if any target found
 # something. FUZZ_TIMEOUT (s, default 5): an input that runs longer is a
-# finding; FUZZ_NICE: run at nice 19 (for long campaigns beside other work).
+# finding; FUZZ_NICE: run at nice 19 (for long campaigns beside other work);
+# FUZZ_SHARED_SEEDS=0: leave the real motions out (a campaign whose corpus
+# fuzz/merge.sh is to keep in the repository: what grew from them is theirs,
+# and marked so, and is never kept).
 set -eu
 cd "$(dirname "$0")/.."
 seconds=${1:?usage: fuzz/run.sh SECONDS [TARGET...]}
@@ -39,6 +42,7 @@ dict_of() {
 shared_seeds() {
   shared=../shared/data
   [ -d "$shared" ] || return 0
+  [ "${FUZZ_SHARED_SEEDS:-1}" = 0 ] && return 0
   case $1 in
     bvh | comic) ;;
     *) return 0 ;;
@@ -56,7 +60,11 @@ for t in $targets; do
   mkdir -p "$work" "$artifacts" "$(dirname "$log")"
   set -- "$work" "fuzz/corpus/$t"
   shared_seeds "$t"
-  [ -d "$build/shared-seeds/$t" ] && set -- "$@" "$build/shared-seeds/$t"
+  if [ -d "$build/shared-seeds/$t" ] && [ "${FUZZ_SHARED_SEEDS:-1}" != 0 ]; then
+    set -- "$@" "$build/shared-seeds/$t"
+    # What this corpus holds may now be pieces of the real motions.
+    touch "$build/corpus/$t.from-shared-data"
+  fi
   nice_cmd=""
   [ -n "${FUZZ_NICE:-}" ] && nice_cmd="nice -n 19"
   result=ok

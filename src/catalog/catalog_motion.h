@@ -38,8 +38,9 @@ struct CatalogMotion {
   // Its rows as drawn (CatalogBuildOptions::rows_drawing): a one-page PDF
   // of rows_drawing_box(rows geometry) with the plan's panels; else empty.
   std::string rows_pdf;
-  bool from_cache = false;       // its tree came from the cache
-  bool rows_from_cache = false;  // and its rows' drawing too
+  bool from_cache = false;  // its tree (or its drawn rows) came from the cache
+  // Its drawn rows came from the cache, with its plan: its tree was not read.
+  bool rows_from_cache = false;
   // What CatalogBuildOptions::page_data made of the whole tree (the catalog
   // page's row, e.g.); empty without it.
   std::string page_data;
