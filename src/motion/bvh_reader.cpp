@@ -736,9 +736,27 @@ bool read_frames(Cursor& in, const MotionHeader& header, Motion& motion,
     warnings->push_back(where + ": warning: " + message);
   };
 
-  // With no channels a frame line is empty: the declared count is all there is.
+  // With no channels a frame line is empty: the lines after the frame time
+  // are the frames. Counting them, not taking the declared count, bounds
+  // the frames by the file, as the values do when there are channels (a
+  // 70-byte file declaring 55 million frames held 1.3 GB of poses).
   if (width == 0) {
-    motion.frame_count = static_cast<int>(declared);
+    std::size_t lines = 0, last_line = data_start;
+    for (std::size_t p = data_start; p < text.size() && lines < declared;
+         p = next_line_start(text, p)) {
+      last_line = p;
+      ++lines;
+    }
+    if (lines < declared && warnings) {
+      const int line =
+          lines == 0 ? header.frames_line : line_of(text, data_start, data_line, last_line);
+      warnings->push_back(motion.source + ":" + std::to_string(line) +
+                          ": warning: the file ends after " + std::to_string(lines) + " of the " +
+                          std::to_string(declared) +
+                          " frames declared (no channels: a frame is an empty line); keeping " +
+                          std::to_string(lines));
+    }
+    motion.frame_count = static_cast<int>(lines);
     if (sample) {
       sample->frame_count = motion.frame_count;
       sample->frames = sample_frames(motion.frame_count, sample->count);

@@ -149,7 +149,9 @@ TEST(MalformedInput, DeepNestingAndLyingCountsNeitherCrashNorAllocate) {
   EXPECT_NE(nested.err.find("deep.bvh:3075:6: more than 1024 joints"), std::string::npos)
       << nested.err;
 
-  // Twenty million declared frames of a skeleton without channels.
+  // Two billion declared frames of a skeleton without channels: a frame is
+  // an empty line, and the file holds none (a fuzzed 70-byte file with 55
+  // million took 1.3 GB and 80 s before).
   std::string empty_frames =
       "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n CHANNELS 0\n End Site\n {\n OFFSET 0 1 0\n }\n}\n"
       "MOTION\nFrames: 2000000000\nFrame Time: 0.01\n";
@@ -157,9 +159,14 @@ TEST(MalformedInput, DeepNestingAndLyingCountsNeitherCrashNorAllocate) {
   const auto lying = testing::run_dyncomic(
       {"poses", (dir / "lying.bvh").string(), "-o", (dir / "out.json").string()}, "", 60);
   EXPECT_EQ(lying.exit_code, 1);
-  EXPECT_NE(lying.err.find("lying.bvh: too large: 2000000000 frames of 2 joints exceed the limit"),
-            std::string::npos)
+  EXPECT_NE(lying.err.find("lying.bvh:12: the motion has no frames"), std::string::npos)
       << lying.err;
+  const auto described = testing::run_dyncomic({"info", (dir / "lying.bvh").string()}, "", 60);
+  EXPECT_EQ(described.exit_code, 0) << described.err;
+  EXPECT_NE(described.err.find("lying.bvh:12: warning: the file ends after 0 of the 2000000000 "
+                               "frames declared (no channels: a frame is an empty line)"),
+            std::string::npos)
+      << described.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "out.json"));
   std::filesystem::remove_all(dir);
 }

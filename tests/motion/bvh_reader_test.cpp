@@ -103,6 +103,27 @@ TEST(BvhReader, KeepsJointNamesWithSpaces) {
   EXPECT_EQ(braced.skeleton.joints[1].name, "Upper Chest");
 }
 
+// Without channels a frame is an empty line: the frames are the lines after
+// the frame time, at most the declared count, never more than the file holds.
+TEST(BvhReader, FramesWithoutChannelsAreTheLinesThatHoldThem) {
+  const std::string head =
+      "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n End Site\n {\n  OFFSET 0 1 0\n }\n}\n"
+      "MOTION\nFrames: 3\nFrame Time: 0.1\n";
+  EXPECT_EQ(read_bvh(head + "\n\n\n", "f.bvh").frame_count, 3);
+  EXPECT_EQ(read_bvh(head + "\n\n\n\n\n", "f.bvh").frame_count, 3);
+  std::vector<std::string> warnings;
+  EXPECT_EQ(read_bvh(head + "\n", "f.bvh", &warnings).frame_count, 1);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0],
+            "f.bvh:13: warning: the file ends after 1 of the 3 frames declared (no channels: a "
+            "frame is an empty line); keeping 1");
+  warnings.clear();
+  EXPECT_EQ(read_bvh(head, "f.bvh", &warnings).frame_count, 0);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].rfind("f.bvh:11: warning: the file ends after 0 of the 3 frames", 0), 0u)
+      << warnings[0];
+}
+
 TEST(BvhReader, ReadsAnyChannelCountAndOrderOnAnyJoint) {
   // Position channels on a child joint, rotations in another order, a joint
   // with no channels at all.

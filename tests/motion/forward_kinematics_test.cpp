@@ -90,11 +90,12 @@ TEST(ForwardKinematics, PosesOnlyTheFramesAsked) {
 }
 
 TEST(ForwardKinematics, RefusesAbsurdlyLargePoses) {
-  // 20 million frames of nothing but end sites: 2 bytes a frame in the
-  // file, 72 bytes a frame in memory.
+  // 20 million frames of nothing but end sites: 1 byte a frame in the
+  // file (an empty line), 120 bytes a frame in memory.
   std::string text = "HIERARCHY\nROOT R\n{\n OFFSET 0 0 0\n CHANNELS 0\n";
   for (int i = 0; i < 4; ++i) text += " End Site\n {\n  OFFSET 0 1 0\n }\n";
   text += "}\nMOTION\nFrames: 20000000\nFrame Time: 0.01\n";
+  text += std::string(20000000, '\n');
   const Motion motion = read_bvh(text, "huge.bvh");
   EXPECT_EQ(motion.frame_count, 20000000);
   EXPECT_THROW(compute_world_positions(motion), InputError);
