@@ -156,8 +156,10 @@ std::string footer() {
          "'Not included'; the book is written and the exit status is 1 (--strict: nothing is\n"
          "written at the first one).\n"
          "Trees are cached in $XDG_CACHE_HOME/dyncomic (else ~/.cache/dyncomic), keyed by the\n"
-         "file's content, the reader options and the version; `dyncomic tree --cache DIR FILE`\n"
-         "fills the same cache one file at a time (a cluster's jobs).\n"
+         "file's content, the reader options and the version; for a PDF, each motion's drawn\n"
+         "rows too (keyed also by the template and the layout), so a second run only composes.\n"
+         "`dyncomic tree --cache DIR FILE` fills the same cache one file at a time (a cluster's\n"
+         "jobs).\n"
          "Examples:\n"
          "  dyncomic catalog mocap/ -o library.pdf --group-by folder\n"
          "  dyncomic catalog --manifest shots.csv -o shots.pdf --layout letter-catalog\n"
@@ -349,11 +351,13 @@ void add_catalog_command(CLI::App& app) {
                    "Motions read and trees built at once (default: the number of cores)")
       ->type_name("N");
   command
-      ->add_option("--cache", options->cache,
-                   "The tree cache folder (default $XDG_CACHE_HOME/dyncomic, else "
-                   "~/.cache/dyncomic)")
+      ->add_option(
+          "--cache", options->cache,
+          "The cache folder of trees and drawn rows (default $XDG_CACHE_HOME/dyncomic, else "
+          "~/.cache/dyncomic)")
       ->type_name("DIR");
-  command->add_flag("--no-cache", options->no_cache, "Build every tree; keep none")
+  command
+      ->add_flag("--no-cache", options->no_cache, "Build every tree and draw every row; keep none")
       ->excludes("--cache");
   command->add_flag("--quiet", options->quiet, "No progress and no summary on stderr");
   command->add_flag("--strict", options->strict,
