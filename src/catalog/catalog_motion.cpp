@@ -238,6 +238,10 @@ Rect rect_of(const Json& j) {
           j.at(3).get<double>()};
 }
 
+// The subject of a drawing kept under `rows_key`: it names the entry, so
+// that a foreign one is not taken.
+std::string rows_subject(const std::string& rows_key) { return "dyncomic rows " + rows_key; }
+
 // What the book needs of a motion besides its rows' drawing: its frames
 // and plan, every number as it is (JSON's doubles read back exactly).
 std::string rows_facts(const CatalogMotion& motion) {
@@ -303,8 +307,7 @@ std::optional<CatalogMotion> motion_of_rows(const CatalogEntry& entry, RowsCache
     return std::nullopt;
   }
   const Rect box = rows_drawing_box(options.rows_geometry);
-  if (!options.rows_drawing->check(cached.pdf, box, "dyncomic rows " + rows_key))
-    return std::nullopt;
+  if (!options.rows_drawing->check(cached.pdf, box, rows_subject(rows_key))) return std::nullopt;
   motion.entry = entry;
   motion.rows_pdf = std::move(cached.pdf);
   motion.from_cache = motion.rows_from_cache = true;
@@ -325,7 +328,7 @@ void draw_rows(CatalogMotion& motion, const CatalogBuildOptions& options,
   // The subject names the entry (so that a foreign one is not taken); it is
   // not part of the book, whose bytes stay those of a run without the cache.
   motion.rows_pdf = options.rows_drawing->draw(panels, rows_drawing_box(options.rows_geometry),
-                                               rows_key.empty() ? "" : "dyncomic rows " + rows_key);
+                                               rows_key.empty() ? "" : rows_subject(rows_key));
   if (!rows_key.empty())
     write_rows_cache(*options.cache, rows_key, {rows_facts(motion), motion.rows_pdf});
 }
