@@ -11,7 +11,9 @@
 # finding; FUZZ_NICE: run at nice 19 (for long campaigns beside other work);
 # FUZZ_SHARED_SEEDS=0: leave the real motions out (a campaign whose corpus
 # fuzz/merge.sh is to keep in the repository: what grew from them is theirs,
-# and marked so, and is never kept).
+# and marked so, and is never kept); FUZZ_SEED=N: libFuzzer's -seed, so that
+# a short run tries the same inputs on every machine (CI's smoke run: what
+# it finds there, a rerun with the same seed finds again).
 set -eu
 cd "$(dirname "$0")/.."
 seconds=${1:?usage: fuzz/run.sh SECONDS [TARGET...]}
@@ -67,12 +69,14 @@ for t in $targets; do
   fi
   nice_cmd=""
   [ -n "${FUZZ_NICE:-}" ] && nice_cmd="nice -n 19"
+  seed=""
+  [ -n "${FUZZ_SEED:-}" ] && seed="-seed=$FUZZ_SEED"
   result=ok
   ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1 \
   LSAN_OPTIONS=suppressions=fuzz/lsan.supp \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     $nice_cmd "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout="$timeout" \
-      -rss_limit_mb=2560 -print_final_stats=1 -report_slow_units=1 \
+      -rss_limit_mb=2560 -print_final_stats=1 -report_slow_units=1 $seed \
       -dict="fuzz/dict/$(dict_of "$t").dict" -artifact_prefix="$artifacts" "$@" \
       >"$log" 2>&1 || { result="FOUND (see $log)"; failed=1; }
   stats=$(grep -E '^#[0-9]+' "$log" | tail -n 1)
