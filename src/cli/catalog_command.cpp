@@ -294,11 +294,14 @@ void run_catalog(const CatalogOptions& options) {
               << " from the cache), " << build.failures.size() << " not included, "
               << build_options.threads << " workers, " << number_text("%.1f", progress.elapsed())
               << " s\n";
-  if (!build.failures.empty())
-    throw InputError({build.failures.front().entry.path, 0, 0},
-                     std::to_string(build.failures.size()) +
-                         (build.failures.size() == 1 ? " motion" : " motions") +
-                         " could not be read and were left out (listed on the last page)");
+  if (!build.failures.empty()) {
+    const char* listed = render ? " (listed on the last page)"
+                         : page ? " (listed at the foot of the page)"
+                                : " (listed in the plan's not_included)";
+    throw IncompleteOutput("catalog: " + std::to_string(build.failures.size()) + " of " +
+                           std::to_string(entries.size()) +
+                           " motions could not be read and were left out" + listed);
+  }
 }
 
 }  // namespace

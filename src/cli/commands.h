@@ -21,6 +21,14 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The output is written, but some of the input was left out of it (a
+// catalog's unreadable motions, each already reported on its own located
+// line). Exit code 1; the message sums up, blaming no single file.
+class IncompleteOutput : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 // A library RequestError in the words of the command line: its field as the
 // option that set it ("frames" → "--frames 9:3: the first frame is after
 // the last"). Every command's options map here, in one table.

@@ -77,6 +77,9 @@ int main(int argc, char** argv) {
   } catch (const dyncomic::cli::UsageError& e) {
     std::cerr << "dyncomic: " << e.what() << "\n";
     return 2;
+  } catch (const dyncomic::cli::IncompleteOutput& e) {
+    std::cerr << "dyncomic: " << e.what() << "\n";
+    return 1;
   } catch (const dyncomic::RequestError& e) {
     std::cerr << "dyncomic: " << dyncomic::cli::describe_request_error(e) << "\n";
     return 2;

@@ -232,6 +232,11 @@ TEST(CatalogCommand, BadFilesAreLeftOutAndListed) {
         << run.err;
   EXPECT_TRUE(std::regex_search(run.err, std::regex(R"(bad_rate\.bvh:\d+:[^\n]*\(--fps\)\n)")))
       << run.err;
+  // The summary blames no single file.
+  EXPECT_NE(run.err.find("dyncomic: catalog: 4 of 7 motions could not be read and were left out "
+                         "(listed on the last page)\n"),
+            std::string::npos)
+      << run.err;
   const nlohmann::json plan = nlohmann::json::parse(read_file(dir / "plan.json"));
   EXPECT_EQ(plan["motions"].size(), 3u);
   EXPECT_EQ(plan["not_included"].size(), 4u);
